@@ -1,0 +1,1 @@
+"""rclpy nodes of uam_clik: parameters, topics and timing only."""

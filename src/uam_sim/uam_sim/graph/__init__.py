@@ -1,0 +1,1 @@
+"""Running the node graph: executables, domain ids, processes (no rclpy imports)."""

@@ -1,0 +1,1 @@
+"""rclpy nodes of uam_sim: parameters, topics and timing only."""

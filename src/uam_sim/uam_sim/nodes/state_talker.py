@@ -1,0 +1,73 @@
+"""Publish synthetic `/uam/state` messages: a connectivity probe for the graph.
+
+It checks that messages, DDS discovery and `ros2 run`-style executables work on
+a machine, before the plant exists or without starting it.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import rclpy
+from rclpy.duration import Duration
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.node import Node
+from uam_interfaces.msg import UamState
+
+from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
+
+
+class StateTalker(Node):
+
+    def __init__(self) -> None:
+        super().__init__('state_talker')
+        self.declare_parameter('count', 10, ParameterDescriptor(
+            description='messages to publish once a subscriber is matched (0: forever)',
+            integer_range=[IntegerRange(from_value=0, to_value=1_000_000, step=1)]))
+        self.declare_parameter('rate_hz', 100.0, ParameterDescriptor(
+            description='publishing rate [Hz]',
+            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=10000.0)]))
+        self.declare_parameter('n_joints', 2, ParameterDescriptor(
+            description='length of the joint arrays',
+            integer_range=[IntegerRange(from_value=1, to_value=64, step=1)]))
+        self._count = self.get_parameter('count').value
+        self._n = self.get_parameter('n_joints').value
+        self._sent = 0
+        self.publisher = self.create_publisher(UamState, '/uam/state', GRAPH_QOS)
+        period = 1.0 / self.get_parameter('rate_hz').value
+        self._timer = self.create_timer(period, self._on_timer)
+
+    @property
+    def finished(self) -> bool:
+        return self._count > 0 and self._sent >= self._count
+
+    def _on_timer(self) -> None:
+        # Publishing before discovery matched a subscriber would lose messages.
+        if self.publisher.get_subscription_count() == 0 or self.finished:
+            return
+        msg = UamState()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.step = self._sent
+        msg.q = [0.001 * self._sent] * self._n
+        msg.dq = [0.0] * self._n
+        msg.ddq = [0.0] * self._n
+        msg.tau = [0.0] * self._n
+        self.publisher.publish(msg)
+        self._sent += 1
+
+
+def main(args=None) -> int:
+    rclpy.init(args=args)
+    node = StateTalker()
+    try:
+        if not spin_until_shutdown(node, done=lambda: node.finished):
+            # Let the reliable writer deliver what is still queued before exiting.
+            node.publisher.wait_for_all_acked(Duration(seconds=2.0))
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

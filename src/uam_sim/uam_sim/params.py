@@ -1,0 +1,236 @@
+"""Parameters of the plant and its disturbances as frozen dataclasses.
+
+Defaults are the paper's Tables 2-5 (see docs/model.md). Every dataclass checks
+itself on construction; `from_mapping` builds one from a YAML mapping and
+rejects unknown keys, so a typo in a config file is an error that names the key
+instead of a silently ignored setting.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, TypeVar
+
+import yaml
+
+KNOTS_TO_MPS = 0.514444
+
+
+class ParameterError(ValueError):
+    """A parameter value outside its allowed range; the message names the key."""
+
+
+def _check_number(key: str, value: Any, low: float | None = None, high: float | None = None,
+                  low_open: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ParameterError(f'{key}: expected a number, got {value!r}')
+    value = float(value)
+    if not math.isfinite(value):
+        raise ParameterError(f'{key}: must be finite, got {value}')
+    below = value <= low if low_open else value < low if low is not None else False
+    if low is not None and below or high is not None and value > high:
+        lo = '-inf' if low is None else f'{low:g}'
+        hi = 'inf' if high is None else f'{high:g}'
+        bracket = '(' if low_open else '['
+        raise ParameterError(f'{key}: {value:g} is outside the allowed range {bracket}{lo}, {hi}]')
+    return value
+
+
+def _positive(key: str, value: Any) -> float:
+    return _check_number(key, value, 0.0, None, low_open=True)
+
+
+def _vector(key: str, value: Any, length: int | None = None) -> tuple[float, ...]:
+    if isinstance(value, (str, bytes)) or not hasattr(value, '__len__'):
+        raise ParameterError(f'{key}: expected a list of numbers, got {value!r}')
+    if length is not None and len(value) != length:
+        raise ParameterError(f'{key}: expected {length} values, got {len(value)}')
+    return tuple(_check_number(f'{key}[{i}]', v) for i, v in enumerate(value))
+
+
+@dataclasses.dataclass(frozen=True)
+class UavParams:
+    """The base (Table 2): rigid body in the x-z plane."""
+
+    mass: float = 4.2                                  # m_B [kg]
+    inertia: float = 0.4097                            # I_B about the base CoG [kg m^2]
+    joint_offset: tuple[float, float] = (0.0, -0.1)    # (x_o, z_o) of joint 1, body frame [m]
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, 'mass', _positive('uav.mass', self.mass))
+        object.__setattr__(self, 'inertia', _positive('uav.inertia', self.inertia))
+        object.__setattr__(self, 'joint_offset', _vector('uav.joint_offset', self.joint_offset, 2))
+
+
+@dataclasses.dataclass(frozen=True)
+class ArmParams:
+    """A planar serial arm of n >= 1 revolute links (Table 2; the paper uses 2 and 3)."""
+
+    masses: tuple[float, ...] = (0.3, 0.3)             # m_i [kg]
+    inertias: tuple[float, ...] = (0.0016, 0.0016)     # I_Gi about the link CoG [kg m^2]
+    lengths: tuple[float, ...] = (0.25, 0.25)          # l_i [m]
+    com_distances: tuple[float, ...] = (0.125, 0.125)  # a_i, joint i to the CoG of link i [m]
+
+    def __post_init__(self) -> None:
+        if not hasattr(self.masses, '__len__') or len(self.masses) < 1:
+            raise ParameterError(f'arm.masses: need at least one link, got {self.masses!r}')
+        n = len(self.masses)
+        for name in ('masses', 'inertias', 'lengths'):
+            values = _vector(f'arm.{name}', getattr(self, name), n)
+            for i, v in enumerate(values):
+                _positive(f'arm.{name}[{i}]', v)
+            object.__setattr__(self, name, values)
+        distances = _vector('arm.com_distances', self.com_distances, n)
+        for i, (a, length) in enumerate(zip(distances, self.lengths)):
+            _check_number(f'arm.com_distances[{i}]', a, 0.0, length)
+        object.__setattr__(self, 'com_distances', distances)
+
+    @property
+    def n(self) -> int:
+        return len(self.masses)
+
+    @classmethod
+    def uniform(cls, n: int, mass: float = 0.3, inertia: float = 0.0016, length: float = 0.25,
+                com_distance: float | None = None) -> ArmParams:
+        """n identical links; the CoG at mid-length unless told (the paper's a_i = l_i / 2)."""
+        if not isinstance(n, int) or n < 1:
+            raise ParameterError(f'arm.n: need an integer >= 1, got {n!r}')
+        a = length / 2 if com_distance is None else com_distance
+        return cls((mass,) * n, (inertia,) * n, (length,) * n, (a,) * n)
+
+
+@dataclasses.dataclass(frozen=True)
+class UamParams:
+    """The whole plant: base, arm and gravity."""
+
+    uav: UavParams = dataclasses.field(default_factory=UavParams)
+    arm: ArmParams = dataclasses.field(default_factory=ArmParams)
+    gravity: float = 9.81                              # g [m/s^2], acting along -z
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, 'gravity', _check_number('gravity', self.gravity, 0.0, 100.0))
+
+    @property
+    def total_mass(self) -> float:
+        return self.uav.mass + sum(self.arm.masses)
+
+
+@dataclasses.dataclass(frozen=True)
+class WindParams:
+    """Dryden gusts as a sum of sines (Eqs 29-33) and the force model (Eqs 34-36, Table 3)."""
+
+    enabled: bool = True
+    n_sines: int = 40                                  # n in Eq 30
+    omega_min: float = 0.1                             # [rad/s]
+    omega_max: float = 1.5                             # [rad/s]
+    altitude: float = 3.0                              # z in Eq 33 [m]
+    w20_knots: float = 15.0                            # wind speed at 20 ft [kt]
+    static_wind: tuple[float, float] = (0.0, 0.0)      # w_0 of Eq 29 (h, v) [m/s]; the paper drops it
+    air_factor: float = 0.61                           # A in Eq 34 [kg/m^3]
+    cylinder_radius: float = 0.454                     # r [m]
+    cylinder_height: float = 0.175                     # h [m]
+    alpha: float = 0.2736                              # base area fill factor
+    beta: float = 0.2768                               # lateral area fill factor
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.enabled, bool):
+            raise ParameterError(f'wind.enabled: expected true or false, got {self.enabled!r}')
+        if isinstance(self.n_sines, bool) or not isinstance(self.n_sines, int) or not 1 <= self.n_sines <= 10000:
+            raise ParameterError(f'wind.n_sines: {self.n_sines!r} is outside the allowed range [1, 10000]')
+        _positive('wind.omega_min', self.omega_min)
+        _check_number('wind.omega_max', self.omega_max, self.omega_min, None, low_open=True)
+        _positive('wind.altitude', self.altitude)
+        _check_number('wind.w20_knots', self.w20_knots, 0.0, 200.0)
+        object.__setattr__(self, 'static_wind', _vector('wind.static_wind', self.static_wind, 2))
+        for key in ('air_factor', 'cylinder_radius', 'cylinder_height'):
+            _positive(f'wind.{key}', getattr(self, key))
+        for key in ('alpha', 'beta'):
+            _check_number(f'wind.{key}', getattr(self, key), 0.0, 1.0)
+
+
+@dataclasses.dataclass(frozen=True)
+class NoiseParams:
+    """Standard deviations of the base measurement noise (Table 4)."""
+
+    enabled: bool = True
+    position: float = 0.005                            # [m]
+    velocity: float = 0.005                            # [m/s]
+    angle: float = 0.001                               # [rad]
+    angular_rate: float = 0.005                        # [rad/s]
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.enabled, bool):
+            raise ParameterError(f'noise.enabled: expected true or false, got {self.enabled!r}')
+        for key in ('position', 'velocity', 'angle', 'angular_rate'):
+            _check_number(f'noise.{key}', getattr(self, key), 0.0, 10.0)
+
+
+@dataclasses.dataclass(frozen=True)
+class ModelErrorParams:
+    """Relative error of the controller's inertial parameters (Table 5).
+
+    `mode` 'max' applies `+variation` to every parameter (the paper's runs);
+    'sampled' draws each factor uniformly in [-variation, +variation] from the
+    seed (Monte Carlo); 'none' gives the controller the true model.
+    """
+
+    mode: str = 'max'
+    uav_mass: float = 0.15
+    link_mass: float = 0.02
+    uav_inertia: float = 0.15
+    link_inertia: float = 0.05
+
+    MODES = ('max', 'sampled', 'none')
+
+    def __post_init__(self) -> None:
+        if self.mode not in self.MODES:
+            raise ParameterError(f"model_error.mode: {self.mode!r} is not one of {', '.join(self.MODES)}")
+        for key in ('uav_mass', 'link_mass', 'uav_inertia', 'link_inertia'):
+            _check_number(f'model_error.{key}', getattr(self, key), 0.0, 0.9)
+
+
+T = TypeVar('T')
+
+
+def from_mapping(cls: type[T], data: Mapping[str, Any] | None, prefix: str = '') -> T:
+    """Build `cls` from a mapping, naming any unknown key with the allowed ones."""
+    data = {} if data is None else data
+    if not isinstance(data, Mapping):
+        raise ParameterError(f'{prefix or cls.__name__}: expected a mapping, got {data!r}')
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    unknown = sorted(set(data) - set(fields))
+    if unknown:
+        where = f'{prefix}.' if prefix else ''
+        raise ParameterError(f"unknown key {where}{unknown[0]}; allowed: {', '.join(fields)}")
+    kwargs = {}
+    for name, value in data.items():
+        nested = _NESTED.get((cls, name))
+        kwargs[name] = from_mapping(nested, value, f'{prefix}.{name}' if prefix else name) if nested else value
+    return cls(**kwargs)
+
+
+_NESTED = {(UamParams, 'uav'): UavParams, (UamParams, 'arm'): ArmParams}
+
+
+@dataclasses.dataclass(frozen=True)
+class PlantConfig:
+    """Everything a config file of the plant holds."""
+
+    plant: UamParams = dataclasses.field(default_factory=UamParams)
+    wind: WindParams = dataclasses.field(default_factory=WindParams)
+    noise: NoiseParams = dataclasses.field(default_factory=NoiseParams)
+    model_error: ModelErrorParams = dataclasses.field(default_factory=ModelErrorParams)
+
+
+_NESTED.update({(PlantConfig, 'plant'): UamParams, (PlantConfig, 'wind'): WindParams,
+                (PlantConfig, 'noise'): NoiseParams, (PlantConfig, 'model_error'): ModelErrorParams})
+
+
+def load_plant_config(path: str | Path) -> PlantConfig:
+    """Read a YAML file with the sections plant, wind, noise, model_error (all optional)."""
+    with open(path) as handle:
+        data = yaml.safe_load(handle)
+    return from_mapping(PlantConfig, data)
