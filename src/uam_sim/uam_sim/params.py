@@ -23,7 +23,7 @@ class ParameterError(ValueError):
     """A parameter value outside its allowed range; the message names the key."""
 
 
-def _check_number(key: str, value: Any, low: float | None = None, high: float | None = None,
+def check_number(key: str, value: Any, low: float | None = None, high: float | None = None,
                   low_open: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ParameterError(f'{key}: expected a number, got {value!r}')
@@ -39,16 +39,16 @@ def _check_number(key: str, value: Any, low: float | None = None, high: float | 
     return value
 
 
-def _positive(key: str, value: Any) -> float:
-    return _check_number(key, value, 0.0, None, low_open=True)
+def positive(key: str, value: Any) -> float:
+    return check_number(key, value, 0.0, None, low_open=True)
 
 
-def _vector(key: str, value: Any, length: int | None = None) -> tuple[float, ...]:
+def vector(key: str, value: Any, length: int | None = None) -> tuple[float, ...]:
     if isinstance(value, (str, bytes)) or not hasattr(value, '__len__'):
         raise ParameterError(f'{key}: expected a list of numbers, got {value!r}')
     if length is not None and len(value) != length:
         raise ParameterError(f'{key}: expected {length} values, got {len(value)}')
-    return tuple(_check_number(f'{key}[{i}]', v) for i, v in enumerate(value))
+    return tuple(check_number(f'{key}[{i}]', v) for i, v in enumerate(value))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -60,9 +60,9 @@ class UavParams:
     joint_offset: tuple[float, float] = (0.0, -0.1)    # (x_o, z_o) of joint 1, body frame [m]
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, 'mass', _positive('uav.mass', self.mass))
-        object.__setattr__(self, 'inertia', _positive('uav.inertia', self.inertia))
-        object.__setattr__(self, 'joint_offset', _vector('uav.joint_offset', self.joint_offset, 2))
+        object.__setattr__(self, 'mass', positive('uav.mass', self.mass))
+        object.__setattr__(self, 'inertia', positive('uav.inertia', self.inertia))
+        object.__setattr__(self, 'joint_offset', vector('uav.joint_offset', self.joint_offset, 2))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -79,13 +79,13 @@ class ArmParams:
             raise ParameterError(f'arm.masses: need at least one link, got {self.masses!r}')
         n = len(self.masses)
         for name in ('masses', 'inertias', 'lengths'):
-            values = _vector(f'arm.{name}', getattr(self, name), n)
+            values = vector(f'arm.{name}', getattr(self, name), n)
             for i, v in enumerate(values):
-                _positive(f'arm.{name}[{i}]', v)
+                positive(f'arm.{name}[{i}]', v)
             object.__setattr__(self, name, values)
-        distances = _vector('arm.com_distances', self.com_distances, n)
+        distances = vector('arm.com_distances', self.com_distances, n)
         for i, (a, length) in enumerate(zip(distances, self.lengths)):
-            _check_number(f'arm.com_distances[{i}]', a, 0.0, length)
+            check_number(f'arm.com_distances[{i}]', a, 0.0, length)
         object.__setattr__(self, 'com_distances', distances)
 
     @property
@@ -111,7 +111,7 @@ class UamParams:
     gravity: float = 9.81                              # g [m/s^2], acting along -z
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, 'gravity', _check_number('gravity', self.gravity, 0.0, 100.0))
+        object.__setattr__(self, 'gravity', check_number('gravity', self.gravity, 0.0, 100.0))
 
     @property
     def total_mass(self) -> float:
@@ -140,15 +140,15 @@ class WindParams:
             raise ParameterError(f'wind.enabled: expected true or false, got {self.enabled!r}')
         if isinstance(self.n_sines, bool) or not isinstance(self.n_sines, int) or not 1 <= self.n_sines <= 10000:
             raise ParameterError(f'wind.n_sines: {self.n_sines!r} is outside the allowed range [1, 10000]')
-        _positive('wind.omega_min', self.omega_min)
-        _check_number('wind.omega_max', self.omega_max, self.omega_min, None, low_open=True)
-        _positive('wind.altitude', self.altitude)
-        _check_number('wind.w20_knots', self.w20_knots, 0.0, 200.0)
-        object.__setattr__(self, 'static_wind', _vector('wind.static_wind', self.static_wind, 2))
+        positive('wind.omega_min', self.omega_min)
+        check_number('wind.omega_max', self.omega_max, self.omega_min, None, low_open=True)
+        positive('wind.altitude', self.altitude)
+        check_number('wind.w20_knots', self.w20_knots, 0.0, 200.0)
+        object.__setattr__(self, 'static_wind', vector('wind.static_wind', self.static_wind, 2))
         for key in ('air_factor', 'cylinder_radius', 'cylinder_height'):
-            _positive(f'wind.{key}', getattr(self, key))
+            positive(f'wind.{key}', getattr(self, key))
         for key in ('alpha', 'beta'):
-            _check_number(f'wind.{key}', getattr(self, key), 0.0, 1.0)
+            check_number(f'wind.{key}', getattr(self, key), 0.0, 1.0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -165,7 +165,7 @@ class NoiseParams:
         if not isinstance(self.enabled, bool):
             raise ParameterError(f'noise.enabled: expected true or false, got {self.enabled!r}')
         for key in ('position', 'velocity', 'angle', 'angular_rate'):
-            _check_number(f'noise.{key}', getattr(self, key), 0.0, 10.0)
+            check_number(f'noise.{key}', getattr(self, key), 0.0, 10.0)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -189,7 +189,7 @@ class ModelErrorParams:
         if self.mode not in self.MODES:
             raise ParameterError(f"model_error.mode: {self.mode!r} is not one of {', '.join(self.MODES)}")
         for key in ('uav_mass', 'link_mass', 'uav_inertia', 'link_inertia'):
-            _check_number(f'model_error.{key}', getattr(self, key), 0.0, 0.9)
+            check_number(f'model_error.{key}', getattr(self, key), 0.0, 0.9)
 
 
 T = TypeVar('T')

@@ -1,0 +1,1 @@
+"""The plant's model: kinematics, the Newton-Euler recursion, dynamics, the step."""

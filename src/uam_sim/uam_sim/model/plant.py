@@ -1,0 +1,193 @@
+"""The plant's step: the arm moves as commanded, the base obeys Eq 5 (paper Sec 3, 4).
+
+The joint servo is not modelled: the commanded joint acceleration is applied
+exactly. The base then follows the first block row of Eq 5,
+
+    H_b x_b_ddot = F_b + J_b^T F_e - c_b - g_b - H_bm q_ddot,
+
+with F_b the thrust U1 along the body z axis, the torque U2 and the wind force
+on the base CoG; gravity acts on every body (g_b) and F_e on the end-effector.
+
+Integration: classical 4th-order Runge-Kutta on (x_b, q, x_b_dot, q_dot) with
+every input held over the step (zero-order hold, as a digital controller
+applies it). The joint part is then integrated exactly (constant q_ddot), the
+base part with a local error O(dt^5), global O(dt^4).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from uam_sim.model.dynamics import momentum_from_bodies
+from uam_sim.model.kinematics import system_cog
+from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics
+from uam_sim.params import UamParams
+
+
+@dataclasses.dataclass(frozen=True)
+class PlantState:
+    """State of the plant at one instant (SI units, angles in rad)."""
+
+    base_pose: np.ndarray    # (x, z, pitch)
+    base_twist: np.ndarray   # (vx, vz, pitch_rate)
+    q: np.ndarray            # (n,)
+    dq: np.ndarray           # (n,)
+
+    @classmethod
+    def at_rest(cls, base_pose, q) -> PlantState:
+        q = np.asarray(q, float)
+        return cls(np.asarray(base_pose, float), np.zeros(3), q, np.zeros_like(q))
+
+
+@dataclasses.dataclass(frozen=True)
+class PlantInputs:
+    """What acts on the plant during one step, held constant over it."""
+
+    u1: float                                                 # thrust [N]
+    u2: float                                                 # base torque [N m]
+    ddq: np.ndarray                                           # joint accelerations [rad/s^2]
+    wind_force: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))  # on the base CoG [N]
+    ee_force: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))    # on the end-effector [N]
+
+
+def thrust_wrench(u1: float, u2: float, pitch: float) -> np.ndarray:
+    """(F_x, F_z, M) of the propellers: U1 along the body z axis (-sin, cos), U2 (Eq 1)."""
+    return np.array([-u1 * np.sin(pitch), u1 * np.cos(pitch), u2])
+
+
+def joint_acceleration_from_velocity(dq_command: np.ndarray, dq: np.ndarray, dt: float) -> np.ndarray:
+    """q_ddot that reaches a commanded joint rate at the end of the step (finite difference)."""
+    return (np.asarray(dq_command, float) - dq) / dt
+
+
+class Plant:
+    """The plant's equations for one parameter set, constants unpacked once.
+
+    The step runs 4 times per RK4 step, so `_base_acceleration` is written over
+    plain floats: on arrays of 2 or 3 elements each numpy call costs more than
+    the arithmetic (docs/model.md, benchmark in tools/bench_plant.py).
+    """
+
+    def __init__(self, params: UamParams) -> None:
+        self.params = params
+        arm = params.arm
+        self.n = arm.n
+        self._links = tuple(zip(arm.masses, arm.inertias, arm.lengths, arm.com_distances))
+        self._total_mass = params.total_mass
+
+    def base_acceleration(self, state: PlantState, inputs: PlantInputs) -> np.ndarray:
+        """x_b_ddot (3,) from the first block row of Eq 5 (see the module docstring)."""
+        y = [*state.base_pose, *state.q, *state.base_twist, *state.dq]
+        return np.array(self._base_acceleration(y, _InputFloats.of(inputs)))
+
+    def _base_acceleration(self, y: list[float], u: _InputFloats) -> tuple[float, float, float]:
+        """Base row of Eq 5 over floats.
+
+        Moving the links with the commanded q_ddot while the base is held
+        (x_b_ddot = 0) needs, summed over the links about the base CoG, the force
+        sum m_i (a_ci - g) - F_e and the moment sum I_i dw_i + (c_i - r_B) x m_i (a_ci - g)
+        - (p_e - r_B) x F_e: that is H_bm q_ddot + c_b + g_b - J_b^T F_e. H_b is the
+        composite body (mass M, first moment M d, inertia about r_B); it is solved
+        in closed form, the rotation first from the moment about the system CoG.
+        """
+        n, params = self.n, self.params
+        g = params.gravity
+        x, z, pitch = y[0], y[1], y[2]
+        rate = y[5 + n]
+        cos_p, sin_p = math.cos(pitch), math.sin(pitch)
+        x_o, z_o = params.uav.joint_offset
+        ox, oz = cos_p * x_o - sin_p * z_o, sin_p * x_o + cos_p * z_o
+        px, pz = x + ox, z + oz                          # joint i, then the end-effector
+        ax, az = -rate * rate * ox, -rate * rate * oz    # its acceleration with the base held
+        angle, w, dw = pitch, rate, 0.0
+        force_x, force_z, moment = 0.0, params.uav.mass * g, 0.0
+        first_x = first_z = 0.0
+        inertia = params.uav.inertia
+        for i, (m, inertia_i, length, a) in enumerate(self._links):
+            angle += y[3 + i]
+            w += y[6 + n + i]
+            dw += u.ddq[i]
+            c, s = math.cos(angle), math.sin(angle)
+            tx, tz = -dw * s - w * w * c, dw * c - w * w * s   # d2/dt2 of the unit link vector
+            rx, rz = px + a * c - x, pz + a * s - z            # link CoG relative to r_B
+            fx, fz = m * (ax + a * tx), m * (az + a * tz + g)
+            force_x += fx
+            force_z += fz
+            moment += inertia_i * dw + rx * fz - rz * fx
+            first_x += m * rx
+            first_z += m * rz
+            inertia += inertia_i + m * (rx * rx + rz * rz)
+            px, pz = px + length * c, pz + length * s
+            ax, az = ax + length * tx, az + length * tz
+        moment -= (px - x) * u.ee_z - (pz - z) * u.ee_x
+        rhs_x = -u.u1 * sin_p + u.wind_x - force_x + u.ee_x
+        rhs_z = u.u1 * cos_p + u.wind_z - force_z + u.ee_z
+        rhs_m = u.u2 - moment
+        total = self._total_mass
+        kx, kz = -first_z, first_x                       # M perp(d): the pitch column of H_b
+        angular = (rhs_m - (kx * rhs_x + kz * rhs_z) / total) / (inertia - (kx * kx + kz * kz) / total)
+        return (rhs_x - kx * angular) / total, (rhs_z - kz * angular) / total, angular
+
+    def _derivative(self, y: list[float], u: _InputFloats) -> list[float]:
+        n = self.n
+        return [*y[3 + n:], *self._base_acceleration(y, u), *u.ddq]
+
+    def step(self, state: PlantState, inputs: PlantInputs, dt: float) -> PlantState:
+        """Advance the plant by dt [s]: RK4 with the inputs held over the step."""
+        n = self.n
+        u = _InputFloats.of(inputs)
+        y = [*state.base_pose, *state.q, *state.base_twist, *state.dq]
+        k1 = self._derivative(y, u)
+        k2 = self._derivative([a + 0.5 * dt * b for a, b in zip(y, k1)], u)
+        k3 = self._derivative([a + 0.5 * dt * b for a, b in zip(y, k2)], u)
+        k4 = self._derivative([a + dt * b for a, b in zip(y, k3)], u)
+        sixth = dt / 6.0
+        y = np.array([a + sixth * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
+                      for a, b1, b2, b3, b4 in zip(y, k1, k2, k3, k4)])
+        return PlantState(y[:3], y[3 + n:6 + n], y[3:3 + n], y[6 + n:])
+
+    def observe(self, state: PlantState, inputs: PlantInputs) -> Observation:
+        """Everything the plant publishes about `state` while `inputs` act on it."""
+        params = self.params
+        acc = self.base_acceleration(state, inputs)
+        motion = forward_recursion(params, state.base_pose, state.base_twist, acc, state.q, state.dq, inputs.ddq)
+        tau = inverse_dynamics(params, motion, inputs.ee_force)[3:]
+        config = motion.config
+        return Observation(acc, tau, config.ee.copy(), motion.joint_velocities[-1].copy(),
+                           system_cog(params, config),
+                           momentum_from_bodies(params, state.base_pose, state.q, state.base_twist, state.dq))
+
+
+@dataclasses.dataclass(frozen=True)
+class _InputFloats:
+    """PlantInputs as plain floats for the hot loop."""
+
+    u1: float
+    u2: float
+    ddq: tuple[float, ...]
+    wind_x: float
+    wind_z: float
+    ee_x: float
+    ee_z: float
+
+    @classmethod
+    def of(cls, inputs: PlantInputs) -> _InputFloats:
+        wx, wz = inputs.wind_force
+        ex, ez = inputs.ee_force
+        return cls(float(inputs.u1), float(inputs.u2), tuple(map(float, inputs.ddq)),
+                   float(wx), float(wz), float(ex), float(ez))
+
+
+@dataclasses.dataclass(frozen=True)
+class Observation:
+    """Ground truth derived from a state and the inputs acting on it (UamState fields)."""
+
+    base_acceleration: np.ndarray   # (3,)
+    tau: np.ndarray                 # joint torques of the prescribed motion [N m]
+    ee_position: np.ndarray         # (2,)
+    ee_velocity: np.ndarray         # (2,)
+    cog_position: np.ndarray        # (2,)
+    momentum: np.ndarray            # (p_x, p_z, K about the base CoG)

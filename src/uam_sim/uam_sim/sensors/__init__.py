@@ -1,0 +1,1 @@
+"""Sensors of the plant: noisy base measurements."""

@@ -1,0 +1,32 @@
+"""Gaussian measurement noise on the base state (paper Sec 4.2, Table 4).
+
+Each measured quantity (x, z, pitch, vx, vz, pitch_rate) has its own random
+stream, spawned from one seed, so that adding or removing a quantity, or
+changing one sigma, leaves the others' noise sequences unchanged.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from uam_sim.params import NoiseParams
+
+QUANTITIES = ('x', 'z', 'pitch', 'vx', 'vz', 'pitch_rate')
+
+
+class BaseSensor:
+    """Adds zero-mean Gaussian noise to (base_pose, base_twist), one sample per call."""
+
+    def __init__(self, params: NoiseParams, seed: int) -> None:
+        self.params = params
+        self.sigma = np.array([params.position, params.position, params.angle,
+                               params.velocity, params.velocity, params.angular_rate])
+        self._streams = [np.random.default_rng(s)
+                         for s in np.random.SeedSequence(seed).spawn(len(QUANTITIES))]
+
+    def measure(self, base_pose: np.ndarray, base_twist: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(noisy base_pose, noisy base_twist); exact copies when noise is disabled."""
+        if not self.params.enabled:
+            return np.array(base_pose, float), np.array(base_twist, float)
+        noise = self.sigma * np.array([stream.standard_normal() for stream in self._streams])
+        return np.asarray(base_pose) + noise[:3], np.asarray(base_twist) + noise[3:]

@@ -1,0 +1,66 @@
+"""Sensor noise (Table 4) and the controller's perturbed model (Table 5)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from uam_sim.model.model_error import controller_model
+from uam_sim.params import ArmParams, ModelErrorParams, NoiseParams, UamParams
+from uam_sim.sensors.noise import BaseSensor
+
+N = 100_000
+
+
+def _record(sensor, n=N):
+    truth_pose, truth_twist = np.array([1.0, 2.0, 0.1]), np.array([0.3, -0.2, 0.05])
+    out = np.array([np.concatenate(sensor.measure(truth_pose, truth_twist)) for _ in range(n)])
+    return out - np.concatenate([truth_pose, truth_twist])
+
+
+def test_noise_matches_table4():
+    # The sample std of N Gaussian draws has a relative standard error 1/sqrt(2N) = 0.22 %:
+    # 1.5 % is ~7 standard errors; a wrong sigma (e.g. position for angle) is off by 400 %.
+    errors = _record(BaseSensor(NoiseParams(), seed=5))
+    np.testing.assert_allclose(errors.std(axis=0), [0.005, 0.005, 0.001, 0.005, 0.005, 0.005], rtol=0.015)
+    np.testing.assert_allclose(errors.mean(axis=0), 0.0, atol=5 * 0.005 / np.sqrt(N))
+    # Independent streams: correlations ~ 1/sqrt(N) = 0.003.
+    corr = np.corrcoef(errors.T)
+    assert np.max(np.abs(corr - np.eye(6))) < 0.02
+
+
+def test_noise_seeded_and_disabled():
+    a, b, c = (_record(BaseSensor(NoiseParams(), s), 10) for s in (1, 1, 2))
+    np.testing.assert_array_equal(a, b)
+    assert not np.allclose(a, c)
+    np.testing.assert_array_equal(_record(BaseSensor(NoiseParams(enabled=False), 1), 10), 0.0)
+
+
+def test_streams_do_not_shift_when_one_sigma_changes():
+    base = _record(BaseSensor(NoiseParams(), 3), 50)
+    other = _record(BaseSensor(dataclasses.replace(NoiseParams(), angle=0.01), 3), 50)
+    np.testing.assert_allclose(other[:, 2], 10 * base[:, 2], rtol=1e-12)
+    np.testing.assert_array_equal(other[:, [0, 1, 3, 4, 5]], base[:, [0, 1, 3, 4, 5]])
+
+
+def test_maximum_positive_variation():
+    true = UamParams(arm=ArmParams.uniform(3))
+    model = controller_model(true, ModelErrorParams())
+    assert np.isclose(model.uav.mass, 4.2 * 1.15) and np.isclose(model.uav.inertia, 0.4097 * 1.15)
+    np.testing.assert_allclose(model.arm.masses, [0.3 * 1.02] * 3)
+    np.testing.assert_allclose(model.arm.inertias, [0.0016 * 1.05] * 3)
+    assert model.arm.lengths == true.arm.lengths and model.uav.joint_offset == true.uav.joint_offset
+    assert controller_model(true, ModelErrorParams(mode='none')) == true
+
+
+def test_sampled_variation_is_seeded_and_bounded():
+    true = UamParams()
+    error = ModelErrorParams(mode='sampled')
+    draws = [controller_model(true, error, seed) for seed in range(200)]
+    ratios = np.array([d.uav.mass / true.uav.mass - 1 for d in draws])
+    assert ratios.min() >= -0.15 and ratios.max() <= 0.15 and ratios.std() > 0.05
+    assert controller_model(true, error, 7) == controller_model(true, error, 7)
+    with pytest.raises(ValueError, match='needs a seed'):
+        controller_model(true, error)

@@ -1,0 +1,95 @@
+"""Dryden gusts (Eqs 29-33) and the wind force (Eqs 34-36)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from uam_sim.disturbances import wind
+from uam_sim.params import WindParams
+
+PARAMS = WindParams()
+
+
+def test_turbulence_scales_from_eq33():
+    # sigma_v = 0.1 w20 with w20 = 15 kt = 7.7167 m/s; L_v = z = 3 m (REFERENCE.md).
+    sigma_h, sigma_v = wind.intensities(PARAMS)
+    lh, lv = wind.length_scales(PARAMS)
+    assert math.isclose(sigma_v, 0.77167, rel_tol=1e-4)
+    assert lv == 3.0
+    base = 0.177 + 0.0027 * 3.0
+    assert math.isclose(lh, 3.0 / base ** 1.2, rel_tol=1e-12)
+    assert math.isclose(sigma_h, sigma_v / base ** 0.4, rel_tol=1e-12)
+
+
+def test_amplitudes_follow_the_psd():
+    # Eq 31 with Eq 32 written out independently here.
+    gust = wind.DrydenGust.realize(PARAMS, seed=1)
+    omega = np.linspace(0.1, 1.5, 40)
+    d_omega = 1.4 / 39
+    lh, lv = wind.length_scales(PARAMS)
+    sh, sv = wind.intensities(PARAMS)
+    phi_h = sh ** 2 * 2 * lh / np.pi / (1 + (lh * omega) ** 2)
+    phi_v = sv ** 2 * lv / np.pi * (1 + 3 * (lv * omega) ** 2) / (1 + (lv * omega) ** 2) ** 2
+    np.testing.assert_allclose(gust.omega, omega, rtol=1e-15)
+    np.testing.assert_allclose(gust.amplitudes[0], np.sqrt(d_omega * phi_h), rtol=1e-12)
+    np.testing.assert_allclose(gust.amplitudes[1], np.sqrt(d_omega * phi_v), rtol=1e-12)
+
+
+def test_long_record_variance_and_spectrum():
+    # Time-averaged variance of a sum of sines with distinct frequencies is sum a_i^2 / 2;
+    # cross terms average out as 1 / (T dOmega) ~ 3e-3 for T = 10^4 s, so 1 % is safe.
+    gust = wind.DrydenGust.realize(PARAMS, seed=3)
+    t = np.arange(0.0, 10_000.0, 0.25)
+    w = np.array([gust.velocity(tk) for tk in t[:8]])  # the public call, spot-checked
+    record = np.sum(gust.amplitudes[:, :, None] * np.sin(gust.omega[None, :, None] * t + gust.phases[:, :, None]), axis=1)
+    np.testing.assert_allclose(record[:, :8].T, w, atol=1e-12)
+    np.testing.assert_allclose(record.var(axis=1), np.sum(gust.amplitudes ** 2, axis=1) / 2, rtol=0.01)
+    # Spectrum: projecting the record on sin/cos at Omega_i recovers a_i^2 = dOmega Phi(Omega_i).
+    for i in (0, 10, 39):
+        s = 2 * np.mean(record * np.sin(gust.omega[i] * t), axis=1)
+        c = 2 * np.mean(record * np.cos(gust.omega[i] * t), axis=1)
+        psd = (s ** 2 + c ** 2) / wind.frequency_step(PARAMS)
+        expected = [wind.psd_horizontal(PARAMS, gust.omega[i]), wind.psd_vertical(PARAMS, gust.omega[i])]
+        np.testing.assert_allclose(psd, expected, rtol=0.05)
+
+
+def test_seeds():
+    a = wind.DrydenGust.realize(PARAMS, 11)
+    b = wind.DrydenGust.realize(PARAMS, 11)
+    c = wind.DrydenGust.realize(PARAMS, 12)
+    t = 3.21
+    np.testing.assert_array_equal(a.velocity(t), b.velocity(t))
+    assert np.linalg.norm(a.velocity(t) - c.velocity(t)) > 1e-3
+    assert not np.allclose(a.phases[0], a.phases[1]), 'horizontal and vertical phases are independent'
+
+
+def test_static_wind_and_disabled():
+    steady = dataclasses.replace(PARAMS, static_wind=(2.0, -0.5), n_sines=1, w20_knots=0.0)
+    np.testing.assert_allclose(wind.DrydenGust.realize(steady, 0).velocity(5.0), [2.0, -0.5], atol=1e-15)
+    off = dataclasses.replace(PARAMS, enabled=False)
+    np.testing.assert_array_equal(wind.DrydenGust.realize(off, 0).velocity(1.0), [0.0, 0.0])
+
+
+def test_force_model_eq35_as_printed():
+    s_ex, s_ez = wind.effective_areas(PARAMS)
+    lateral = 0.2736 * math.pi * 0.454 * 0.175     # alpha pi r h, theta = phi = 0
+    assert math.isclose(s_ex, lateral) and math.isclose(s_ez, lateral)
+    s_ex_pitched, _ = wind.effective_areas(PARAMS, theta=math.pi / 2)
+    assert math.isclose(s_ex_pitched, 0.2768 * math.pi * 0.454 ** 2)   # beta pi r^2 as printed
+    w = np.array([3.0, 4.0])
+    f = wind.wind_force(PARAMS, w)
+    np.testing.assert_allclose(f, [lateral * 0.61 * 25 * 0.6, lateral * 0.61 * 25 * 0.8], rtol=1e-12)
+    np.testing.assert_allclose(wind.wind_force(PARAMS, -w), -f, rtol=1e-12)
+    np.testing.assert_array_equal(wind.wind_force(PARAMS, np.zeros(2)), [0.0, 0.0])
+
+
+@pytest.mark.parametrize('seed', [0, 1, 2])
+def test_gust_force_is_of_the_papers_order(seed):
+    # Fig 6 shows forces of a few tenths of a newton: check the order of magnitude only.
+    gust = wind.DrydenGust.realize(PARAMS, seed)
+    forces = np.array([wind.wind_force(PARAMS, gust.velocity(t)) for t in np.arange(0, 8, 0.01)])
+    assert 0.01 < np.abs(forces).max() < 5.0
