@@ -34,7 +34,8 @@ def per_call_us(fn, calls: int = 2000, repeats: int = 7) -> float:
 def setup(n: int):
     plant = Plant(UamParams(arm=ArmParams.uniform(n)))
     rng = np.random.default_rng(0)
-    state = PlantState(np.array([0.0, 0.0, 0.02]), rng.normal(size=3) * 0.1, rng.uniform(-2, 0, n), rng.normal(size=n))
+    state = PlantState(np.array([0.0, 0.0, 0.02]), rng.normal(size=3) * 0.1, rng.uniform(-2, 0, n),
+                       rng.normal(size=n))
     inputs = PlantInputs(47.0, 0.05, rng.normal(size=n), np.array([0.1, 0.02]), np.zeros(2))
     return plant, state, inputs
 
@@ -63,7 +64,8 @@ def main() -> None:
         print(f'  n = {n}: step {steps[n]:6.1f} us   observe (tau, ee, CoG, momentum) {observe:6.1f} us')
     print(f'  growth: step(6) / step(2) = {steps[6] / steps[2]:.2f} for 3x the links')
     gust = wind.DrydenGust.realize(WindParams(), seed=0)
-    print(f'  wind velocity + force per step: {per_call_us(lambda: wind.wind_force(gust.params, gust.velocity(1.0))):.1f} us')
+    wind_us = per_call_us(lambda: wind.wind_force(gust.params, gust.velocity(1.0)))
+    print(f'  wind velocity + force per step: {wind_us:.1f} us')
     runs = [scenario_seconds() for _ in range(3)]
     print(f'8 s paper scenario, plant work alone (n = 2, 8000 steps): median {statistics.median(runs):.3f} s '
           f'({statistics.median(runs) / 8000 * 1e6:.0f} us/step)')

@@ -8,8 +8,18 @@ from pathlib import Path
 import pytest
 
 from uam_sim.disturbances.impulse import Impulse, impulses_from_list
-from uam_sim.params import (ArmParams, ModelErrorParams, NoiseParams, ParameterError, PlantConfig,
-                            UamParams, UavParams, WindParams, from_mapping, load_plant_config)
+from uam_sim.params import (
+    ArmParams,
+    ModelErrorParams,
+    NoiseParams,
+    ParameterError,
+    PlantConfig,
+    UamParams,
+    UavParams,
+    WindParams,
+    from_mapping,
+    load_plant_config,
+)
 
 CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'plant.yaml'
 
@@ -46,7 +56,8 @@ def test_three_link_arm():
     (lambda: ArmParams(masses=(0.3, 0.3), inertias=(0.0016,)), r'arm.inertias: expected 2 values, got 1'),
     (lambda: ArmParams(masses=()), 'arm.masses: need at least one link'),
     (lambda: ArmParams(lengths=(0.25, -0.1)), r'arm.lengths\[1\]: -0.1 is outside'),
-    (lambda: ArmParams(com_distances=(0.125, 0.3)), r'arm.com_distances\[1\]: 0.3 is outside the allowed range \[0, 0.25\]'),
+    (lambda: ArmParams(com_distances=(0.125, 0.3)),
+     r'arm.com_distances\[1\]: 0.3 is outside the allowed range \[0, 0.25\]'),
     (lambda: UamParams(gravity=-9.81), r'gravity: -9.81 is outside the allowed range \[0, 100\]'),
     (lambda: WindParams(n_sines=0), r'wind.n_sines: 0 is outside the allowed range \[1, 10000\]'),
     (lambda: WindParams(omega_max=0.05), r'wind.omega_max: 0.05 is outside the allowed range \(0.1, inf\]'),

@@ -32,7 +32,8 @@ def test_base_acceleration_matches_the_full_equation_of_motion(n):
     rng = np.random.default_rng(n)
     for _ in range(20):
         base_pose, q, twist, dq = random_state(rng, n)
-        inputs = PlantInputs(rng.uniform(0, 80), rng.normal(), rng.normal(size=n), rng.normal(size=2), rng.normal(size=2))
+        inputs = PlantInputs(rng.uniform(0, 80), rng.normal(), rng.normal(size=n), rng.normal(size=2),
+                             rng.normal(size=2))
         h = dyn.mass_matrix(params, base_pose, q)
         motion = forward_recursion(params, base_pose, twist, np.zeros(3), q, dq, inputs.ddq)
         rhs = thrust_wrench(inputs.u1, inputs.u2, base_pose[2])
@@ -97,7 +98,8 @@ def test_whole_system_newton_step_by_step():
         new = plant.step(state, inputs, DT)
         p0 = dyn.momentum_from_bodies(params, state.base_pose, state.q, state.base_twist, state.dq)[:2]
         p1 = dyn.momentum_from_bodies(params, new.base_pose, new.q, new.base_twist, new.dq)[:2]
-        thrust = 0.5 * (thrust_wrench(inputs.u1, 0, state.base_pose[2]) + thrust_wrench(inputs.u1, 0, new.base_pose[2]))[:2]
+        thrust = 0.5 * (thrust_wrench(inputs.u1, 0, state.base_pose[2])
+                        + thrust_wrench(inputs.u1, 0, new.base_pose[2]))[:2]
         external = thrust + np.array([0.0, -params.total_mass * params.gravity]) + inputs.wind_force + inputs.ee_force
         pitch_acc = plant.base_acceleration(state, inputs)[2]
         bound = 2 * DT ** 2 / 12 * inputs.u1 * (abs(pitch_acc) + state.base_twist[2] ** 2) + 1e-9

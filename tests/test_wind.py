@@ -45,7 +45,8 @@ def test_long_record_variance_and_spectrum():
     gust = wind.DrydenGust.realize(PARAMS, seed=3)
     t = np.arange(0.0, 10_000.0, 0.25)
     w = np.array([gust.velocity(tk) for tk in t[:8]])  # the public call, spot-checked
-    record = np.sum(gust.amplitudes[:, :, None] * np.sin(gust.omega[None, :, None] * t + gust.phases[:, :, None]), axis=1)
+    phase = gust.omega[None, :, None] * t + gust.phases[:, :, None]
+    record = np.sum(gust.amplitudes[:, :, None] * np.sin(phase), axis=1)
     np.testing.assert_allclose(record[:, :8].T, w, atol=1e-12)
     np.testing.assert_allclose(record.var(axis=1), np.sum(gust.amplitudes ** 2, axis=1) / 2, rtol=0.01)
     # Spectrum: projecting the record on sin/cos at Omega_i recovers a_i^2 = dOmega Phi(Omega_i).

@@ -12,8 +12,8 @@ import time
 import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
-from uam_interfaces.msg import UamState
 
+from uam_interfaces.msg import UamState
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
 
 

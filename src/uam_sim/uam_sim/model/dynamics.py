@@ -14,9 +14,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from uam_sim.model.kinematics import (Configuration, cog_jacobians, configuration, cross,
-                                      link_rate_jacobian, perp, point_jacobian)
-from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics
+from uam_sim.model.kinematics import (
+    Configuration,
+    cog_jacobians,
+    configuration,
+    link_rate_jacobian,
+    perp,
+    point_jacobian,
+)
+from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, momentum_of
 from uam_sim.params import UamParams
 
 
@@ -61,17 +67,9 @@ def momentum(params: UamParams, base_pose, q, base_twist, dq) -> np.ndarray:
 
 
 def momentum_from_bodies(params: UamParams, base_pose, q, base_twist, dq) -> np.ndarray:
-    """(p, K_B) summed body by body: p = sum m v, K_B = sum m (c - r_B) x v + I w.
-
-    The definition Eq 6 rests on; used to check it and to transport K (Eq 12).
-    """
-    motion = forward_recursion(params, base_pose, base_twist, np.zeros(3), q, dq, np.zeros(params.arm.n))
-    masses = np.asarray(params.arm.masses)
-    p = params.uav.mass * np.asarray(base_twist[:2]) + masses @ motion.cog_velocities
-    k = (params.uav.inertia * base_twist[2]
-         + masses @ cross(motion.config.cogs - motion.config.base, motion.cog_velocities)
-         + np.asarray(params.arm.inertias) @ motion.link_rates)
-    return np.concatenate([p, [k]])
+    """(p, K_B) summed body by body, the definition Eq 6 rests on (newton_euler.momentum_of)."""
+    n = params.arm.n
+    return momentum_of(params, forward_recursion(params, base_pose, base_twist, np.zeros(3), q, dq, np.zeros(n)))
 
 
 def mass_matrix_rate(params: UamParams, base_pose, q, base_twist, dq) -> np.ndarray:

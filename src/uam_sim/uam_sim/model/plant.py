@@ -21,9 +21,8 @@ import math
 
 import numpy as np
 
-from uam_sim.model.dynamics import momentum_from_bodies
 from uam_sim.model.kinematics import system_cog
-from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics
+from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, momentum_of
 from uam_sim.params import UamParams
 
 
@@ -156,9 +155,8 @@ class Plant:
         motion = forward_recursion(params, state.base_pose, state.base_twist, acc, state.q, state.dq, inputs.ddq)
         tau = inverse_dynamics(params, motion, inputs.ee_force)[3:]
         config = motion.config
-        return Observation(acc, tau, config.ee.copy(), motion.joint_velocities[-1].copy(),
-                           system_cog(params, config),
-                           momentum_from_bodies(params, state.base_pose, state.q, state.base_twist, state.dq))
+        return Observation(acc, tau, config.ee, motion.joint_velocities[-1],
+                           system_cog(params, config), momentum_of(params, motion))
 
 
 @dataclasses.dataclass(frozen=True)

@@ -9,11 +9,11 @@ from __future__ import annotations
 import sys
 
 import rclpy
-from rclpy.duration import Duration
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.duration import Duration
 from rclpy.node import Node
-from uam_interfaces.msg import UamState
 
+from uam_interfaces.msg import UamState
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
 
 
