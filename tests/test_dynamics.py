@@ -6,8 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from uam_sim.model import dynamics as dyn
-from uam_sim.model import kinematics as kin
+from uam_sim.model import dynamics as dyn, kinematics as kin
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, zero_acceleration_terms
 
 from model_states import params_for, random_state

@@ -7,8 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from uam_sim.model import dynamics as dyn
-from uam_sim.model import kinematics as kin
+from uam_sim.model import dynamics as dyn, kinematics as kin
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics
 from uam_sim.model.plant import Plant, PlantInputs, PlantState, thrust_wrench
 

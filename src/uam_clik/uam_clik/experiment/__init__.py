@@ -1,0 +1,1 @@
+"""Experiments: scenario files, the in-process runner, and their metrics."""

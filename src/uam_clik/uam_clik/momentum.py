@@ -1,0 +1,62 @@
+"""The momentum the CLIK believes in: known external forces and their integral
+(paper Eqs 12-16).
+
+Known forces are gravity and the propellers' U1, U2 (Eq 15, 16):
+
+    f_ext = R(pitch) (0, U1) + (0, -m_UAM g) = (-U1 sin pitch, U1 cos pitch - m_UAM g)
+    m_ext = U2 + (r_G - r_B) x (0, -m_UAM g)        (about the base CoG)
+
+The momentum h = (p, K about the base CoG) is propagated by Eq 14 (explicit
+Euler, forces of the previous step):
+
+    p_k = p_{k-1} + f_ext,k-1 dt
+    K_k = K_{k-1} + (-v_B,k-1 x p_{k-1} + m_ext,k-1) dt
+
+Which masses the gravity terms use is a choice (REFERENCE.md): by default the true
+ones (gravity "can be predicted with good accuracy"); the controller's perturbed
+ones are the option, which leaves a phantom net force (thrust balances the true
+weight) that the propagation integrates.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from uam_sim.params import UamParams
+
+
+def known_wrench(params: UamParams, base_pose, cogs: np.ndarray, u1: float, u2: float) -> tuple[np.ndarray, float]:
+    """(f_ext (2,) [N], m_ext [N m]) of Eqs 15-16 with the masses of `params`.
+
+    `cogs` are the link CoG positions (n, 2); m_UAM (r_G - r_B) = sum m_i (c_i - r_B).
+    """
+    pitch = float(base_pose[2])
+    g = params.gravity
+    force = np.array([-u1 * math.sin(pitch), u1 * math.cos(pitch) - params.total_mass * g])
+    first_moment_x = float(np.dot(params.arm.masses, np.asarray(cogs)[:, 0] - float(base_pose[0])))
+    return force, u2 - first_moment_x * g
+
+
+class MomentumPropagation:
+    """h = (p_x, p_z, K_B) integrated from the known forces by Eq 14."""
+
+    def __init__(self, initial=(0.0, 0.0, 0.0)) -> None:
+        self.h = np.array(initial, dtype=float)
+
+    def advance(self, force: np.ndarray, moment: float, base_velocity, dt: float) -> None:
+        """One step of Eq 14 with the forces and base velocity v_B of the previous step."""
+        px, pz, k = self.h
+        vx, vz = float(base_velocity[0]), float(base_velocity[1])
+        moving_point = -(vx * pz - vz * px)
+        self.h = np.array([px + force[0] * dt, pz + force[1] * dt, k + (moving_point + moment) * dt])
+
+    def correct(self, measured: np.ndarray, gain: float, dt: float) -> None:
+        """Pull h toward a momentum computed from measurements (Eq 6) at rate `gain` [1/s].
+
+        Not in the paper: propagation from known forces never recovers from an
+        unknown impulse (docs/controllers.md); this first-order filter does, at the
+        price of letting the measurement noise in with bandwidth `gain`.
+        """
+        self.h = self.h + min(gain * dt, 1.0) * (np.asarray(measured) - self.h)

@@ -1,0 +1,1 @@
+"""Scoring runs: metrics over recorded topics (no ROS needed)."""

@@ -1,0 +1,125 @@
+"""Desired end-effector trajectories (paper Sec 4): circle, horizontal line, hold.
+
+A path is traversed by a rest-to-rest curvilinear abscissa s(t) in [0, 1] over
+T_path, then held at its end for T_post. The paper's s(t) (its Fig 4) is not
+given; the default is the quintic polynomial with zero speed and acceleration at
+both ends; trapezoidal (constant acceleration, cruise, constant deceleration) and
+cycloidal profiles are options. Every quantity is analytic. Units: m, s.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from uam_sim.params import ParameterError, check_number, vector
+
+PROFILES = ('quintic', 'trapezoidal', 'cycloidal')
+SHAPES = ('circle', 'line', 'hold')
+
+
+@dataclasses.dataclass(frozen=True)
+class Abscissa:
+    """s(t), s_dot(t), s_ddot(t) of a rest-to-rest motion from 0 to 1 over `duration`."""
+
+    duration: float
+    profile: str = 'quintic'
+    accel_fraction: float = 0.25     # trapezoidal: share of the duration spent accelerating
+
+    def __post_init__(self) -> None:
+        check_number('trajectory.t_path', self.duration, 0.0, None, low_open=True)
+        if self.profile not in PROFILES:
+            raise ParameterError(f"trajectory.profile: {self.profile!r} is not one of {', '.join(PROFILES)}")
+        check_number('trajectory.accel_fraction', self.accel_fraction, 0.0, 0.5, low_open=True)
+
+    def __call__(self, t: float) -> tuple[float, float, float]:
+        T = self.duration
+        if t <= 0.0:
+            return 0.0, 0.0, 0.0
+        if t >= T:
+            return 1.0, 0.0, 0.0
+        tau = t / T
+        if self.profile == 'quintic':
+            s = tau ** 3 * (10 - 15 * tau + 6 * tau ** 2)
+            ds = 30 * tau ** 2 * (1 - tau) ** 2 / T
+            dds = 60 * tau * (1 - tau) * (1 - 2 * tau) / T ** 2
+        elif self.profile == 'cycloidal':
+            s = tau - math.sin(2 * math.pi * tau) / (2 * math.pi)
+            ds = (1 - math.cos(2 * math.pi * tau)) / T
+            dds = 2 * math.pi * math.sin(2 * math.pi * tau) / T ** 2
+        else:
+            f = self.accel_fraction
+            peak = 1.0 / (1.0 - f)                  # cruise speed in units of 1 / T
+            acc = peak / f                          # in units of 1 / T^2
+            if tau < f:
+                s, ds, dds = 0.5 * acc * tau ** 2, acc * tau, acc
+            elif tau <= 1 - f:
+                s, ds, dds = 0.5 * acc * f ** 2 + peak * (tau - f), peak, 0.0
+            else:
+                r = 1 - tau
+                s, ds, dds = 1 - 0.5 * acc * r ** 2, acc * r, -acc
+            ds, dds = ds / T, dds / T ** 2
+        return s, ds, dds
+
+
+@dataclasses.dataclass(frozen=True)
+class TrajectoryParams:
+    """The scenario's `trajectory` section."""
+
+    shape: str = 'circle'
+    start: tuple[float, float] = (-0.12941, -0.49902)  # end-effector start [m] (docs/controllers.md)
+    t_path: float = 7.0                               # [s]
+    t_post: float = 1.0                               # [s]
+    profile: str = 'quintic'
+    diameter: float = 0.15                            # circle [m]
+    center_angle: float = math.pi / 2                 # circle: direction from start to centre [rad]
+    clockwise: bool = False                           # circle: sense of travel
+    length: float = 0.1                               # line [m]
+    line_angle: float = 0.0                           # line: direction of travel [rad] (0: +x)
+
+    def __post_init__(self) -> None:
+        if self.shape not in SHAPES:
+            raise ParameterError(f"trajectory.shape: {self.shape!r} is not one of {', '.join(SHAPES)}")
+        object.__setattr__(self, 'start', vector('trajectory.start', self.start, 2))
+        check_number('trajectory.t_path', self.t_path, 0.0, None, low_open=True)
+        check_number('trajectory.t_post', self.t_post, 0.0, None)
+        check_number('trajectory.diameter', self.diameter, 0.0, 10.0, low_open=True)
+        check_number('trajectory.length', self.length, 0.0, 10.0)
+        check_number('trajectory.center_angle', self.center_angle, -2 * math.pi, 2 * math.pi)
+        check_number('trajectory.line_angle', self.line_angle, -2 * math.pi, 2 * math.pi)
+        if not isinstance(self.clockwise, bool):
+            raise ParameterError(f'trajectory.clockwise: expected true or false, got {self.clockwise!r}')
+        Abscissa(self.t_path, self.profile)
+
+    @property
+    def duration(self) -> float:
+        return self.t_path + self.t_post
+
+
+class Trajectory:
+    """x_e,des(t), its velocity and acceleration (2,) each."""
+
+    def __init__(self, params: TrajectoryParams) -> None:
+        self.params = params
+        self.abscissa = Abscissa(params.t_path, params.profile)
+        self._start = np.asarray(params.start)
+
+    def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        p = self.params
+        s, ds, dds = self.abscissa(t)
+        if p.shape == 'hold':
+            return self._start.copy(), np.zeros(2), np.zeros(2)
+        if p.shape == 'line':
+            u = np.array([math.cos(p.line_angle), math.sin(p.line_angle)])
+            return self._start + p.length * s * u, p.length * ds * u, p.length * dds * u
+        radius = p.diameter / 2
+        center = self._start + radius * np.array([math.cos(p.center_angle), math.sin(p.center_angle)])
+        sense = -1.0 if p.clockwise else 1.0
+        phi0 = p.center_angle + math.pi                 # angle of the start seen from the centre
+        phi, dphi, ddphi = phi0 + sense * 2 * math.pi * s, sense * 2 * math.pi * ds, sense * 2 * math.pi * dds
+        radial = np.array([math.cos(phi), math.sin(phi)])
+        tangent = np.array([-radial[1], radial[0]])
+        return (center + radius * radial, radius * dphi * tangent,
+                radius * (ddphi * tangent - dphi ** 2 * radial))

@@ -1,0 +1,1 @@
+"""Controllers of the UAV itself: the PID hover controller."""

@@ -1,0 +1,58 @@
+"""PID hover controller of the base on z and pitch (paper Eq 2, Table 1).
+
+    U1 = U1_ff - k_Pz (z - z_ref) - k_Dz z_dot - k_Iz int (z - z_ref) dt
+    U2 = U2_ff - k_Pphi (pitch - pitch_ref) - k_Dphi pitch_rate - k_Iphi int (pitch - pitch_ref) dt
+
+x is not controlled (the base is under-actuated). The feed-forward U1_ff (the
+total weight) and U2_ff (the gravity moment of the initial configuration) make
+t = 0 an equilibrium (REFERENCE.md); the references are the initial z and pitch.
+The integrals accumulate by the rectangle rule, the current error included.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from uam_sim.params import check_number
+
+
+@dataclasses.dataclass(frozen=True)
+class PidGains:
+    """Table 1."""
+
+    kp_z: float = 37.0
+    kd_z: float = 18.0
+    ki_z: float = 8.0
+    kp_pitch: float = 40.0
+    kd_pitch: float = 3.0
+    ki_pitch: float = 35.0
+
+    def __post_init__(self) -> None:
+        for field in dataclasses.fields(self):
+            check_number(f'pid.{field.name}', getattr(self, field.name), 0.0, 1e6)
+
+
+class PidHover:
+    """Stateful PID: one `update` per step, with the state of that step."""
+
+    def __init__(self, gains: PidGains, u1_feedforward: float, u2_feedforward: float,
+                 z_ref: float = 0.0, pitch_ref: float = 0.0) -> None:
+        self.gains = gains
+        self.u1_feedforward = u1_feedforward
+        self.u2_feedforward = u2_feedforward
+        self.z_ref = z_ref
+        self.pitch_ref = pitch_ref
+        self.integral_z = 0.0
+        self.integral_pitch = 0.0
+
+    def update(self, base_pose, base_twist, dt: float) -> tuple[float, float]:
+        """(U1 [N], U2 [N m]) for the base pose (x, z, pitch) and twist (vx, vz, pitch_rate)."""
+        g = self.gains
+        ez = float(base_pose[1]) - self.z_ref
+        ep = float(base_pose[2]) - self.pitch_ref
+        self.integral_z += ez * dt
+        self.integral_pitch += ep * dt
+        vz, pitch_rate = float(base_twist[1]), float(base_twist[2])
+        u1 = self.u1_feedforward - g.kp_z * ez - g.kd_z * vz - g.ki_z * self.integral_z
+        u2 = self.u2_feedforward - g.kp_pitch * ep - g.kd_pitch * pitch_rate - g.ki_pitch * self.integral_pitch
+        return u1, u2

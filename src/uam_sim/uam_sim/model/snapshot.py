@@ -1,0 +1,91 @@
+"""The kinematic and inertial terms of one configuration that the CLIK algorithms
+use, in one pass over the links (paper Eqs 3, 5, 6).
+
+    J_b = [I | perp(p_e - r_B)],  J column j = perp(p_e - p_j)               (Eq 3)
+    H_b = [[M I, M perp(d)], [M perp(d)^T, I_B + sum I_i + m_i |c_i - r_B|^2]]
+    H_bm column j = (perp(sum_{i>=j} m_i (c_i - p_j)),
+                     sum_{i>=j} I_i + m_i (c_i - r_B) . (c_i - p_j))        (Eq 5, 6)
+
+with d = r_G - r_B. The rows (H_b, H_bm) map xi_dot to the momentum (p, K about
+the base CoG). Written over floats for speed; dynamics.mass_matrix builds the
+same from Jacobians and the tests compare them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from uam_sim.params import UamParams
+
+
+@dataclasses.dataclass(frozen=True)
+class Snapshot:
+    ee: np.ndarray       # end-effector position (2,) [m]
+    jb: np.ndarray       # J_b (2, 3)
+    jm: np.ndarray       # J (2, n)
+    hb: np.ndarray       # H_b (3, 3)
+    hbm: np.ndarray      # H_bm (3, n)
+    cogs: np.ndarray     # link CoGs (n, 2) [m]
+
+    @property
+    def momentum_rows(self) -> np.ndarray:
+        """[H_b H_bm] (3, 3+n)."""
+        return np.hstack([self.hb, self.hbm])
+
+    @property
+    def ee_jacobian(self) -> np.ndarray:
+        """[J_b J] (2, 3+n)."""
+        return np.hstack([self.jb, self.jm])
+
+
+def snapshot(params: UamParams, base_pose, q) -> Snapshot:
+    arm, uav = params.arm, params.uav
+    n = arm.n
+    bx, bz, angle = float(base_pose[0]), float(base_pose[1]), float(base_pose[2])
+    c, s = math.cos(angle), math.sin(angle)
+    x_o, z_o = uav.joint_offset
+    px, pz = bx + c * x_o - s * z_o, bz + s * x_o + c * z_o
+    joints, cogs = [], []
+    for i in range(n):
+        angle += float(q[i])
+        c, s = math.cos(angle), math.sin(angle)
+        joints.append((px, pz))
+        cogs.append((px + arm.com_distances[i] * c, pz + arm.com_distances[i] * s))
+        px, pz = px + arm.lengths[i] * c, pz + arm.lengths[i] * s
+    ex, ez = px, pz
+
+    total = params.total_mass
+    first_x = first_z = 0.0
+    inertia = uav.inertia
+    hbm = np.empty((3, n))
+    jm = np.empty((2, n))
+    # Suffix sums over links i >= j: mass, first moment sum m c, and the pieces of
+    # sum m (c - r_B).(c - p_j) = sum m (c - r_B).c - p_j . sum m (c - r_B).
+    mass = mom_x = mom_z = rel_x = rel_z = rel_c = rot = 0.0
+    for j in range(n - 1, -1, -1):
+        m = arm.masses[j]
+        cx, cz = cogs[j]
+        rx, rz = cx - bx, cz - bz
+        mass += m
+        mom_x += m * cx
+        mom_z += m * cz
+        rel_x += m * rx
+        rel_z += m * rz
+        rel_c += m * (rx * cx + rz * cz)
+        rot += arm.inertias[j]
+        first_x += m * rx
+        first_z += m * rz
+        inertia += arm.inertias[j] + m * (rx * rx + rz * rz)
+        jx, jz = joints[j]
+        hbm[0, j] = -(mom_z - mass * jz)
+        hbm[1, j] = mom_x - mass * jx
+        hbm[2, j] = rot + rel_c - (jx * rel_x + jz * rel_z)
+        jm[0, j] = -(ez - jz)
+        jm[1, j] = ex - jx
+    kx, kz = -first_z, first_x
+    hb = np.array([[total, 0.0, kx], [0.0, total, kz], [kx, kz, inertia]])
+    jb = np.array([[1.0, 0.0, -(ez - bz)], [0.0, 1.0, ex - bx]])
+    return Snapshot(np.array([ex, ez]), jb, jm, hb, hbm, np.array(cogs))

@@ -1,0 +1,75 @@
+"""The plant over time: its state, the disturbances acting on it, and the step.
+
+This is what the plant node runs, and what the in-process runner runs: the same
+object, so both produce the same numbers. Step k: `sample()` gives the state at
+t_k = k dt with its observation and the disturbances of [t_k, t_k+1); `advance()`
+applies the commands of step k and moves to k+1.
+
+The observation of state k (joint accelerations, torques, base acceleration) is
+that of the last interval [t_k-1, t_k) at its end, since the commands of step k
+are not known when state k is published; at k = 0 it is the initial hover.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+
+from uam_sim.disturbances.impulse import Impulse, ee_force
+from uam_sim.disturbances.wind import DrydenGust, wind_force
+from uam_sim.model.plant import Observation, Plant, PlantInputs, PlantState
+from uam_sim.params import UamParams, WindParams
+
+
+@dataclasses.dataclass(frozen=True)
+class DisturbanceSample:
+    wind_velocity: np.ndarray   # (2,) [m/s]
+    wind_force: np.ndarray      # (2,) on the base CoG [N]
+    ee_force: np.ndarray        # (2,) on the end-effector [N]
+
+
+@dataclasses.dataclass(frozen=True)
+class PlantSample:
+    step: int
+    time: float
+    state: PlantState
+    inputs: PlantInputs          # those of the last interval (hover at k = 0)
+    observation: Observation
+    disturbance: DisturbanceSample
+
+
+class PlantSimulation:
+    def __init__(self, params: UamParams, wind: WindParams, wind_seed: int, impulses: Sequence[Impulse],
+                 initial: PlantState, hover_thrust: tuple[float, float], dt: float) -> None:
+        self.plant = Plant(params)
+        self.gust = DrydenGust.realize(wind, wind_seed)
+        self.impulses = tuple(impulses)
+        self.dt = dt
+        self.step = 0
+        self.state = initial
+        self._last_inputs = PlantInputs(hover_thrust[0], hover_thrust[1], np.zeros(params.arm.n))
+        self._disturbance = self._disturbance_at(0.0)
+
+    @property
+    def time(self) -> float:
+        return self.step * self.dt
+
+    def _disturbance_at(self, t: float) -> DisturbanceSample:
+        velocity = self.gust.velocity(t)
+        return DisturbanceSample(velocity, wind_force(self.gust.params, velocity), ee_force(self.impulses, t))
+
+    def sample(self) -> PlantSample:
+        """State k, its observation, and the disturbances that act over step k."""
+        observation = self.plant.observe(self.state, self._last_inputs)
+        return PlantSample(self.step, self.time, self.state, self._last_inputs, observation, self._disturbance)
+
+    def advance(self, u1: float, u2: float, ddq: np.ndarray) -> None:
+        """Apply the commands of step k over [t_k, t_k+1) and move to step k+1."""
+        d = self._disturbance
+        inputs = PlantInputs(float(u1), float(u2), np.asarray(ddq, dtype=float), d.wind_force, d.ee_force)
+        self.state = self.plant.step(self.state, inputs, self.dt)
+        self._last_inputs = inputs
+        self.step += 1
+        self._disturbance = self._disturbance_at(self.time)
