@@ -68,8 +68,8 @@ def solve_initial_condition(params: UamParams, start, base_pose=(0.0, 0.0, 0.0),
                for b in (-1.2, -0.6, 0.6, 1.2)]
     candidates = []
     for guess in guesses:
-        fit = least_squares(lambda q: _residual(params, base_pose, start, q), guess, xtol=1e-15, ftol=1e-15,
-                            gtol=1e-15)
+        fit = least_squares(lambda q: _residual(params, base_pose, start, q), guess, method='lm',
+                            xtol=1e-15, ftol=1e-15, gtol=1e-15)
         q = np.mod(fit.x + np.pi, 2 * np.pi) - np.pi
         config = configuration(params, base_pose, q)
         offset = float(system_cog(params, config)[0] - base_pose[0])
