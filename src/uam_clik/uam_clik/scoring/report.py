@@ -68,8 +68,7 @@ def judge(result: ExperimentResult, by_name: dict[str, ExperimentResult]) -> tup
         settle = result.impulse.settling_time
         evidence = f'peak {_mm(result.impulse.peak)}; '
         if settle is None:
-            e_end = 'never settles under 0.1 mm'
-            return 'not reproduced', evidence + e_end
+            return 'not reproduced', evidence + 'never settles under 0.1 mm'
         evidence += f'under 0.1 mm {settle:.2f} s after the impulse (paper: {claimed:g} s)'
         if settle <= 1.2 * claimed:
             return 'reproduced', evidence
@@ -80,8 +79,8 @@ def judge(result: ExperimentResult, by_name: dict[str, ExperimentResult]) -> tup
 def results_markdown(results: Sequence[ExperimentResult], notes: dict[str, str], source: str) -> str:
     by_name = {r.name: r for r in results}
     lines = [
-        '| experiment | paper claims | path: max / rms / < 5 mm | hold: max / rms | impulse | base max abs x / z / pitch '
-        '| verdict |',
+        '| experiment | paper claims | path: max / rms / < 5 mm | hold: max / rms | impulse '
+        '| base max abs x / z / pitch | verdict |',
         '|---|---|---|---|---|---|---|']
     verdicts = {}
     for r in results:
