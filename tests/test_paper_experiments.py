@@ -155,9 +155,9 @@ def test_same_seed_same_numbers_other_seed_other_numbers():
 def test_record_layout():
     record = paper_run('fig12_acc')
     n = record.scenario.steps
-    assert len(record.topics['/uam/state']['step']) == n + 1
-    for topic in ('/uam/measured', '/uam/thrust', '/uam/joint_command', '/uam/ee_reference', '/uam/clik_status'):
-        np.testing.assert_array_equal(record.topics[topic]['step'], np.arange(n))
+    for topic in ('/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
+                  '/uam/ee_reference', '/uam/clik_status'):
+        np.testing.assert_array_equal(record.topics[topic]['step'], np.arange(n + 1))
     assert record.verdict.completed and record.verdict.reason == 'completed'
 
 

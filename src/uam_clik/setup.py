@@ -19,6 +19,7 @@ setup(
     entry_points={
         'console_scripts': [
             'state_listener = uam_clik.nodes.state_listener:main',
+            'clik = uam_clik.nodes.clik_node:main',
         ],
     },
 )

@@ -36,6 +36,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/EndEffectorReference.msg"
   "msg/ClikStatus.msg"
   "msg/Disturbance.msg"
+  "msg/ImpulseRequest.msg"
   DEPENDENCIES std_msgs
 )
 

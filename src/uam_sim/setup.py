@@ -19,6 +19,10 @@ setup(
     entry_points={
         'console_scripts': [
             'state_talker = uam_sim.nodes.state_talker:main',
+            'plant = uam_sim.nodes.plant_node:main',
+            'sensor = uam_sim.nodes.sensor_node:main',
+            'pid_hover = uam_sim.nodes.pid_hover_node:main',
+            'recorder = uam_sim.nodes.recorder_node:main',
         ],
     },
 )

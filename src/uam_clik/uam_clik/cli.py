@@ -6,6 +6,7 @@ import argparse
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 from uam_sim.graph.domain_id import reserved_domain_id
@@ -66,6 +67,55 @@ def list_scenarios(_: argparse.Namespace) -> int:
     return 0
 
 
+def run(args: argparse.Namespace) -> int:
+    """Run a scenario through the node graph, record it to a bag, and print its score."""
+    if args.list:
+        return list_scenarios(args)
+    if not args.scenario:
+        raise ParameterError('SCENARIO: name a scenario (uam run --list shows them)')
+    from uam_clik.experiment.graph import run_graph
+    from uam_clik.experiment.scenario import apply_overrides, load_scenario_data, scenario_from_mapping
+    overrides = list(args.set)
+    if args.algorithm:
+        overrides.append(f'clik.algorithm={args.algorithm}')
+    data = apply_overrides(load_scenario_data(scenario_path(args.scenario)), overrides)
+    if args.seed is not None:
+        data['seed'] = args.seed
+    scenario = scenario_from_mapping(data)
+    run_name = (f'{scenario.name}_{time.strftime("%Y%m%d-%H%M%S")}_{scenario.clik.algorithm}_s{scenario.seed}')
+    bag = Path(args.out) if args.out else repository_root() / 'bags' / run_name
+    if bag.exists():
+        raise ParameterError(f'--out: {bag} exists already; a bag is never overwritten')
+    logs = repository_root() / 'log' / 'runs' / bag.name
+    print(f'uam run: {scenario.name} ({scenario.description}), {scenario.duration:g} s, seed {scenario.seed}')
+    result = run_graph(data, scenario, bag, logs, repository_root(),
+                       progress=lambda line: print(f'  {line}', flush=True), command_timeout_s=args.command_timeout)
+    print(f'uam run: bag {result.bag} ({result.wall_time:.1f} s wall, real-time factor {result.real_time_factor:.2f})')
+    if not result.completed:
+        print(f'uam run: FAILED: {result.reason}', file=sys.stderr)
+        return 1
+    print(score_summary(result.bag, scenario))
+    return 0
+
+
+def score_summary(bag: Path, scenario) -> str:
+    from uam_clik.scoring.bag_reader import read_topics
+    from uam_clik.scoring.report import summarize
+    topics = read_topics(bag, scenario.dt)
+    r = summarize(scenario.name, scenario.claim, topics, scenario.dt, scenario.trajectory.t_path,
+                  [i.start for i in scenario.impulses], True, 'completed')
+    lines = [f'score of {bag.name} (end-effector error, true position vs reference):',
+             f'  path: max {r.path.max * 1e3:.3f} mm, rmse {r.path.rmse * 1e3:.3f} mm, '
+             f'{r.path.fraction_under:.1%} under 5 mm',
+             f'  hold: max {r.hold.max * 1e3:.3f} mm, rmse {r.hold.rmse * 1e3:.3f} mm']
+    if r.impulse is not None:
+        settle = 'never' if r.impulse.settling_time is None else f'{r.impulse.settling_time:.2f} s'
+        lines.append(f'  impulse at {r.impulse.start:g} s: peak {r.impulse.peak * 1e3:.2f} mm, '
+                     f'under 0.1 mm after {settle}')
+    lines.append(f'  base: max |x| {r.base["max_abs_x"]:.3f} m, x drift {r.base["x_drift"]:.3f} m')
+    return '\n'.join(lines)
+
+
 def reproduce(args: argparse.Namespace) -> int:
     """Run the eight paper scenarios and write the results table."""
     from uam_clik.experiment.runner import run_scenario
@@ -103,6 +153,17 @@ def main(argv: list[str] | None = None) -> int:
     smoke_parser.add_argument('--timeout', type=float, default=60.0, help='seconds')
     smoke_parser.set_defaults(func=smoke)
     commands.add_parser('scenarios', help=list_scenarios.__doc__).set_defaults(func=list_scenarios)
+    run_parser = commands.add_parser('run', help=run.__doc__)
+    run_parser.add_argument('scenario', nargs='?', help='a name from config/scenarios or a path to a .yaml')
+    run_parser.add_argument('--list', action='store_true', help='list the scenarios')
+    run_parser.add_argument('--algorithm', choices=('velocity', 'acceleration'))
+    run_parser.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                            help='override a scenario value, e.g. --set clik.kp=50 (repeatable)')
+    run_parser.add_argument('--seed', type=int)
+    run_parser.add_argument('--out', help='bag directory to create (default: bags/<run>)')
+    run_parser.add_argument('--command-timeout', type=float, default=10.0,
+                            help='seconds the plant waits for a step\'s commands before failing')
+    run_parser.set_defaults(func=run)
     reproduce_parser = commands.add_parser('reproduce', help=reproduce.__doc__)
     reproduce_parser.add_argument('--in-process', action='store_true', required=True,
                                   help='run in one process (the node graph comes with `uam run`)')

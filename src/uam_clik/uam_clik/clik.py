@@ -26,8 +26,8 @@ class ClikParams:
     base_velocity: str = 'measured'      # acceleration level: measured, or Eq 26 from the momentum
     momentum_gain: float = 0.0           # [1/s] pull of the propagated momentum toward Eq 6 with the
                                          # measured base velocity; 0 is the paper's pure propagation
-    singular_threshold: float | None = None  # manipulability below which damped least squares takes
-                                             # over; None: the algorithm's default (DEFAULT_THRESHOLD)
+    singular_threshold: float = 0.0      # manipulability below which damped least squares takes over;
+                                         # 0: the algorithm's default (DEFAULT_THRESHOLD)
     damping: float = 0.01                # lambda of damped least squares
 
     def __post_init__(self) -> None:
@@ -42,14 +42,13 @@ class ClikParams:
         check_number('clik.kp', self.kp, 0.0, 1e6)
         check_number('clik.kd', self.kd, 0.0, 1e6)
         check_number('clik.momentum_gain', self.momentum_gain, 0.0, 1e3)
-        if self.singular_threshold is not None:
-            check_number('clik.singular_threshold', self.singular_threshold, 0.0, 1e3)
+        check_number('clik.singular_threshold', self.singular_threshold, 0.0, 1e3)
         check_number('clik.damping', self.damping, 0.0, 1e3, low_open=True)
 
     @property
     def threshold(self) -> float:
         """The singularity threshold in force."""
-        return DEFAULT_THRESHOLD[self.algorithm] if self.singular_threshold is None else self.singular_threshold
+        return self.singular_threshold or DEFAULT_THRESHOLD[self.algorithm]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -62,3 +61,7 @@ class ClikOutput:
     error: np.ndarray             # x_e,des - x_e as the controller sees it [m]
     manipulability: float         # of the matrix it inverts
     singular: bool                # damped least squares was used
+
+    @property
+    def error_norm(self) -> float:
+        return float(np.linalg.norm(self.error))

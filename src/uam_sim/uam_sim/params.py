@@ -207,12 +207,12 @@ def from_mapping(cls: type[T], data: Mapping[str, Any] | None, prefix: str = '')
         raise ParameterError(f"unknown key {where}{unknown[0]}; allowed: {', '.join(fields)}")
     kwargs = {}
     for name, value in data.items():
-        nested = _NESTED.get((cls, name))
+        nested = NESTED.get((cls, name))
         kwargs[name] = from_mapping(nested, value, f'{prefix}.{name}' if prefix else name) if nested else value
     return cls(**kwargs)
 
 
-_NESTED = {(UamParams, 'uav'): UavParams, (UamParams, 'arm'): ArmParams}
+NESTED = {(UamParams, 'uav'): UavParams, (UamParams, 'arm'): ArmParams}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -225,7 +225,7 @@ class PlantConfig:
     model_error: ModelErrorParams = dataclasses.field(default_factory=ModelErrorParams)
 
 
-_NESTED.update({(PlantConfig, 'plant'): UamParams, (PlantConfig, 'wind'): WindParams,
+NESTED.update({(PlantConfig, 'plant'): UamParams, (PlantConfig, 'wind'): WindParams,
                 (PlantConfig, 'noise'): NoiseParams, (PlantConfig, 'model_error'): ModelErrorParams})
 
 

@@ -7,8 +7,9 @@ Step k:  plant  -> /uam/state, /uam/disturbance  (state at t_k)
          CLIK   -> /uam/joint_command, /uam/ee_reference, /uam/clik_status
          plant  integrates [t_k, t_k+1) with the thrust and joint command of step k.
 
-The record holds, per topic, one array per message field, indexed by step; the
-plant's topics have N + 1 entries (t_0 .. t_N), the others N.
+The record holds, per topic, one array per message field, indexed by step: N + 1
+entries (t_0 .. t_N) on every topic, since every node answers every state, the
+last one included (its commands are never applied).
 """
 
 from __future__ import annotations
@@ -94,7 +95,7 @@ def run_scenario(scenario: Scenario) -> RunRecord:
 
     recorder = _Recorder()
     first_singular, singular_steps, failure = None, 0, None
-    for k in range(scenario.steps):
+    for k in range(scenario.steps + 1):
         sample = simulation.sample()
         _record_plant(recorder, sample)
         state = sample.state
@@ -107,17 +108,19 @@ def run_scenario(scenario: Scenario) -> RunRecord:
                      acceleration=reference[2])
         out = clik.step(pose, twist, u1, u2, reference)
         recorder.add('/uam/joint_command', step=k, q=out.q, dq=out.dq, ddq=out.ddq)
-        recorder.add('/uam/clik_status', step=k, error=out.error, error_norm=float(np.linalg.norm(out.error)),
+        recorder.add('/uam/clik_status', step=k, error=out.error, error_norm=out.error_norm,
                      manipulability=out.manipulability, singular=out.singular)
         if out.singular:
             singular_steps += 1
             if first_singular is None:
                 first_singular = k * dt
+        if k == scenario.steps:
+            break
         simulation.advance(u1, u2, out.ddq)
         failure = _failure(simulation.state)
         if failure:
+            _record_plant(recorder, simulation.sample())
             break
-    _record_plant(recorder, simulation.sample())
     end = simulation.time
     reasons = []
     if first_singular is not None:

@@ -2,22 +2,32 @@
 
 from __future__ import annotations
 
+import sys
+from collections.abc import Callable
+
 import rclpy
 from rclpy.executors import ExternalShutdownException
+from rclpy.experimental import EventsExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from uam_sim.params import ParameterError
 
 # Reliable, keep-last with room for a full second at 1 kHz: a subscriber that
-# falls behind by less than that loses nothing (docs/architecture.md).
+# falls behind by less than that loses nothing. Transient local: a node that
+# matches late still receives what was published before (docs/architecture.md).
 GRAPH_QOS = QoSProfile(
     history=HistoryPolicy.KEEP_LAST,
     depth=1000,
     reliability=ReliabilityPolicy.RELIABLE,
+    durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
 
 # In the PyPI wheels a wait without a deadline busy-loops and ignores SIGTERM,
-# so the loop always waits with a finite timeout and rechecks rclpy.ok().
+# so the loop always waits with a finite timeout and rechecks rclpy.ok(). The
+# EventsExecutor dispatches without rebuilding a wait set per callback, which the
+# SingleThreadedExecutor does at ~0.4 ms a call (bench/round_trip.py, docs/architecture.md).
 SPIN_TIMEOUT_S = 0.1
 
 
@@ -27,11 +37,13 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
     Returns True when it stopped because of a shutdown (SIGINT, SIGTERM), False
     when `done()` became true.
     """
+    executor = EventsExecutor()
+    executor.add_node(node)
     try:
         while not done():
             if not rclpy.ok():
                 return True
-            rclpy.spin_once(node, timeout_sec=SPIN_TIMEOUT_S)
+            executor.spin_once(timeout_sec=SPIN_TIMEOUT_S)
     except (KeyboardInterrupt, ExternalShutdownException):
         return True
     except _rclpy.RCLError:
@@ -39,4 +51,23 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
         if rclpy.ok():
             raise
         return True
+    finally:
+        executor.remove_node(node)
     return False
+
+
+def run_node(make_node: Callable[[], Node], name: str) -> int:
+    """main() of a node that runs until it is stopped: 2 on a bad parameter, else 0."""
+    rclpy.init()
+    try:
+        node = make_node()
+    except ParameterError as error:
+        print(f'{name}: invalid parameter: {error}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        spin_until_shutdown(node)
+        return 0
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()

@@ -1,0 +1,8 @@
+# Ask the plant to add an impulsive force on the end-effector (topic /uam/impulse).
+# The plant applies it from `start` on; a start already past means "from the next step".
+std_msgs/Header header
+float64 start                # simulated time [s]
+float64 duration             # [s], > 0
+float64 peak                 # [N], >= 0
+float64 direction            # [rad], CCW from +x toward +z (pi pushes toward -x)
+string profile               # triangular | rectangular | half_sine

@@ -1,0 +1,120 @@
+"""The recorder node: every topic of the graph, /clock included, into bags/<run>/.
+
+Raw subscriptions hand over the serialized bytes, which go to the bag as they
+are (no deserialization). The bag timestamp of a message is its own stamp. The
+recorder checks that every topic's stamps advance one step at a time and reports
+any gap: it never drops a message silently. It stops by itself once it holds the
+whole run (`steps` steps), or on SIGINT/SIGTERM, and always closes the bag.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import rclpy
+from ament_index_python.packages import get_package_share_directory
+from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+
+from uam_interfaces.msg import (
+    BaseMeasurement,
+    ClikStatus,
+    Disturbance,
+    EndEffectorReference,
+    JointCommand,
+    ThrustCommand,
+    UamState,
+)
+from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
+from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.recording.bag import BagWriter, header_stamp_ns, project_typestore
+
+# A run of N steps has N + 1 messages on every topic: every node answers every state.
+TOPICS = {
+    '/clock': (Clock, 'rosgraph_msgs/msg/Clock'),
+    '/uam/state': (UamState, 'uam_interfaces/msg/UamState'),
+    '/uam/disturbance': (Disturbance, 'uam_interfaces/msg/Disturbance'),
+    '/uam/measured': (BaseMeasurement, 'uam_interfaces/msg/BaseMeasurement'),
+    '/uam/thrust': (ThrustCommand, 'uam_interfaces/msg/ThrustCommand'),
+    '/uam/joint_command': (JointCommand, 'uam_interfaces/msg/JointCommand'),
+    '/uam/ee_reference': (EndEffectorReference, 'uam_interfaces/msg/EndEffectorReference'),
+    '/uam/clik_status': (ClikStatus, 'uam_interfaces/msg/ClikStatus'),
+}
+
+
+class RecorderNode(Node):
+
+    def __init__(self) -> None:
+        super().__init__('recorder')
+        self.declare_parameter('bag_path', '', ParameterDescriptor(description='new rosbag2 directory to write'))
+        self.declare_parameter('steps', 0, ParameterDescriptor(
+            description='stop once the whole run of this many steps is recorded (0: record until stopped)',
+            integer_range=[IntegerRange(from_value=0, to_value=100_000_000, step=1)]))
+        self.declare_parameter('dt', 1e-3, ParameterDescriptor(description='simulation step [s]'))
+        self.declare_parameter('run_info', '', ParameterDescriptor(
+            description='YAML of the scenario, parameters, seed and git revision, stored in the bag'))
+        path = self.get_parameter('bag_path').value
+        if not path:
+            raise ValueError('bag_path: required (a directory that does not exist yet)')
+        self.steps = self.get_parameter('steps').value
+        self.dt_ns = dt_nanoseconds(self.get_parameter('dt').value)
+        run_info = self.get_parameter('run_info').value
+        typestore = project_typestore(Path(get_package_share_directory('uam_interfaces')) / 'msg')
+        self.bag = BagWriter(Path(path), {topic: spec[1] for topic, spec in TOPICS.items()}, typestore,
+                             {'run_info': run_info} if run_info else {})
+        if run_info:
+            self.bag.write_run_info(run_info)
+        self.counts = dict.fromkeys(TOPICS, 0)
+        self.gaps: dict[str, int] = {}
+        self._next_step = dict.fromkeys(TOPICS, 0)
+        for topic, (cls, _) in TOPICS.items():
+            self.create_subscription(cls, topic, lambda data, topic=topic: self._on_message(topic, data),
+                                     GRAPH_QOS, raw=True)
+        self.get_logger().info(f'recording {len(TOPICS)} topics into {path}')
+
+    def _on_message(self, topic: str, data: bytes) -> None:
+        stamp = header_stamp_ns(data)
+        step = stamp // self.dt_ns
+        if step != self._next_step[topic]:
+            missed = step - self._next_step[topic]
+            self.gaps[topic] = self.gaps.get(topic, 0) + missed
+            self.get_logger().error(f'{topic}: expected step {self._next_step[topic]}, got {step} '
+                                    f'({missed} messages missing)')
+        self._next_step[topic] = step + 1
+        self.bag.write(topic, stamp, data)
+        self.counts[topic] += 1
+
+    @property
+    def complete(self) -> bool:
+        return self.steps > 0 and all(count > self.steps for count in self.counts.values())
+
+    def close(self) -> None:
+        self.bag.close()
+        summary = ', '.join(f'{topic} {count}' for topic, count in self.counts.items())
+        self.get_logger().info(f'closed {self.bag.path}: {summary}')
+
+
+def main() -> int:
+    rclpy.init()
+    try:
+        node = RecorderNode()
+    except (ValueError, FileExistsError) as error:
+        print(f'recorder: {error}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        spin_until_shutdown(node, done=lambda: node.complete)
+    finally:
+        node.close()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    if node.gaps:
+        print(f'recorder: could not keep up, messages missing: {node.gaps}', file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

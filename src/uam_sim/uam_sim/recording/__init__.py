@@ -1,0 +1,1 @@
+"""Recording runs as rosbag2 MCAP bags (rosbags; no rclpy)."""

@@ -1,0 +1,76 @@
+"""A rosbag2 directory (metadata.yaml + one .mcap) written from serialized messages.
+
+MCAP profile `ros2`, message encoding `cdr`, schemas `ros2msg` with the full
+message definitions (the project's own types included), so rosbags, `ros2 bag
+info` and Foxglove decode every topic. rosbags writes the MCAP in chunks of about
+1 MiB, so a recording cut off half-way holds everything up to its last chunk.
+The message timestamps are the messages' own stamps: simulated time.
+"""
+
+from __future__ import annotations
+
+import struct
+from collections.abc import Mapping
+from pathlib import Path
+
+from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
+from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+from rosbags.typesys.store import Typestore
+
+# The QoS every graph topic is offered with (uam_sim.nodes.runtime.GRAPH_QOS).
+_INFINITE = QosTime(sec=2147483647, nsec=4294967295)
+OFFERED_QOS = (Qos(QosHistory.KEEP_LAST, 1000, QosReliability.RELIABLE, QosDurability.TRANSIENT_LOCAL, _INFINITE,
+                   _INFINITE, QosLiveliness.AUTOMATIC, _INFINITE, False),)
+RUN_INFO_TOPIC = '/uam/run_info'
+
+
+def project_typestore(msg_dir: Path) -> Typestore:
+    """Kilted's standard types plus uam_interfaces/msg/*.msg from `msg_dir`."""
+    store = get_typestore(Stores.ROS2_KILTED)
+    types = {}
+    for path in sorted(Path(msg_dir).glob('*.msg')):
+        types.update(get_types_from_msg(path.read_text(), f'uam_interfaces/msg/{path.stem}'))
+    store.register(types)
+    return store
+
+
+def header_stamp_ns(data: bytes | memoryview) -> int:
+    """Stamp of a CDR message that starts with a Time (std_msgs/Header or rosgraph_msgs/Clock)."""
+    sec, nanosec = struct.unpack_from('<iI', data, 4)
+    return sec * 1_000_000_000 + nanosec
+
+
+class BagWriter:
+    """Write serialized messages of known topics into a new rosbag2 MCAP directory."""
+
+    def __init__(self, path: Path, topics: Mapping[str, str], typestore: Typestore,
+                 custom_data: Mapping[str, str] = ()) -> None:
+        self.path = Path(path)
+        self.typestore = typestore
+        self._writer = Writer(self.path, version=9, storage_plugin=StoragePlugin.MCAP)
+        for key, value in dict(custom_data).items():
+            self._writer.set_custom_data(key, value)
+        self._writer.open()
+        self._connections = {topic: self._writer.add_connection(topic, msgtype, typestore=typestore,
+                                                                serialization_format='cdr',
+                                                                offered_qos_profiles=OFFERED_QOS)
+                             for topic, msgtype in topics.items()}
+        self.closed = False
+
+    def write(self, topic: str, timestamp_ns: int, data: bytes | memoryview) -> None:
+        self._writer.write(self._connections[topic], timestamp_ns, data)
+
+    def write_run_info(self, text: str) -> None:
+        """The run's scenario, parameters, seed and revision as a std_msgs/String at t = 0."""
+        if RUN_INFO_TOPIC not in self._connections:
+            self._connections[RUN_INFO_TOPIC] = self._writer.add_connection(
+                RUN_INFO_TOPIC, 'std_msgs/msg/String', typestore=self.typestore, serialization_format='cdr',
+                offered_qos_profiles=OFFERED_QOS)
+        message = self.typestore.types['std_msgs/msg/String'](data=text)
+        self.write(RUN_INFO_TOPIC, 0, self.typestore.serialize_cdr(message, 'std_msgs/msg/String'))
+
+    def close(self) -> None:
+        if not self.closed:
+            self._writer.close()
+            self.closed = True
