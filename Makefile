@@ -6,7 +6,7 @@ setup:
 	@tools/bootstrap.sh
 
 run: setup
-	@tools/in-env uam smoke
+	@tools/in-env uam run fig12_acc
 
 test: setup
 	@tools/in-env python -m pytest

@@ -1,5 +1,6 @@
 """The executables are where `ros2 run` looks, start as a user starts them, talk
-across processes, and shut down cleanly on SIGINT and SIGTERM."""
+across processes, and shut down cleanly on SIGINT and SIGTERM (the recorder
+closing a readable bag)."""
 
 from __future__ import annotations
 
@@ -11,8 +12,8 @@ import pytest
 from uam_sim.graph.executables import executable_dir, find_executable, list_executables
 
 EXPECTED = {
-    'uam_sim': ['state_talker'],
-    'uam_clik': ['state_listener'],
+    'uam_sim': ['state_talker', 'plant', 'sensor', 'pid_hover', 'recorder'],
+    'uam_clik': ['state_listener', 'clik'],
 }
 ALL = [(package, name) for package, names in EXPECTED.items() for name in names]
 
@@ -45,11 +46,14 @@ def test_state_crosses_processes(start_node):
 
 @pytest.mark.parametrize('package,name', ALL)
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
-def test_clean_shutdown(start_node, package, name, sig):
-    process = start_node(package, name)
+def test_clean_shutdown(start_node, tmp_path, package, name, sig):
+    args = ('-p', f'bag_path:={tmp_path / "bag"}') if name == 'recorder' else ()
+    process = start_node(package, name, *args)
     time.sleep(3.0)  # past rclpy.init and node construction
     assert process.poll() is None, f'{name} exited early: {process.stderr.read()}'
     process.send_signal(sig)
     _, err = process.communicate(timeout=20)
     assert 'Traceback' not in err, err
     assert process.returncode in (0, -sig), (process.returncode, err)
+    if name == 'recorder':
+        assert (tmp_path / 'bag' / 'metadata.yaml').exists()

@@ -86,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
     bag = Path(args.out) if args.out else repository_root() / 'bags' / run_name
     if bag.exists():
         raise ParameterError(f'--out: {bag} exists already; a bag is never overwritten')
-    logs = repository_root() / 'log' / 'runs' / bag.name
+    logs = bag.with_name(bag.name + '.logs')
     print(f'uam run: {scenario.name} ({scenario.description}), {scenario.duration:g} s, seed {scenario.seed}')
     result = run_graph(data, scenario, bag, logs, repository_root(),
                        progress=lambda line: print(f'  {line}', flush=True), command_timeout_s=args.command_timeout)

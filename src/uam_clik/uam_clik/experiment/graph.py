@@ -167,7 +167,8 @@ def _supervise(processes, logs: Path, scenario: Scenario, progress, stall_timeou
         plant_code = processes['plant'].poll()
         for node, process in processes.items():
             code = process.poll()
-            if code is None or node == 'plant' or (node == 'recorder' and plant_code == 0):
+            # The recorder exits 0 once it holds the whole run, possibly before the plant has exited.
+            if code is None or node == 'plant' or (node == 'recorder' and code == 0):
                 continue
             return False, f'node {node} exited with code {code} during the run:\n{_tail(logs / f"{node}.log")}', steps
         if plant_code is not None:

@@ -16,10 +16,11 @@ import time
 
 import numpy as np
 import rclpy
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.duration import Duration
 from rclpy.exceptions import ParameterUninitializedException
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
 
 from uam_interfaces.msg import Disturbance, ImpulseRequest, JointCommand, ThrustCommand, UamState
@@ -51,11 +52,12 @@ class PlantNode(Node):
             description='end-effector start [m]; the joints are solved for it (docs/controllers.md)'))
         self.declare_parameter('initial.base_pose', [0.0, 0.0, 0.0], ParameterDescriptor(
             description='base pose at t = 0: x [m], z [m], pitch [rad]'))
+        # Declared by type, without a value: an empty list would be taken for a byte array.
         for name in IMPULSE_FIELDS:
-            self.declare_parameter(f'impulses.{name}', [], ParameterDescriptor(
-                type=ParameterType.PARAMETER_DOUBLE_ARRAY, description=f'impulse {name}s, one per impulse'))
-        self.declare_parameter('impulses.profile', [''], ParameterDescriptor(
-            type=ParameterType.PARAMETER_STRING_ARRAY, description='impulse profiles (empty: triangular)'))
+            self.declare_parameter(f'impulses.{name}', Parameter.Type.DOUBLE_ARRAY, ParameterDescriptor(
+                description=f'impulse {name}s, one per impulse (docs/model.md)'))
+        self.declare_parameter('impulses.profile', Parameter.Type.STRING_ARRAY, ParameterDescriptor(
+            description='impulse profiles: triangular | rectangular | half_sine (default triangular)'))
         self.declare_parameter('command_timeout_s', 10.0, ParameterDescriptor(
             description='wall time to wait for the commands of a step before failing [s]',
             floating_point_range=[FloatingPointRange(from_value=0.01, to_value=3600.0)]))
@@ -108,7 +110,7 @@ class PlantNode(Node):
                      for i in range(count))
 
     def _list_parameter(self, name: str) -> list:
-        # An array parameter declared empty stays uninitialized until it is given values.
+        # An array parameter declared by type stays uninitialized until it is given values.
         try:
             return list(self.get_parameter(name).value)
         except ParameterUninitializedException:

@@ -1,0 +1,157 @@
+"""The node graph: a recorded run through separate processes equals the in-process
+runner, the bag is complete and decodable, bad parameters and dying nodes end the
+run with a clear reason, and parallel runs never see each other."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from rosbags.rosbag2 import Reader
+
+from uam_clik.experiment.runner import run_scenario
+from uam_clik.experiment.scenario import scenario_from_mapping
+from uam_clik.scoring.bag_reader import read_run_info, read_topics
+from uam_sim.graph.executables import find_executable
+
+ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
+              '/uam/ee_reference', '/uam/clik_status', '/uam/run_info'}
+SHORT = ['--set', 'trajectory.t_path=0.4', '--set', 'trajectory.t_post=0.1']
+
+
+def uam(*args: str, timeout: float = 300) -> subprocess.CompletedProcess:
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    return subprocess.run([sys.executable, '-m', 'uam_clik.cli', *args], env=env, capture_output=True,
+                          text=True, timeout=timeout)
+
+
+def assert_equal_to_in_process(bag: Path) -> None:
+    # The graph runs the very objects of the in-process runner on the very messages, so the
+    # numbers agree to the last bit; the issue asks for 1e-9.
+    scenario = scenario_from_mapping(read_run_info(bag)['scenario'])
+    expected = run_scenario(scenario).topics
+    recorded = read_topics(bag, scenario.dt)
+    for topic, fields in expected.items():
+        for name, values in fields.items():
+            got = recorded[topic][name]
+            assert got.shape == values.shape, (topic, name, got.shape, values.shape)
+            np.testing.assert_allclose(got.astype(float), values.astype(float), rtol=0, atol=1e-9,
+                                       err_msg=f'{topic}.{name}')
+
+
+@pytest.mark.parametrize('scenario, extra', [
+    ('fig12_acc', []),                                                  # acceleration CLIK, all disturbances
+    ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]']),  # velocity CLIK, an impulse
+])
+def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
+    bag = tmp_path / 'bag'
+    result = uam('run', scenario, *SHORT, *extra, '--out', str(bag))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert 'graph connected' in result.stdout and 'real-time factor' in result.stdout
+    assert f'bag {bag}' in result.stdout and 'score of bag' in result.stdout
+    assert sorted(p.suffix for p in bag.iterdir()) == ['.mcap', '.yaml']
+
+    with Reader(bag) as reader:
+        assert set(reader.topics) == ALL_TOPICS
+        counts = {topic: info.msgcount for topic, info in reader.topics.items()}
+        clock = [timestamp for _, timestamp, _ in reader.messages([c for c in reader.connections
+                                                                     if c.topic == '/clock'])]
+    assert counts['/uam/run_info'] == 1
+    assert set(counts[t] for t in ALL_TOPICS - {'/uam/run_info'}) == {501}
+    assert np.all(np.diff(clock) == 1_000_000)            # 1 kHz, monotonic, no gaps
+    topics = read_topics(bag, 1e-3)
+    np.testing.assert_array_equal(topics['/uam/state']['step'], np.arange(501))
+    assert_equal_to_in_process(bag)
+
+    metadata = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert metadata['storage_identifier'] == 'mcap' and metadata['version'] == 9
+    info = read_run_info(bag)
+    assert info['seed'] == 1 and info['git_revision'] and info['scenario']['name'] == scenario
+    assert info['node_parameters']['clik']['clik.algorithm'] in ('velocity', 'acceleration')
+
+
+@pytest.mark.parametrize('override, message', [
+    ('clik.algorithm=jerk', "clik.algorithm: 'jerk' is not one of velocity, acceleration"),
+    ('plant.uav.mass=-1', 'uav.mass: -1 is outside the allowed range'),
+])
+def test_bad_parameter_is_named(tmp_path, override, message):
+    result = uam('run', 'fig12_acc', '--set', override, '--out', str(tmp_path / 'bag'))
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert not (tmp_path / 'bag').exists()
+
+
+def test_clik_node_rejects_an_unknown_algorithm(ros_env):
+    result = subprocess.run([str(find_executable('uam_clik', 'clik')), '--ros-args', '-p', 'clik.algorithm:=jerk'],
+                            env=ros_env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2
+    assert "clik.algorithm: 'jerk' is not one of velocity, acceleration" in result.stderr
+
+
+def test_plant_alone_says_what_is_missing(ros_env):
+    result = subprocess.run([str(find_executable('uam_sim', 'plant')), '--ros-args', '-p', 'startup_timeout_s:=2.0',
+                             '-p', 'state_subscribers:=1'], env=ros_env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 1
+    assert 'graph not connected after 2 s: /uam/state has 0 of 1 subscribers' in result.stderr
+    assert '/uam/thrust 0 publishers' in result.stderr
+
+
+def test_killed_node_ends_the_run_and_leaves_a_readable_bag(tmp_path):
+    bag = tmp_path / 'bag'
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    run = subprocess.Popen([sys.executable, '-m', 'uam_clik.cli', 'run', 'fig12_acc', '--out', str(bag)], env=env,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        params = None
+        deadline = time.monotonic() + 120
+        while params is None and time.monotonic() < deadline:
+            time.sleep(0.5)
+            found = list((tmp_path / 'bag.logs').glob('clik.params.yaml'))
+            if found and bag.exists() and any(bag.glob('*.mcap')) and (found[0].parent / 'plant.log').exists() \
+                    and 'progress' in (found[0].parent / 'plant.log').read_text():
+                params = found[0]
+        assert params is not None, 'the run did not get going'
+        pid = int(subprocess.run(['pgrep', '-f', '--', f'--params-file {params}'], capture_output=True, text=True,
+                                 check=True).stdout.split()[0])
+        os.kill(pid, signal.SIGKILL)
+        out, err = run.communicate(timeout=120)
+    finally:
+        if run.poll() is None:
+            run.kill()
+    assert run.returncode == 1
+    assert 'node clik exited with code -9 during the run' in err
+    topics = read_topics(bag, 1e-3)
+    assert 0 < len(topics['/uam/state']['step']) < 8001
+    leftovers = subprocess.run(['pgrep', '-f', '--', str(params.parent)], capture_output=True, text=True)
+    assert leftovers.stdout.strip() == '', 'processes left behind'
+
+
+def test_parallel_runs_do_not_cross_talk(tmp_path):
+    # Two runs at once, with different seeds: if either saw the other's topics its plant
+    # would take foreign commands and its numbers would leave the in-process run's.
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    runs = [subprocess.Popen([sys.executable, '-m', 'uam_clik.cli', 'run', 'fig08_vel', *SHORT, '--seed', str(seed),
+                              '--out', str(tmp_path / f'bag{seed}')], env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True) for seed in (5, 6)]
+    outputs = [run.communicate(timeout=300) for run in runs]
+    for run, (out, err) in zip(runs, outputs):
+        assert run.returncode == 0, out + err
+    domains = {line.split('ROS_DOMAIN_ID=')[1].split(',')[0] for out, _ in outputs for line in out.splitlines()
+               if 'ROS_DOMAIN_ID=' in line}
+    assert len(domains) == 2
+    for seed in (5, 6):
+        assert_equal_to_in_process(tmp_path / f'bag{seed}')
+
+
+def test_list_scenarios():
+    result = uam('run', '--list')
+    assert result.returncode == 0
+    for name in ('fig07_vel_open', 'fig12_acc', 'fig14_acc_impulse'):
+        assert name in result.stdout
