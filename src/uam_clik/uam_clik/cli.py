@@ -90,7 +90,8 @@ def run(args: argparse.Namespace) -> int:
     print(f'uam run: {scenario.name} ({scenario.description}), {scenario.duration:g} s, seed {scenario.seed}')
     result = run_graph(data, scenario, bag, logs, repository_root(),
                        progress=lambda line: print(f'  {line}', flush=True), command_timeout_s=args.command_timeout)
-    print(f'uam run: bag {result.bag} ({result.wall_time:.1f} s wall, real-time factor {result.real_time_factor:.2f})')
+    print(f'uam run: bag {result.bag} (real-time factor {result.real_time_factor:.2f} while stepping; '
+          f'{result.wall_time:.1f} s wall with start-up)')
     if not result.completed:
         print(f'uam run: FAILED: {result.reason}', file=sys.stderr)
         return 1

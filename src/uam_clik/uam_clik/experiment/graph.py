@@ -42,12 +42,14 @@ class GraphRun:
     logs: Path
     completed: bool
     reason: str
-    wall_time: float
-    simulated_time: float
+    wall_time: float          # [s] the whole run, process start-up included
+    stepping_time: float      # [s] from the graph connecting to the last step
+    simulated_time: float     # [s]
 
     @property
     def real_time_factor(self) -> float:
-        return self.simulated_time / self.wall_time if self.wall_time > 0 else 0.0
+        """Simulated seconds per wall second while stepping."""
+        return self.simulated_time / self.stepping_time if self.stepping_time > 0 else 0.0
 
 
 def _section(data: dict[str, Any], name: str, cls: type) -> dict[str, Any]:
@@ -137,21 +139,26 @@ def run_graph(data: dict[str, Any], scenario: Scenario, bag: Path, logs: Path, r
                     [str(find_executable(package, node)), '--ros-args', '--params-file', str(params_path)],
                     env=env, stdout=log, stderr=subprocess.STDOUT)
                 log.close()
-            completed, reason, steps = _supervise(processes, logs, scenario, progress, stall_timeout_s)
+            completed, reason, steps, stepping = _supervise(processes, logs, scenario, progress, stall_timeout_s)
         finally:
             _stop_all(processes)
     wall = time.monotonic() - start
-    return GraphRun(bag, logs, completed, reason, wall, steps * scenario.dt)
+    return GraphRun(bag, logs, completed, reason, wall, stepping, steps * scenario.dt)
 
 
 def _supervise(processes, logs: Path, scenario: Scenario, progress, stall_timeout_s: float):
-    """Follow the run until the plant and the recorder are done, or something fails."""
+    """Follow the run until the plant and the recorder are done, or something fails.
+
+    Returns (completed, reason, steps reached, wall seconds spent stepping).
+    """
     plant_log = logs / 'plant.log'
     follower = _LogFollower(plant_log)
     steps, last_change, last_report = 0, time.monotonic(), 0.0
-    t0 = None
+    t0, stepped_in = None, None
     while True:
         time.sleep(0.2)
+        # Poll before reading the log, so that the lines of a plant that has just exited are all read.
+        plant_code = processes['plant'].poll()
         for line in follower.new_lines():
             if line.startswith('progress '):
                 steps = int(line.split()[1])
@@ -159,24 +166,30 @@ def _supervise(processes, logs: Path, scenario: Scenario, progress, stall_timeou
             elif line == 'graph connected':
                 t0 = time.monotonic()
                 progress('graph connected')
+            elif line.startswith('stepped '):
+                stepped_in = float(line.split()[-2])
         now = time.monotonic()
         if t0 is not None and now - last_report > 1.0 and steps:
             last_report = now
             progress(f't = {steps * scenario.dt:6.2f} / {scenario.duration:g} s simulated, '
                      f'real-time factor {steps * scenario.dt / (now - t0):.2f}')
-        plant_code = processes['plant'].poll()
+        # The plant's own measure once it has finished, the launcher's estimate until then.
+        stepping = stepped_in if stepped_in is not None else (now - t0 if t0 is not None else 0.0)
         for node, process in processes.items():
             code = process.poll()
             # The recorder exits 0 once it holds the whole run, possibly before the plant has exited.
             if code is None or node == 'plant' or (node == 'recorder' and code == 0):
                 continue
-            return False, f'node {node} exited with code {code} during the run:\n{_tail(logs / f"{node}.log")}', steps
+            reason = f'node {node} exited with code {code} during the run:\n{_tail(logs / f"{node}.log")}'
+            return False, reason, steps, stepping
         if plant_code is not None:
             if plant_code != 0:
-                return False, f'node plant exited with code {plant_code}:\n{_tail(plant_log)}', steps
-            return _wait_for_recorder(processes['recorder'], logs, scenario.steps)
+                return False, f'node plant exited with code {plant_code}:\n{_tail(plant_log)}', steps, stepping
+            completed, reason = _wait_for_recorder(processes['recorder'], logs)
+            return completed, reason, steps, stepping
         if now - last_change > stall_timeout_s:
-            return False, f'no progress for {stall_timeout_s:g} s (stuck at step {steps}):\n{_tail(plant_log)}', steps
+            reason = f'no progress for {stall_timeout_s:g} s (stuck at step {steps}):\n{_tail(plant_log)}'
+            return False, reason, steps, stepping
 
 
 class _LogFollower:
@@ -198,14 +211,14 @@ class _LogFollower:
         return complete.decode(errors='replace').splitlines()
 
 
-def _wait_for_recorder(recorder: subprocess.Popen, logs: Path, steps: int):
+def _wait_for_recorder(recorder: subprocess.Popen, logs: Path) -> tuple[bool, str]:
     try:
         code = recorder.wait(timeout=60.0)
     except subprocess.TimeoutExpired:
-        return False, f'recorder did not finish within 60 s after the plant:\n{_tail(logs / "recorder.log")}', steps
+        return False, f'recorder did not finish within 60 s after the plant:\n{_tail(logs / "recorder.log")}'
     if code != 0:
-        return False, f'recorder exited with code {code}:\n{_tail(logs / "recorder.log")}', steps
-    return True, 'completed', steps
+        return False, f'recorder exited with code {code}:\n{_tail(logs / "recorder.log")}'
+    return True, 'completed'
 
 
 def _stop_all(processes: dict[str, subprocess.Popen]) -> None:

@@ -94,6 +94,7 @@ class PlantNode(Node):
         self._joint: dict[int, JointCommand] = {}
         self._waiting_since = time.monotonic()
         self.started = False
+        self.started_at = 0.0
         self.finished = False
         self.failure: str | None = None
 
@@ -187,6 +188,7 @@ class PlantNode(Node):
             print(f'progress {sample.step} {self.steps}', flush=True)
         if sample.step >= self.steps:
             self.finished = True
+            print(f'stepped {self.steps} steps in {time.monotonic() - self.started_at:.6f} s', flush=True)
 
     def poll(self) -> bool:
         """True once the run is over (finished, failed, or a watchdog fired)."""
@@ -196,6 +198,7 @@ class PlantNode(Node):
         if not self.started:
             if self.graph_ready():
                 print('graph connected', flush=True)
+                self.started_at = time.monotonic()
                 self.start()
             elif waited > self.startup_timeout:
                 self.failure = (f'graph not connected after {self.startup_timeout:g} s: /uam/state has '

@@ -1,0 +1,43 @@
+"""Benchmark of the node graph: real-time factor (simulated s / wall s while stepping) of a
+scenario run through the graph with recording, median of several runs.
+
+Run: tools/in-env python bench/graph_rtf.py [--scenario fig12_acc] [--runs 3]
+Prints each run's figure and the median; nothing is asserted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import tempfile
+from pathlib import Path
+
+from uam_clik.cli import repository_root, scenario_path
+from uam_clik.experiment.graph import run_graph
+from uam_clik.experiment.scenario import load_scenario_data, scenario_from_mapping
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument('--scenario', default='fig12_acc')
+    parser.add_argument('--runs', type=int, default=3)
+    args = parser.parse_args()
+    data = load_scenario_data(scenario_path(args.scenario))
+    scenario = scenario_from_mapping(data)
+    factors = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(args.runs):
+            bag = Path(tmp) / f'run{i}'
+            result = run_graph(data, scenario, bag, Path(tmp) / f'run{i}.logs', repository_root(),
+                               progress=lambda line: None)
+            if not result.completed:
+                raise SystemExit(f'run {i} failed: {result.reason}')
+            factors.append(result.real_time_factor)
+            print(f'run {i}: {scenario.duration:g} s simulated in {result.stepping_time:.2f} s stepping '
+                  f'(real-time factor {result.real_time_factor:.3f}, {result.stepping_time / scenario.steps * 1e3:.2f} '
+                  f'ms per step; {result.wall_time:.1f} s with start-up)', flush=True)
+    print(f'{args.scenario}: median real-time factor {statistics.median(factors):.3f} over {args.runs} runs')
+
+
+if __name__ == '__main__':
+    main()
