@@ -20,46 +20,27 @@ from __future__ import annotations
 
 import numpy as np
 
-from uam_clik.clik import ClikOutput, ClikParams
-from uam_clik.momentum import MomentumPropagation, known_wrench
+from uam_clik.clik import ClikController, ClikOutput
 from uam_clik.singularity import robust_solve
 from uam_sim.model.kinematics import cross
 from uam_sim.model.newton_euler import zero_acceleration_terms
-from uam_sim.model.snapshot import snapshot
-from uam_sim.params import UamParams
 
 
-class AccelerationClik:
+class AccelerationClik(ClikController):
     algorithm = 'acceleration'
-
-    def __init__(self, params: ClikParams, model: UamParams, gravity_model: UamParams, q0: np.ndarray,
-                 dt: float) -> None:
-        self.params = params
-        self.model = model
-        self.gravity_model = gravity_model
-        self.dt = dt
-        self.q = q0.copy()
-        self.dq = np.zeros_like(q0)
-        self.momentum = MomentumPropagation()
-        self._last_wrench: tuple[np.ndarray, float, np.ndarray] | None = None
 
     def step(self, base_pose: np.ndarray, base_twist: np.ndarray, u1: float, u2: float,
              reference: tuple[np.ndarray, np.ndarray, np.ndarray]) -> ClikOutput:
         """One control step with the measured base state and the current thrust command."""
-        if self._last_wrench is not None:
-            self.momentum.advance(*self._last_wrench, self.dt)
+        terms = self._begin_step(base_pose, base_twist)
         x_des, v_des, a_des = reference
-        terms = snapshot(self.model, base_pose, self.q)
         hb, hbm = terms.hb, terms.hbm
-        if self.params.momentum_gain > 0.0:
-            self.momentum.correct(terms.momentum_rows @ np.concatenate([base_twist, self.dq]),
-                                  self.params.momentum_gain, self.dt)
         if self.params.base_velocity == 'measured':
             base_velocity = np.asarray(base_twist, dtype=float)
         else:
             base_velocity = np.linalg.solve(hb, self.momentum.h - hbm @ self.dq)    # Eq 26
         p = (hb @ base_velocity + hbm @ self.dq)[:2]
-        force, moment = known_wrench(self.gravity_model, base_pose, terms.cogs, u1, u2)
+        force, moment = self._known_wrench(base_pose, terms, u1, u2, base_velocity)
         h_dot = np.array([force[0], force[1], moment - cross(base_velocity[:2], p)])
         ee_acc0, h_dot0 = zero_acceleration_terms(self.model, base_pose, base_velocity, self.q, self.dq)
 
@@ -70,7 +51,6 @@ class AccelerationClik:
         solution = robust_solve(stacked, np.concatenate([h_dot - h_dot0, z2]),
                                 self.params.threshold, self.params.damping)
         ddq = solution.x[3:]
-        self._last_wrench = (force, moment, base_velocity[:2])
         self.q = self.q + self.dt * self.dq + 0.5 * self.dt ** 2 * ddq
         self.dq = self.dq + self.dt * ddq
         return ClikOutput(self.q, self.dq, ddq, error, solution.manipulability, solution.singular)

@@ -6,7 +6,9 @@ import dataclasses
 
 import numpy as np
 
-from uam_sim.params import ParameterError, check_number
+from uam_clik.momentum import MomentumPropagation, known_wrench
+from uam_sim.model.snapshot import Snapshot, snapshot
+from uam_sim.params import ParameterError, UamParams, check_number
 
 ALGORITHMS = ('velocity', 'acceleration')
 GRAVITY_MASSES = ('true', 'model')
@@ -65,3 +67,41 @@ class ClikOutput:
     @property
     def error_norm(self) -> float:
         return float(np.linalg.norm(self.error))
+
+
+class ClikController:
+    """State and momentum bookkeeping common to both algorithms.
+
+    The controller keeps its own joint angles and rates (starting at rest at q0) and the
+    momentum of Eq 14, advanced each step with the known wrench of the previous one.
+    """
+
+    algorithm = ''
+
+    def __init__(self, params: ClikParams, model: UamParams, gravity_model: UamParams, q0: np.ndarray,
+                 dt: float) -> None:
+        self.params = params
+        self.model = model
+        self.gravity_model = gravity_model
+        self.dt = dt
+        self.q = q0.copy()
+        self.dq = np.zeros_like(q0)
+        self.momentum = MomentumPropagation()
+        self._last_wrench: tuple[np.ndarray, float, np.ndarray] | None = None
+
+    def _begin_step(self, base_pose: np.ndarray, base_twist: np.ndarray) -> Snapshot:
+        """Advance the momentum by Eq 14 (and the optional correction); the model terms at q."""
+        if self._last_wrench is not None:
+            self.momentum.advance(*self._last_wrench, self.dt)
+        terms = snapshot(self.model, base_pose, self.q)
+        if self.params.momentum_gain > 0.0:
+            self.momentum.correct(terms.momentum_rows @ np.concatenate([base_twist, self.dq]),
+                                  self.params.momentum_gain, self.dt)
+        return terms
+
+    def _known_wrench(self, base_pose: np.ndarray, terms: Snapshot, u1: float, u2: float,
+                      base_velocity: np.ndarray) -> tuple[np.ndarray, float]:
+        """This step's known wrench (Eqs 15, 16), also kept for the next step's Eq 14."""
+        force, moment = known_wrench(self.gravity_model, base_pose, terms.cogs, u1, u2)
+        self._last_wrench = (force, moment, np.asarray(base_velocity[:2], dtype=float))
+        return force, moment

@@ -20,39 +20,20 @@ from __future__ import annotations
 
 import numpy as np
 
-from uam_clik.clik import ClikOutput, ClikParams
-from uam_clik.momentum import MomentumPropagation, known_wrench
+from uam_clik.clik import ClikController, ClikOutput
 from uam_clik.singularity import robust_solve
 from uam_sim.model.plant import joint_acceleration_from_velocity
-from uam_sim.model.snapshot import snapshot
-from uam_sim.params import UamParams
 
 
-class VelocityClik:
+class VelocityClik(ClikController):
     algorithm = 'velocity'
-
-    def __init__(self, params: ClikParams, model: UamParams, gravity_model: UamParams, q0: np.ndarray,
-                 dt: float) -> None:
-        self.params = params
-        self.model = model
-        self.gravity_model = gravity_model
-        self.dt = dt
-        self.q = q0.copy()
-        self.dq = np.zeros_like(q0)
-        self.momentum = MomentumPropagation()
-        self._last_wrench: tuple[np.ndarray, float, np.ndarray] | None = None
 
     def step(self, base_pose: np.ndarray, base_twist: np.ndarray, u1: float, u2: float,
              reference: tuple[np.ndarray, np.ndarray, np.ndarray]) -> ClikOutput:
         """One control step with the measured base state and the current thrust command."""
-        if self._last_wrench is not None:
-            self.momentum.advance(*self._last_wrench, self.dt)
+        terms = self._begin_step(base_pose, base_twist)
         x_des, v_des, _ = reference
         n = len(self.q)
-        terms = snapshot(self.model, base_pose, self.q)
-        if self.params.momentum_gain > 0.0:
-            self.momentum.correct(terms.momentum_rows @ np.concatenate([base_twist, self.dq]),
-                                  self.params.momentum_gain, self.dt)
         hb_inv = np.linalg.solve(terms.hb, np.column_stack([terms.hbm, self.momentum.h]))
         j_gen = terms.jm - terms.jb @ hb_inv[:, :n]
         error = x_des - terms.ee
@@ -60,8 +41,7 @@ class VelocityClik:
         solution = robust_solve(j_gen, rhs, self.params.threshold, self.params.damping)
         dq = solution.x
         ddq = joint_acceleration_from_velocity(dq, self.dq, self.dt)
-        force, moment = known_wrench(self.gravity_model, base_pose, terms.cogs, u1, u2)
-        self._last_wrench = (force, moment, np.asarray(base_twist[:2], dtype=float))
+        self._known_wrench(base_pose, terms, u1, u2, base_twist)
         self.q = self.q + 0.5 * self.dt * (self.dq + dq)
         self.dq = dq
         return ClikOutput(self.q, dq, ddq, error, solution.manipulability, solution.singular)
