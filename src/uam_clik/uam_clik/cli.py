@@ -9,9 +9,10 @@ import sys
 import time
 from pathlib import Path
 
-from uam_sim.graph.domain_id import reserved_domain_id
-from uam_sim.graph.executables import find_executable
 from uam_sim.params import ParameterError
+
+PAPER_SCENARIOS = ('fig07_vel_open', 'fig08_vel', 'fig09_vel_3dof', 'fig10_vel_impulse',
+                   'fig11_acc_open', 'fig12_acc', 'fig13_acc_3dof', 'fig14_acc_impulse')
 
 SMOKE_MESSAGES = 200
 
@@ -38,6 +39,8 @@ def scenario_path(name: str) -> Path:
 
 def smoke(args: argparse.Namespace) -> int:
     """Two node processes exchange /uam/state in a domain of their own."""
+    from uam_sim.graph.domain_id import reserved_domain_id
+    from uam_sim.graph.executables import find_executable
     with reserved_domain_id() as domain_id:
         env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
         env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
@@ -100,39 +103,102 @@ def run(args: argparse.Namespace) -> int:
 
 
 def score_summary(bag: Path, scenario) -> str:
-    from uam_clik.scoring.bag_reader import read_topics
-    from uam_clik.scoring.report import summarize
-    topics = read_topics(bag, scenario.dt)
-    r = summarize(scenario.name, scenario.claim, topics, scenario.dt, scenario.trajectory.t_path,
-                  [i.start for i in scenario.impulses], True, 'completed')
-    lines = [f'score of {bag.name} (end-effector error, true position vs reference):',
-             f'  path: max {r.path.max * 1e3:.3f} mm, rmse {r.path.rmse * 1e3:.3f} mm, '
-             f'{r.path.fraction_under:.1%} under 5 mm',
-             f'  hold: max {r.hold.max * 1e3:.3f} mm, rmse {r.hold.rmse * 1e3:.3f} mm']
-    if r.impulse is not None:
-        settle = 'never' if r.impulse.settling_time is None else f'{r.impulse.settling_time:.2f} s'
-        lines.append(f'  impulse at {r.impulse.start:g} s: peak {r.impulse.peak * 1e3:.2f} mm, '
-                     f'under 0.1 mm after {settle}')
-    lines.append(f'  base: max |x| {r.base["max_abs_x"]:.3f} m, x drift {r.base["x_drift"]:.3f} m')
-    return '\n'.join(lines)
+    from uam_clik.scoring.bag_reader import read_recording
+    from uam_clik.scoring.score import score_recording
+    from uam_clik.scoring.tables import score_table
+    return score_table(score_recording(read_recording(bag)))
+
+
+def score(args: argparse.Namespace) -> int:
+    """Score recorded runs offline (no ROS needed): tables, JSON, CSV, figures."""
+    import json
+
+    from uam_clik.scoring.bag_reader import BagError, read_recording
+    from uam_clik.scoring.score import score_recording
+    from uam_clik.scoring.tables import comparison_table, score_table, scores_csv
+    recordings, scores, failed = [], [], False
+    for bag in args.bags:
+        try:
+            recording = read_recording(bag)
+            result = score_recording(recording, args.threshold * 1e-3, args.band * 1e-3)
+        except BagError as error:
+            print(f'uam score: {error}', file=sys.stderr)
+            failed = True
+            continue
+        except Exception as error:  # a damaged bag must end in one line, never a traceback
+            print(f'uam score: {bag}: cannot be scored ({type(error).__name__}: {error})', file=sys.stderr)
+            failed = True
+            continue
+        recordings.append(recording)
+        scores.append(result)
+        print(score_table(result))
+    if len(scores) > 1:
+        print(comparison_table(scores, args.phase))
+    if args.json and scores:
+        _write(args.json, json.dumps([s.to_dict() for s in scores], indent=2, allow_nan=True) + '\n')
+    if args.csv and scores:
+        _write(args.csv, scores_csv(scores))
+    if args.plot and scores:
+        from uam_clik.scoring.figures import error_figure, overlay_figure, plane_figure
+        out = Path(args.plot)
+        out.mkdir(parents=True, exist_ok=True)
+        for recording, result in zip(recordings, scores):
+            stem = Path(result.bag).name
+            error_figure(recording, result, out / f'{stem}_error.png')
+            plane_figure(recording, result, out / f'{stem}_plane.png')
+        if len(scores) > 1:
+            overlay_figure(recordings, scores, out / 'comparison_error.png')
+        print(f'figures in {out}')
+    return 1 if failed else 0
+
+
+def _write(target: str, text: str) -> None:
+    if target == '-':
+        sys.stdout.write(text)
+    else:
+        Path(target).write_text(text)
 
 
 def reproduce(args: argparse.Namespace) -> int:
-    """Run the eight paper scenarios and write the results table."""
-    from uam_clik.experiment.runner import run_scenario
-    from uam_clik.experiment.scenario import load_scenario
+    """Run the eight paper scenarios (through the node graph unless --in-process), score them,
+    and write docs/results.md and docs/figures/."""
+    from uam_clik.experiment.scenario import load_scenario, load_scenario_data
     from uam_clik.scoring.report import NOTES, results_markdown, summarize
-    names = ['fig07_vel_open', 'fig08_vel', 'fig09_vel_3dof', 'fig10_vel_impulse',
-             'fig11_acc_open', 'fig12_acc', 'fig13_acc_3dof', 'fig14_acc_impulse']
     results = []
-    for i, name in enumerate(names, 1):
+    figures = Path(args.out).parent / 'figures'
+    bags = Path(args.bags) if args.bags else repository_root() / 'bags' / f'reproduce_{time.strftime("%Y%m%d-%H%M%S")}'
+    for i, name in enumerate(PAPER_SCENARIOS, 1):
         scenario = load_scenario(scenario_path(name))
-        print(f'[{i}/{len(names)}] {name} ({scenario.duration:g} s simulated, in-process)', flush=True)
-        record = run_scenario(scenario)
-        results.append(summarize(name, scenario.claim, record.topics, scenario.dt, scenario.trajectory.t_path,
-                                 [imp.start for imp in scenario.impulses], record.verdict.completed,
-                                 record.verdict.reason))
-    table = results_markdown(results, NOTES, 'in-process runner (`uam reproduce --in-process`), seed 1')
+        how = 'in-process' if args.in_process else 'node graph'
+        print(f'[{i}/{len(PAPER_SCENARIOS)}] {name}: {scenario.duration:g} s simulated ({how})', flush=True)
+        if args.in_process:
+            from uam_clik.experiment.runner import run_scenario
+            record = run_scenario(scenario)
+            topics, completed, reason = record.topics, record.verdict.completed, record.verdict.reason
+        else:
+            from uam_clik.experiment.graph import run_graph
+            from uam_clik.scoring.bag_reader import read_recording
+            from uam_clik.scoring.figures import error_figure, plane_figure
+            from uam_clik.scoring.score import score_recording
+            bag = bags / name
+            run = run_graph(load_scenario_data(scenario_path(name)), scenario, bag, bags / f'{name}.logs',
+                            repository_root(), progress=lambda line: print(f'    {line}', flush=True))
+            if not run.completed:
+                print(f'uam reproduce: {name} failed: {run.reason}', file=sys.stderr)
+                return 1
+            recording = read_recording(bag)
+            scored = score_recording(recording)
+            topics, completed, reason = recording.topics, scored.status == 'completed', scored.verdict
+            figures.mkdir(parents=True, exist_ok=True)
+            error_figure(recording, scored, figures / f'{name}_error.png')
+            plane_figure(recording, scored, figures / f'{name}_plane.png')
+            print(f'    real-time factor {run.real_time_factor:.2f}; bag {bag}', flush=True)
+        results.append(summarize(name, scenario.claim, topics, scenario.dt, scenario.trajectory.t_path,
+                                 [imp.start for imp in scenario.impulses], completed, reason))
+    source = ('in-process runner (`uam reproduce --in-process`), seed 1' if args.in_process else
+              f'the node graph with recording (`uam reproduce`), seed 1; bags in `{bags.name}/`, figures in '
+              '[figures/](figures/)')
+    table = results_markdown(results, NOTES, source)
     out = Path(args.out)
     text = out.read_text() if out.exists() else ''
     begin, end = '<!-- results:begin -->', '<!-- results:end -->'
@@ -166,10 +232,19 @@ def main(argv: list[str] | None = None) -> int:
                             help='seconds the plant waits for a step\'s commands before failing')
     run_parser.set_defaults(func=run)
     reproduce_parser = commands.add_parser('reproduce', help=reproduce.__doc__)
-    reproduce_parser.add_argument('--in-process', action='store_true', required=True,
-                                  help='run in one process (the node graph comes with `uam run`)')
+    reproduce_parser.add_argument('--in-process', action='store_true', help='run in one process, not the graph')
     reproduce_parser.add_argument('--out', default=str(repository_root() / 'docs' / 'results.md'))
+    reproduce_parser.add_argument('--bags', help='folder for the eight bags (default: bags/reproduce_<time>)')
     reproduce_parser.set_defaults(func=reproduce)
+    score_parser = commands.add_parser('score', help=score.__doc__)
+    score_parser.add_argument('bags', nargs='+', metavar='BAG', help='rosbag2 directories (or .mcap files)')
+    score_parser.add_argument('--json', metavar='FILE', help="write the scores as JSON ('-': stdout)")
+    score_parser.add_argument('--csv', metavar='FILE', help="write the scores as CSV ('-': stdout)")
+    score_parser.add_argument('--plot', metavar='DIR', help='write PNG figures into DIR')
+    score_parser.add_argument('--threshold', type=float, default=5.0, help='error threshold [mm] (default 5)')
+    score_parser.add_argument('--band', type=float, default=0.1, help='settling band [mm] (default 0.1)')
+    score_parser.add_argument('--phase', default='path', help='phase of the comparison table (default path)')
+    score_parser.set_defaults(func=score)
     args = parser.parse_args(argv)
     try:
         return args.func(args)
