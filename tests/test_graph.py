@@ -18,7 +18,7 @@ from rosbags.rosbag2 import Reader
 
 from uam_clik.experiment.runner import run_scenario
 from uam_clik.experiment.scenario import scenario_from_mapping
-from uam_clik.scoring.bag_reader import read_run_info, read_topics
+from uam_clik.scoring.bag_reader import read_recording, read_run_info, read_topics
 from uam_sim.graph.executables import find_executable
 
 ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
@@ -103,34 +103,53 @@ def test_plant_alone_says_what_is_missing(ros_env):
     assert '/uam/thrust 0 publishers' in result.stderr
 
 
-def test_killed_node_ends_the_run_and_leaves_a_readable_bag(tmp_path):
+def _kill_mid_run(tmp_path: Path, node: str) -> tuple[subprocess.Popen, str, Path]:
+    """Start `uam run fig12_acc`, SIGKILL `node` once the plant is stepping; (run, stderr, logs)."""
     bag = tmp_path / 'bag'
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     run = subprocess.Popen([sys.executable, '-m', 'uam_clik.cli', 'run', 'fig12_acc', '--out', str(bag)], env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    logs = tmp_path / 'bag.logs'
     try:
-        params = None
         deadline = time.monotonic() + 120
-        while params is None and time.monotonic() < deadline:
+        while time.monotonic() < deadline:
             time.sleep(0.5)
-            found = list((tmp_path / 'bag.logs').glob('clik.params.yaml'))
-            if found and bag.exists() and any(bag.glob('*.mcap')) and (found[0].parent / 'plant.log').exists() \
-                    and 'progress' in (found[0].parent / 'plant.log').read_text():
-                params = found[0]
-        assert params is not None, 'the run did not get going'
+            plant_log = logs / 'plant.log'
+            # Past the first 1 MiB chunk of the bag (about 0.7 s simulated).
+            if plant_log.exists() and 'progress 1500 ' in plant_log.read_text():
+                break
+        else:
+            pytest.fail('the run did not get going')
+        params = logs / f'{node}.params.yaml'
         pid = int(subprocess.run(['pgrep', '-f', '--', f'--params-file {params}'], capture_output=True, text=True,
                                  check=True).stdout.split()[0])
         os.kill(pid, signal.SIGKILL)
-        out, err = run.communicate(timeout=120)
+        _, err = run.communicate(timeout=120)
     finally:
         if run.poll() is None:
             run.kill()
+    leftovers = subprocess.run(['pgrep', '-f', '--', str(logs)], capture_output=True, text=True)
+    assert leftovers.stdout.strip() == '', 'processes left behind'
+    return run, err, bag
+
+
+def test_killed_node_ends_the_run_and_leaves_a_readable_bag(tmp_path):
+    run, err, bag = _kill_mid_run(tmp_path, 'clik')
     assert run.returncode == 1
     assert 'node clik exited with code -9 during the run' in err
-    topics = read_topics(bag, 1e-3)
-    assert 0 < len(topics['/uam/state']['step']) < 8001
-    leftovers = subprocess.run(['pgrep', '-f', '--', str(params.parent)], capture_output=True, text=True)
-    assert leftovers.stdout.strip() == '', 'processes left behind'
+    recording = read_recording(bag)
+    assert 0 < len(recording.topics['/uam/state']['step']) < 8001
+    assert recording.partial is not None and 'of 8000 steps recorded' in recording.partial
+
+
+def test_killed_recorder_leaves_a_bag_that_scores_as_partial(tmp_path):
+    # The harshest stop: the recorder itself dies, so no metadata.yaml and no MCAP summary.
+    run, err, bag = _kill_mid_run(tmp_path, 'recorder')
+    assert run.returncode == 1 and 'node recorder exited with code -9' in err
+    assert not (bag / 'metadata.yaml').exists()
+    result = uam('score', str(bag))
+    assert result.returncode == 0, result.stderr
+    assert 'partial: the .mcap ends early' in result.stdout or 'partial: the .mcap has no footer' in result.stdout
 
 
 def test_parallel_runs_do_not_cross_talk(tmp_path):
