@@ -55,7 +55,8 @@ def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
     result = uam('run', scenario, *SHORT, *extra, '--out', str(bag))
     assert result.returncode == 0, result.stdout + result.stderr
     assert 'graph connected' in result.stdout and 'real-time factor' in result.stdout
-    assert f'bag {bag}' in result.stdout and 'score of bag' in result.stdout
+    assert f'bag {bag}' in result.stdout and 'end-effector error [mm]' in result.stdout
+    assert f'scenario {scenario}' in result.stdout and ': completed' in result.stdout
     assert sorted(p.suffix for p in bag.iterdir()) == ['.mcap', '.yaml']
 
     with Reader(bag) as reader:
