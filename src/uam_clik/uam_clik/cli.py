@@ -98,11 +98,12 @@ def run(args: argparse.Namespace) -> int:
     if not result.completed:
         print(f'uam run: FAILED: {result.reason}', file=sys.stderr)
         return 1
-    print(score_summary(result.bag, scenario))
+    print(score_summary(result.bag))
     return 0
 
 
-def score_summary(bag: Path, scenario) -> str:
+def score_summary(bag: Path) -> str:
+    """The score table of a recorded run (what `uam score BAG` prints)."""
     from uam_clik.scoring.bag_reader import read_recording
     from uam_clik.scoring.score import score_recording
     from uam_clik.scoring.tables import score_table

@@ -195,6 +195,18 @@ class ModelErrorParams:
 T = TypeVar('T')
 
 
+def unflatten(values: Mapping[str, Any]) -> dict[str, Any]:
+    """{'a.b.c': 1} -> {'a': {'b': {'c': 1}}}: dotted parameter names as nested sections."""
+    nested: dict[str, Any] = {}
+    for name, value in values.items():
+        target = nested
+        parts = name.split('.')
+        for part in parts[:-1]:
+            target = target.setdefault(part, {})
+        target[parts[-1]] = value
+    return nested
+
+
 def from_mapping(cls: type[T], data: Mapping[str, Any] | None, prefix: str = '') -> T:
     """Build `cls` from a mapping, naming any unknown key with the allowed ones."""
     data = {} if data is None else data

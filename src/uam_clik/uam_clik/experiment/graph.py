@@ -28,7 +28,7 @@ from uam_sim.graph.domain_id import reserved_domain_id
 from uam_sim.graph.executables import find_executable
 from uam_sim.model.initial_condition import solve_initial_condition
 from uam_sim.nodes.parameters import flat_defaults, flatten
-from uam_sim.params import ModelErrorParams, NoiseParams, UamParams, WindParams
+from uam_sim.params import ModelErrorParams, NoiseParams, UamParams, WindParams, unflatten
 
 NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'), ('clik', 'uam_clik'),
          ('plant', 'uam_sim'))
@@ -84,14 +84,7 @@ def node_parameters(data: dict[str, Any], scenario: Scenario, bag: Path, run_inf
 
 
 def _params_file(path: Path, node: str, parameters: dict[str, Any]) -> None:
-    nested: dict[str, Any] = {}
-    for name, value in parameters.items():
-        target = nested
-        parts = name.split('.')
-        for part in parts[:-1]:
-            target = target.setdefault(part, {})
-        target[parts[-1]] = value
-    path.write_text(yaml.safe_dump({node: {'ros__parameters': nested}}, sort_keys=False))
+    path.write_text(yaml.safe_dump({node: {'ros__parameters': unflatten(parameters)}}, sort_keys=False))
 
 
 def git_revision(root: Path) -> str:

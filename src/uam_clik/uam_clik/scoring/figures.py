@@ -21,23 +21,17 @@ from uam_clik.scoring.bag_reader import Recording  # noqa: E402
 from uam_clik.scoring.metrics import ee_error  # noqa: E402
 from uam_clik.scoring.score import Score  # noqa: E402
 from uam_sim.model.kinematics import configuration  # noqa: E402
-from uam_sim.params import UamParams, from_mapping  # noqa: E402
+from uam_sim.params import UamParams, from_mapping, unflatten  # noqa: E402
 
 ARM_SNAPSHOTS = 5
 
 
 def plant_params(recording: Recording) -> UamParams:
     """The plant's parameters as the run used them (its node parameters)."""
-    nested: dict = {}
-    for name, value in (recording.run_info.get('node_parameters') or {}).get('plant', {}).items():
-        if not name.startswith('plant.'):
-            continue
-        parts = name.split('.')[1:]
-        target = nested
-        for part in parts[:-1]:
-            target = target.setdefault(part, {})
-        target[parts[-1]] = tuple(value) if isinstance(value, list) else value
-    return from_mapping(UamParams, nested, 'plant')
+    plant = (recording.run_info.get('node_parameters') or {}).get('plant', {})
+    values = {name: tuple(value) if isinstance(value, list) else value
+              for name, value in plant.items() if name.startswith('plant.')}
+    return from_mapping(UamParams, unflatten(values).get('plant', {}), 'plant')
 
 
 def error_figure(recording: Recording, score: Score, path: Path) -> Path:

@@ -15,7 +15,7 @@ from typing import Any
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
 from rclpy.node import Node
 
-from uam_sim.params import NESTED, from_mapping
+from uam_sim.params import NESTED, from_mapping, unflatten
 
 _TYPES = {bool: ParameterType.PARAMETER_BOOL, int: ParameterType.PARAMETER_INTEGER,
           float: ParameterType.PARAMETER_DOUBLE, str: ParameterType.PARAMETER_STRING}
@@ -80,12 +80,8 @@ def declare_section(node: Node, cls: type, prefix: str, descriptions: dict[str, 
 
 def read_section(node: Node, cls: type, prefix: str):
     """The dataclass from the node's parameters (raises ParameterError naming the key)."""
-    nested: dict[str, Any] = {}
+    values = {}
     for name in flat_defaults(cls, prefix):
         value = node.get_parameter(name).value
-        parts = name.split('.')[1:]
-        target = nested
-        for part in parts[:-1]:
-            target = target.setdefault(part, {})
-        target[parts[-1]] = tuple(value) if isinstance(value, (list, tuple, array.array)) else value
-    return from_mapping(cls, nested, prefix)
+        values[name] = tuple(value) if isinstance(value, (list, tuple, array.array)) else value
+    return from_mapping(cls, unflatten(values)[prefix], prefix)
