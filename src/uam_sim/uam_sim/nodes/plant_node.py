@@ -15,7 +15,6 @@ import sys
 import time
 
 import numpy as np
-import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.duration import Duration
 from rclpy.exceptions import ParameterUninitializedException
@@ -28,7 +27,7 @@ from uam_sim.disturbances.impulse import Impulse
 from uam_sim.model.initial_condition import solve_initial_condition
 from uam_sim.model.plant import PlantState
 from uam_sim.nodes.parameters import declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
+from uam_sim.nodes.runtime import GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds, stamp, step_of
 from uam_sim.params import ParameterError, UamParams, WindParams
 from uam_sim.simulation import PlantSample, PlantSimulation
@@ -214,28 +213,20 @@ class PlantNode(Node):
         return bool(self.finished or self.failure)
 
 
-def main(args=None) -> int:
-    rclpy.init(args=args)
-    try:
-        node = PlantNode()
-    except ParameterError as error:
-        print(f'plant: invalid parameter: {error}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        interrupted = spin_until_shutdown(node, done=node.poll)
-        if node.failure:
-            node.get_logger().fatal(node.failure)
-            print(f'plant: {node.failure}', file=sys.stderr)
-            return 1
-        if not interrupted:
-            for publisher in (node.clock_publisher, node.state_publisher, node.disturbance_publisher):
-                publisher.wait_for_all_acked(Duration(seconds=5.0))
-            node.get_logger().info(f'finished {node.steps} steps ({node.steps * node.dt:g} s simulated)')
-        return 0
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+def _finish(node: PlantNode, interrupted: bool) -> int:
+    if node.failure:
+        node.get_logger().fatal(node.failure)
+        print(f'plant: {node.failure}', file=sys.stderr)
+        return 1
+    if not interrupted:
+        for publisher in (node.clock_publisher, node.state_publisher, node.disturbance_publisher):
+            publisher.wait_for_all_acked(Duration(seconds=5.0))
+        node.get_logger().info(f'finished {node.steps} steps ({node.steps * node.dt:g} s simulated)')
+    return 0
+
+
+def main() -> int:
+    return run_node(PlantNode, 'plant', done=PlantNode.poll, finish=_finish)
 
 
 if __name__ == '__main__':

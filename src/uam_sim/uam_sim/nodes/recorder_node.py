@@ -12,7 +12,6 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import rclpy
 from ament_index_python.packages import get_package_share_directory
 from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
 from rclpy.node import Node
@@ -27,8 +26,9 @@ from uam_interfaces.msg import (
     ThrustCommand,
     UamState,
 )
-from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
+from uam_sim.nodes.runtime import GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.params import ParameterError
 from uam_sim.recording.bag import BagWriter, header_stamp_ns, project_typestore
 
 # A run of N steps has N + 1 messages on every topic: every node answers every state.
@@ -57,7 +57,9 @@ class RecorderNode(Node):
             description='YAML of the scenario, parameters, seed and git revision, stored in the bag'))
         path = self.get_parameter('bag_path').value
         if not path:
-            raise ValueError('bag_path: required (a directory that does not exist yet)')
+            raise ParameterError('bag_path: required (a directory that does not exist yet)')
+        if Path(path).exists():
+            raise ParameterError(f'bag_path: {path} exists already; a bag is never overwritten')
         self.steps = self.get_parameter('steps').value
         self.dt_ns = dt_nanoseconds(self.get_parameter('dt').value)
         run_info = self.get_parameter('run_info').value
@@ -90,30 +92,23 @@ class RecorderNode(Node):
     def complete(self) -> bool:
         return self.steps > 0 and all(count > self.steps for count in self.counts.values())
 
-    def close(self) -> None:
+    def destroy_node(self) -> None:
+        # However the node ends, the bag is closed: metadata.yaml and the MCAP summary written.
         self.bag.close()
         summary = ', '.join(f'{topic} {count}' for topic, count in self.counts.items())
         self.get_logger().info(f'closed {self.bag.path}: {summary}')
+        super().destroy_node()
 
 
-def main() -> int:
-    rclpy.init()
-    try:
-        node = RecorderNode()
-    except (ValueError, FileExistsError) as error:
-        print(f'recorder: {error}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    try:
-        spin_until_shutdown(node, done=lambda: node.complete)
-    finally:
-        node.close()
-        node.destroy_node()
-        rclpy.try_shutdown()
+def _finish(node: RecorderNode, interrupted: bool) -> int:
     if node.gaps:
         print(f'recorder: could not keep up, messages missing: {node.gaps}', file=sys.stderr)
         return 1
     return 0
+
+
+def main() -> int:
+    return run_node(RecorderNode, 'recorder', done=lambda node: node.complete, finish=_finish)
 
 
 if __name__ == '__main__':

@@ -56,8 +56,12 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
     return False
 
 
-def run_node(make_node: Callable[[], Node], name: str) -> int:
-    """main() of a node that runs until it is stopped: 2 on a bad parameter, else 0."""
+def run_node(make_node: Callable[[], Node], name: str, done: Callable[[Node], bool] | None = None,
+             finish: Callable[[Node, bool], int] | None = None) -> int:
+    """main() of a node: build it, spin until `done(node)` or a shutdown signal, then
+    `finish(node, interrupted)` gives the exit code (0 without one). A bad parameter
+    exits 2 with the message naming it. The node is destroyed whatever happens.
+    """
     rclpy.init()
     try:
         node = make_node()
@@ -66,8 +70,8 @@ def run_node(make_node: Callable[[], Node], name: str) -> int:
         rclpy.try_shutdown()
         return 2
     try:
-        spin_until_shutdown(node)
-        return 0
+        interrupted = spin_until_shutdown(node, done=(lambda: done(node)) if done else (lambda: False))
+        return finish(node, interrupted) if finish else 0
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
