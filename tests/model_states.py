@@ -24,3 +24,13 @@ def random_state(rng: np.random.Generator, n: int):
     base_pose = np.array([rng.normal(), rng.normal(), rng.uniform(-np.pi, np.pi)])
     q = rng.uniform(-np.pi, np.pi, n)
     return base_pose, q, rng.normal(size=3), rng.normal(size=n)
+
+
+def along(f, x: np.ndarray, direction: np.ndarray, h: float = 1e-6):
+    """Central difference d/ds f(x + s direction) at s = 0 (truncation error ~h^2 |f'''|)."""
+    return (f(x + h * direction) - f(x - h * direction)) / (2 * h)
+
+
+def gradient(f, x: np.ndarray, h: float = 1e-6) -> np.ndarray:
+    """Central differences along every coordinate, stacked on the first axis."""
+    return np.array([along(f, x, e, h) for e in np.eye(len(x))])

@@ -9,10 +9,9 @@ import pytest
 from uam_sim.model import dynamics as dyn, kinematics as kin
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, zero_acceleration_terms
 
-from model_states import params_for, random_state
+from model_states import along, gradient, params_for, random_state
 
 NS = [1, 2, 3, 6]
-H = 1e-6
 
 
 @pytest.mark.parametrize('n', NS)
@@ -68,7 +67,7 @@ def test_mass_matrix_rate_matches_finite_differences(n):
         def mass(x):
             return dyn.mass_matrix(params, x[:3], x[3:])
 
-        fd = (mass(xi + H * xi_dot) - mass(xi - H * xi_dot)) / (2 * H)
+        fd = along(mass, xi, xi_dot)
         np.testing.assert_allclose(dyn.mass_matrix_rate(params, base_pose, q, twist, dq), fd, atol=1e-7)
 
 
@@ -83,10 +82,9 @@ def test_momentum_rate_at_zero_acceleration(n):
         _, h_dot0 = zero_acceleration_terms(params, base_pose, twist, q, dq)
         h_dot = dyn.mass_matrix_rate(params, base_pose, q, twist, dq) @ np.concatenate([twist, dq])
         np.testing.assert_allclose(h_dot0, h_dot[:3], atol=1e-12)
-        shift = np.concatenate([twist, dq]) * H
-        ahead = dyn.momentum(params, base_pose + shift[:3], q + shift[3:], twist, dq)
-        behind = dyn.momentum(params, base_pose - shift[:3], q - shift[3:], twist, dq)
-        np.testing.assert_allclose(h_dot0, (ahead - behind) / (2 * H), atol=1e-7)
+        xi, xi_dot = np.concatenate([base_pose, q]), np.concatenate([twist, dq])
+        np.testing.assert_allclose(h_dot0, along(lambda x: dyn.momentum(params, x[:3], x[3:], twist, dq), xi, xi_dot),
+                                   atol=1e-7)
 
 
 def _kinetic(params, xi, xi_dot):
@@ -103,8 +101,7 @@ def test_bias_forces_satisfy_lagrange(n):
     for _ in range(5):
         base_pose, q, twist, dq = random_state(rng, n)
         xi, xi_dot = np.concatenate([base_pose, q]), np.concatenate([twist, dq])
-        dt_dxi = np.array([(_kinetic(params, xi + H * e, xi_dot) - _kinetic(params, xi - H * e, xi_dot)) / (2 * H)
-                           for e in np.eye(3 + n)])
+        dt_dxi = gradient(lambda x: _kinetic(params, x, xi_dot), xi)
         expected = dyn.mass_matrix_rate(params, base_pose, q, twist, dq) @ xi_dot - dt_dxi
         np.testing.assert_allclose(dyn.bias_forces(params, base_pose, q, twist, dq), expected, atol=1e-7)
         p = dyn.momentum(params, base_pose, q, twist, dq)[:2]
@@ -122,7 +119,7 @@ def test_gravity_forces_are_the_potential_gradient(n):
     def potential(x):
         return dyn.energy(params, x[:3], x[3:], zeros[:3], zeros[3:])
 
-    grad = np.array([(potential(xi + H * e) - potential(xi - H * e)) / (2 * H) for e in np.eye(3 + n)])
+    grad = gradient(potential, xi)
     np.testing.assert_allclose(dyn.gravity_forces(params, base_pose, q), grad, atol=1e-7)
 
 

@@ -9,12 +9,11 @@ from uam_sim.model import kinematics as kin
 from uam_sim.model.newton_euler import zero_acceleration_terms
 from uam_sim.params import UamParams
 
-from model_states import params_for, random_state
+from model_states import along, gradient, params_for, random_state
 
-# Central differences with step h have truncation error ~h^2 |f'''| ~ 1e-12 and
-# rounding error ~eps |f| / h ~ 1e-10 for h = 1e-6, so 1e-8 fails on any wrong term
-# (a wrong term is of order 0.01-1) and never on a right one.
-H = 1e-6
+# Central differences with step h = 1e-6 have truncation error ~h^2 |f'''| ~ 1e-12 and
+# rounding error ~eps |f| / h ~ 1e-10, so 1e-8 fails on any wrong term (a wrong term is
+# of order 0.01-1) and never on a right one.
 FD_TOL = 1e-8
 
 
@@ -50,8 +49,7 @@ def test_ee_jacobians_match_finite_differences(n):
     for _ in range(5):
         base_pose, q, _, _ = random_state(rng, n)
         xi = np.concatenate([base_pose, q])
-        fd = np.column_stack([(_ee(params, xi + H * e) - _ee(params, xi - H * e)) / (2 * H)
-                              for e in np.eye(3 + n)])
+        fd = gradient(lambda x: _ee(params, x), xi).T
         jb, jm = kin.ee_jacobians(params, base_pose, q)
         np.testing.assert_allclose(np.hstack([jb, jm]), fd, atol=FD_TOL)
 
@@ -65,7 +63,7 @@ def test_cog_jacobians_match_finite_differences(n):
     def cogs(x):
         return kin.configuration(params, x[:3], x[3:]).cogs
 
-    fd = np.stack([(cogs(xi + H * e) - cogs(xi - H * e)) / (2 * H) for e in np.eye(3 + n)], axis=-1)
+    fd = np.moveaxis(gradient(cogs, xi), 0, -1)
     np.testing.assert_allclose(kin.cog_jacobians(kin.configuration(params, base_pose, q)), fd, atol=FD_TOL)
 
 
@@ -81,7 +79,7 @@ def test_bias_acceleration_matches_finite_differences(n):
         def jac(x):
             return np.hstack(kin.ee_jacobians(params, x[:3], x[3:]))
 
-        fd = (jac(xi + H * xi_dot) - jac(xi - H * xi_dot)) / (2 * H) @ xi_dot
+        fd = along(jac, xi, xi_dot) @ xi_dot
         np.testing.assert_allclose(kin.ee_bias_acceleration(params, base_pose, q, twist, dq), fd, atol=1e-7)
         # Eq 27: the Newton-Euler forward recursion at zero acceleration gives the same term.
         ee_acc0, _ = zero_acceleration_terms(params, base_pose, twist, q, dq)
@@ -92,5 +90,5 @@ def test_ee_velocity_is_the_derivative_of_position():
     params = params_for(3)
     base_pose, q, twist, dq = random_state(np.random.default_rng(3), 3)
     xi, xi_dot = np.concatenate([base_pose, q]), np.concatenate([twist, dq])
-    fd = (_ee(params, xi + H * xi_dot) - _ee(params, xi - H * xi_dot)) / (2 * H)
+    fd = along(lambda x: _ee(params, x), xi, xi_dot)
     np.testing.assert_allclose(kin.ee_velocity(params, base_pose, q, twist, dq), fd, atol=FD_TOL)
