@@ -19,6 +19,7 @@ from rosbags.rosbag2 import Reader
 from uam_clik.experiment.runner import run_scenario
 from uam_clik.experiment.scenario import scenario_from_mapping
 from uam_clik.scoring.bag_reader import read_recording, read_run_info, read_topics
+from uam_clik.scoring.metrics import ee_error
 from uam_sim.graph.executables import find_executable
 
 ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
@@ -175,3 +176,23 @@ def test_list_scenarios():
     assert result.returncode == 0
     for name in ('fig07_vel_open', 'fig12_acc', 'fig14_acc_impulse'):
         assert name in result.stdout
+
+
+def test_nodes_started_by_hand_with_their_defaults(start_node, tmp_path):
+    # The README's `ros2 run` lines: every node on its defaults (the paper's Fig 12 setting
+    # without wind or noise seeds given) must form a working graph on its own.
+    bag = tmp_path / 'manual'
+    sim = ('-p', 'use_sim_time:=true')
+    recorder = start_node('uam_sim', 'recorder', *sim, '-p', f'bag_path:={bag}', '-p', 'steps:=200')
+    for package, name in (('uam_sim', 'sensor'), ('uam_sim', 'pid_hover'), ('uam_clik', 'clik')):
+        start_node(package, name, *sim)
+    plant = start_node('uam_sim', 'plant', *sim, '-p', 'steps:=200', '-p', 'state_subscribers:=3')
+    assert plant.wait(timeout=120) == 0, plant.stderr.read()
+    assert recorder.wait(timeout=60) == 0, recorder.stderr.read()
+    recording = read_recording(bag)
+    for topic in ('/uam/state', '/uam/measured', '/uam/thrust', '/uam/joint_command', '/uam/ee_reference'):
+        np.testing.assert_array_equal(recording.topics[topic]['step'], np.arange(201))
+    # The defaults agree with each other: the acceleration CLIK tracks its default circle from the
+    # plant's default start, within the paper's 4 mm despite the default noise and model error.
+    _, e = ee_error(recording.topics)
+    assert e.max() < 0.004
