@@ -175,6 +175,17 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
     assert set(data[0]['base']) == {'max_abs_x', 'max_abs_z', 'max_abs_pitch', 'x_drift', 'max_cog_offset'}
     assert set(data[0]['effort']) == {'u1', 'u2', 'joint_rate', 'joint_acceleration', 'joint_torque'}
     assert data[1]['phases']['path']['max'] == pytest.approx(0.004)
+    # Saved results tabulated by a second command (evo_res style): the same comparison table.
+    compared = subprocess.run([sys.executable, '-m', 'uam_clik.cli', 'compare', str(out)], capture_output=True,
+                              text=True, timeout=60)
+    assert compared.returncode == 0, compared.stderr
+    table = result.stdout[result.stdout.index('comparison of the path phase'):].split('\nfigures in')[0].strip()
+    assert compared.stdout.strip() == table
+    broken = tmp_path / 'broken.json'
+    broken.write_text('[{"schema_version": 99}]')
+    rejected = subprocess.run([sys.executable, '-m', 'uam_clik.cli', 'compare', str(broken)], capture_output=True,
+                              text=True, timeout=60)
+    assert rejected.returncode == 1 and 'schema_version 99' in rejected.stderr
     csv_lines = (tmp_path / 'scores.csv').read_text().splitlines()
     assert csv_lines[0] == 'bag,scenario,algorithm,seed,status,phase,max,rmse,mean,median,std,min,fraction_under'
     assert len(csv_lines) == 1 + 2 * 4

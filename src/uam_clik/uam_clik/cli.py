@@ -153,6 +153,25 @@ def score(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def compare(args: argparse.Namespace) -> int:
+    """Tabulate scores saved by `uam score --json` (one comparison table, like evo_res)."""
+    import json
+
+    from uam_clik.scoring.score import Score
+    from uam_clik.scoring.tables import comparison_table, scores_csv
+    scores = []
+    for path in args.results:
+        try:
+            scores += [Score.from_dict(item) for item in json.loads(Path(path).read_text())]
+        except (OSError, ValueError, KeyError, TypeError) as error:
+            print(f'uam compare: {path}: not a saved score ({type(error).__name__}: {error})', file=sys.stderr)
+            return 1
+    print(comparison_table(scores, args.phase))
+    if args.csv:
+        _write(args.csv, scores_csv(scores))
+    return 0
+
+
 def _write(target: str, text: str) -> None:
     if target == '-':
         sys.stdout.write(text)
@@ -246,6 +265,11 @@ def main(argv: list[str] | None = None) -> int:
     score_parser.add_argument('--band', type=float, default=0.1, help='settling band [mm] (default 0.1)')
     score_parser.add_argument('--phase', default='path', help='phase of the comparison table (default path)')
     score_parser.set_defaults(func=score)
+    compare_parser = commands.add_parser('compare', help=compare.__doc__)
+    compare_parser.add_argument('results', nargs='+', metavar='JSON', help='files written by uam score --json')
+    compare_parser.add_argument('--phase', default='path', help='phase to compare (default path)')
+    compare_parser.add_argument('--csv', metavar='FILE', help="also write them as CSV ('-': stdout)")
+    compare_parser.set_defaults(func=compare)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

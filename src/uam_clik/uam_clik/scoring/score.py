@@ -49,6 +49,18 @@ class Score:
         data['schema_version'] = SCHEMA_VERSION
         return data
 
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Score:
+        """A score saved by `uam score --json` (docs/scoring.md)."""
+        version = data.get('schema_version')
+        if version != SCHEMA_VERSION:
+            raise ValueError(f'schema_version {version!r}: this uam reads version {SCHEMA_VERSION}')
+        fields = {f.name for f in dataclasses.fields(cls)}
+        values = {key: value for key, value in data.items() if key in fields}
+        values['phases'] = {name: ErrorStats(**stats) for name, stats in data['phases'].items()}
+        values['impulses'] = [ImpulseResponse(**impulse) for impulse in data['impulses']]
+        return cls(**values)
+
 
 def _peak_rms(values: np.ndarray) -> dict[str, float]:
     magnitude = np.abs(values.reshape(len(values), -1)) if len(values) else np.zeros((0, 1))
