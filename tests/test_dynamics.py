@@ -8,6 +8,7 @@ import pytest
 
 from uam_sim.model import dynamics as dyn, kinematics as kin
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, zero_acceleration_terms
+from uam_sim.model.snapshot import snapshot
 
 from model_states import along, gradient, params_for, random_state
 
@@ -41,8 +42,9 @@ def test_mass_matrix_two_formulations(n):
                    for e in np.eye(3 + n)]
         h = dyn.mass_matrix(params, base_pose, q)
         np.testing.assert_allclose(np.array(columns).T, h, rtol=0, atol=1e-10)
-        config = kin.configuration(params, base_pose, q)
-        np.testing.assert_allclose(dyn.base_inertia(params, config), h[:3, :3], rtol=0, atol=1e-10)
+        # The composite body (snapshot.py: total mass, first moment, inertia about r_B), which the
+        # CLIK controllers use for H_b.
+        np.testing.assert_allclose(snapshot(params, base_pose, q).hb, h[:3, :3], rtol=0, atol=1e-10)
 
 
 @pytest.mark.parametrize('n', NS)

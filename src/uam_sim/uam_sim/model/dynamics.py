@@ -14,14 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from uam_sim.model.kinematics import (
-    Configuration,
-    cog_jacobians,
-    configuration,
-    link_rate_jacobian,
-    perp,
-    point_jacobian,
-)
+from uam_sim.model.kinematics import cog_jacobians, configuration, joint_velocities, link_rate_jacobian, perp
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, momentum_of
 from uam_sim.params import UamParams
 
@@ -46,20 +39,6 @@ def inertia_blocks(params: UamParams, base_pose, q) -> tuple[np.ndarray, np.ndar
     return h[:3, :3], h[:3, 3:], h[3:, 3:]
 
 
-def base_inertia(params: UamParams, config: Configuration) -> np.ndarray:
-    """H_b (3x3) from the composite body: total mass M, CoG offset d = r_G - r_B, and
-    the inertia about the base CoG. Momentum: p = M (v_B + pitch_rate perp(d))."""
-    masses = np.asarray(params.arm.masses)
-    total = params.total_mass
-    rel = config.cogs - config.base
-    d = masses @ rel / total
-    inertia = params.uav.inertia + float(np.sum(params.arm.inertias) + masses @ np.sum(rel ** 2, axis=1))
-    coupling = total * perp(d)
-    return np.array([[total, 0.0, coupling[0]],
-                     [0.0, total, coupling[1]],
-                     [coupling[0], coupling[1], inertia]])
-
-
 def momentum(params: UamParams, base_pose, q, base_twist, dq) -> np.ndarray:
     """h = H_b x_b_dot + H_bm q_dot = (p_x, p_z, K about the base CoG) (Eq 6)."""
     h = mass_matrix(params, base_pose, q)
@@ -82,7 +61,7 @@ def mass_matrix_rate(params: UamParams, base_pose, q, base_twist, dq) -> np.ndar
     xi_dot = np.concatenate([base_twist, dq])
     jv = cog_jacobians(config)
     v_cogs = jv @ xi_dot
-    v_joints = np.array([point_jacobian(config, config.joints[j], j) @ xi_dot for j in range(n)])
+    v_joints = joint_velocities(config, xi_dot)
     jv_dot = np.zeros_like(jv)
     jv_dot[:, :, 2] = perp(v_cogs - np.asarray(base_twist[:2]))
     lever_rate = perp(v_cogs[:, None, :] - v_joints[None, :, :]) * np.tril(np.ones((n, n)))[:, :, None]

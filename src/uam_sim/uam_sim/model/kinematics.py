@@ -109,6 +109,11 @@ def link_rate_jacobian(n: int) -> np.ndarray:
     return jac
 
 
+def joint_velocities(config: Configuration, xi_dot: np.ndarray) -> np.ndarray:
+    """Velocities (n, 2) of joints 1..n; joint j+1 is fixed to link j (joint 1 to the base)."""
+    return np.array([point_jacobian(config, config.joints[j], j) @ xi_dot for j in range(len(config.link_angles))])
+
+
 def ee_velocity(params: UamParams, base_pose, q, base_twist, dq) -> np.ndarray:
     """x_e_dot by Eq 3 (2,) [m/s]."""
     jb, jm = ee_jacobians(params, base_pose, q)
@@ -122,9 +127,8 @@ def ee_bias_acceleration(params: UamParams, base_pose, q, base_twist, dq) -> np.
     (newton_euler.zero_acceleration_terms computes the same by the forward recursion.)
     """
     config = configuration(params, base_pose, q)
-    n = params.arm.n
     xi_dot = np.concatenate([base_twist, dq])
-    v_ee = point_jacobian(config, config.ee, n) @ xi_dot
-    v_joints = np.array([point_jacobian(config, config.joints[j], j) @ xi_dot for j in range(n)])
+    v_ee = point_jacobian(config, config.ee, params.arm.n) @ xi_dot
+    v_joints = joint_velocities(config, xi_dot)
     v_base = np.asarray(base_twist[:2])
     return perp(v_ee - v_base) * base_twist[2] + dq @ perp(v_ee - v_joints)
