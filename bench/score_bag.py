@@ -32,11 +32,7 @@ def main() -> None:
         if bag is None:
             scenario = load_scenario(SCENARIO)
             record = run_scenario(scenario)
-            bag = write_bag(Path(tmp) / 'fig12_acc', record.topics, scenario.dt,
-                            {'scenario': {'name': scenario.name}, 'seed': scenario.seed,
-                             'node_parameters': {'plant': {'dt': scenario.dt, 'steps': scenario.steps},
-                                                 'clik': {'trajectory.t_path': scenario.trajectory.t_path,
-                                                          'clik.algorithm': scenario.clik.algorithm}}},
+            bag = write_bag(Path(tmp) / 'fig12_acc', record.topics, scenario.dt, record.run_info(),
                             scenario.clik.algorithm)
         reads, scores = [], []
         for _ in range(args.runs):

@@ -38,7 +38,7 @@ def assert_equal_to_in_process(bag: Path) -> None:
     # numbers agree to the last bit; the issue asks for 1e-9.
     scenario = scenario_from_mapping(read_run_info(bag)['scenario'])
     expected = run_scenario(scenario).topics
-    recorded = read_topics(bag, scenario.dt)
+    recorded = read_topics(bag)
     for topic, fields in expected.items():
         for name, values in fields.items():
             got = recorded[topic][name]
@@ -68,7 +68,7 @@ def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
     assert counts['/uam/run_info'] == 1
     assert set(counts[t] for t in ALL_TOPICS - {'/uam/run_info'}) == {501}
     assert np.all(np.diff(clock) == 1_000_000)            # 1 kHz, monotonic, no gaps
-    topics = read_topics(bag, 1e-3)
+    topics = read_topics(bag)
     np.testing.assert_array_equal(topics['/uam/state']['step'], np.arange(501))
     assert_equal_to_in_process(bag)
 

@@ -183,7 +183,8 @@ def reproduce(args: argparse.Namespace) -> int:
     """Run the eight paper scenarios (through the node graph unless --in-process), score them,
     and write docs/results.md and docs/figures/."""
     from uam_clik.experiment.scenario import load_scenario, load_scenario_data
-    from uam_clik.scoring.report import NOTES, results_markdown, summarize
+    from uam_clik.scoring.report import NOTES, experiment_result, results_markdown
+    from uam_clik.scoring.score import score_recording
     results = []
     figures = Path(args.out).parent / 'figures'
     bags = Path(args.bags) if args.bags else repository_root() / 'bags' / f'reproduce_{time.strftime("%Y%m%d-%H%M%S")}'
@@ -193,13 +194,11 @@ def reproduce(args: argparse.Namespace) -> int:
         print(f'[{i}/{len(PAPER_SCENARIOS)}] {name}: {scenario.duration:g} s simulated ({how})', flush=True)
         if args.in_process:
             from uam_clik.experiment.runner import run_scenario
-            record = run_scenario(scenario)
-            topics, completed, reason = record.topics, record.verdict.completed, record.verdict.reason
+            scored = score_recording(run_scenario(scenario).recording())
         else:
             from uam_clik.experiment.graph import run_graph
             from uam_clik.scoring.bag_reader import read_recording
             from uam_clik.scoring.figures import error_figure, plane_figure
-            from uam_clik.scoring.score import score_recording
             bag = bags / name
             run = run_graph(load_scenario_data(scenario_path(name)), scenario, bag, bags / f'{name}.logs',
                             repository_root(), progress=lambda line: print(f'    {line}', flush=True))
@@ -208,13 +207,11 @@ def reproduce(args: argparse.Namespace) -> int:
                 return 1
             recording = read_recording(bag)
             scored = score_recording(recording)
-            topics, completed, reason = recording.topics, scored.status == 'completed', scored.verdict
             figures.mkdir(parents=True, exist_ok=True)
             error_figure(recording, scored, figures / f'{name}_error.png')
             plane_figure(recording, scored, figures / f'{name}_plane.png')
             print(f'    real-time factor {run.real_time_factor:.2f}; bag {bag}', flush=True)
-        results.append(summarize(name, scenario.claim, topics, scenario.dt, scenario.trajectory.t_path,
-                                 [imp.start for imp in scenario.impulses], completed, reason))
+        results.append(experiment_result(scenario.claim, scored))
     source = ('in-process runner (`uam reproduce --in-process`), seed 1' if args.in_process else
               f'the node graph with recording (`uam reproduce`), seed 1; bags in `{bags.name}/`, figures in '
               '[figures/](figures/)')

@@ -16,11 +16,13 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 
 import numpy as np
 
 from uam_clik.algorithms import make_clik
 from uam_clik.experiment.scenario import Scenario
+from uam_clik.scoring.bag_reader import Recording
 from uam_clik.trajectory import Trajectory
 from uam_sim.control.pid_hover import PidHover
 from uam_sim.model.initial_condition import InitialCondition, solve_initial_condition
@@ -54,6 +56,19 @@ class RunRecord:
 
     def time(self, topic: str) -> np.ndarray:
         return self.topics[topic]['step'] * self.scenario.dt
+
+    def run_info(self) -> dict:
+        """The run info a graph recording stores, with the node parameters scoring reads."""
+        s = self.scenario
+        return {'scenario': {'name': s.name}, 'seed': s.seed,
+                'node_parameters': {'plant': {'dt': s.dt, 'steps': s.steps,
+                                              'impulses.start': [i.start for i in s.impulses]},
+                                    'clik': {'trajectory.t_path': s.trajectory.t_path,
+                                             'clik.algorithm': s.clik.algorithm}}}
+
+    def recording(self) -> Recording:
+        """This run as a Recording, scored like a bag (uam_clik.scoring.score)."""
+        return Recording(Path(self.scenario.name), self.topics, self.run_info(), self.scenario.dt, None)
 
 
 class _Recorder:

@@ -139,7 +139,7 @@ def _decode(store, raw: dict[str, list[tuple[int, bytes]]], types: dict[str, str
     return topics
 
 
-def read_topics(path: str | Path, dt: float | None = None) -> Topics:
+def read_topics(path: str | Path) -> Topics:
     """Every graph topic of a recorded run as arrays (see read_recording)."""
     return read_recording(path).topics
 

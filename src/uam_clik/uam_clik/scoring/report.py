@@ -8,7 +8,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from uam_clik.scoring.metrics import ErrorStats, ImpulseResponse, Topics, base_excursion, ee_error, impulse_response
+from uam_clik.scoring.metrics import ErrorStats, ImpulseResponse
+from uam_clik.scoring.score import Score
 
 
 @dataclasses.dataclass(frozen=True)
@@ -23,14 +24,11 @@ class ExperimentResult:
     base: dict[str, float]
 
 
-def summarize(name: str, claim: str, topics: Topics, dt: float, t_path: float, impulse_starts: Sequence[float],
-              completed: bool, reason: str) -> ExperimentResult:
-    steps, e = ee_error(topics)
-    t = steps * dt
-    on_path = t < t_path
-    impulse = impulse_response(t, e, impulse_starts[0]) if impulse_starts else None
-    return ExperimentResult(name, claim, completed, reason, ErrorStats.of(e[on_path]), ErrorStats.of(e[~on_path]),
-                            impulse, base_excursion(topics))
+def experiment_result(claim: str, score: Score) -> ExperimentResult:
+    """The figures the table shows, taken from the run's score."""
+    return ExperimentResult(score.scenario, claim, score.status == 'completed', score.verdict,
+                            score.phases['path'], score.phases['hold'],
+                            score.impulses[0] if score.impulses else None, score.base)
 
 
 def _mm(x: float) -> str:
