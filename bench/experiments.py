@@ -11,8 +11,8 @@ import statistics
 import time
 from pathlib import Path
 
-from uam_clik.experiment.runner import run_scenario
-from uam_clik.experiment.scenario import load_scenario
+from uam_bringup.runner import run_scenario
+from uam_bringup.scenario import load_scenario
 
 SCENARIOS = Path(__file__).resolve().parents[1] / 'config' / 'scenarios'
 

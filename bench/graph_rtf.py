@@ -12,9 +12,9 @@ import statistics
 import tempfile
 from pathlib import Path
 
-from uam_clik.cli import repository_root, scenario_path
-from uam_clik.experiment.graph import run_graph
-from uam_clik.experiment.scenario import load_scenario_data, scenario_from_mapping
+from uam_bringup.cli import repository_root, scenario_path
+from uam_bringup.launcher import run_graph
+from uam_bringup.scenario import load_scenario_data, scenario_from_mapping
 
 
 def main() -> None:

@@ -13,11 +13,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from uam_clik.experiment.runner import run_scenario
-from uam_clik.experiment.scenario import load_scenario
-from uam_clik.scoring.bag_export import write_bag
-from uam_clik.scoring.bag_reader import read_recording
-from uam_clik.scoring.score import score_recording
+from uam_bringup.runner import run_scenario
+from uam_bringup.scenario import load_scenario
+from uam_bringup.scoring.bag_export import write_bag
+from uam_bringup.scoring.bag_reader import read_recording
+from uam_bringup.scoring.score import score_recording
 
 SCENARIO = Path(__file__).resolve().parents[1] / 'config' / 'scenarios' / 'fig12_acc.yaml'
 

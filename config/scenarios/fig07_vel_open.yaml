@@ -1,13 +1,16 @@
 # Fig 7: velocity-level CLIK, open loop (K_P = 0), 2-DOF circle, all disturbances
 name: fig07_vel_open
 description: "Fig 7: velocity-level CLIK, open loop (K_P = 0), 2-DOF circle, all disturbances"
-claim: "fails to track (error grows)"
+claim:
+  text: "fails to track (error grows)"
+  min_error: 0.02                # [m] "the error grows": beyond 20 mm, larger in the hold
 seed: 1            # the same wind and noise realization in every paper scenario (Sec 5)
 dt: 0.001
 clik: {algorithm: velocity, kp: 0.0}
+initial:
+  ee_start: [-0.12941, -0.49902]   # aligned 2-DOF posture, link 1 at -75 deg (docs/controllers.md)
 trajectory:
   shape: circle
-  start: [-0.12941, -0.49902]   # aligned 2-DOF posture, link 1 at -75 deg (docs/controllers.md)
   diameter: 0.15
   center_angle: 1.5707963267948966   # centre above the start
   t_path: 7.0

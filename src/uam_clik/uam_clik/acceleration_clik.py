@@ -20,19 +20,22 @@ from __future__ import annotations
 
 import numpy as np
 
-from uam_clik.clik import ClikController, ClikOutput
+from uam_clik.controller import ClikController, ClikOutput
+from uam_clik.momentum import known_wrench
 from uam_clik.singularity import robust_solve
-from uam_sim.model.kinematics import cross
-from uam_sim.model.newton_euler import zero_acceleration_terms
+from uam_clik.trajectory import Reference
+from uam_sim.control.pid_hover import Thrust
+from uam_sim.model.newton_euler import cross, zero_acceleration_terms
+from uam_sim.sensors.noise import BaseState
 
 
 class AccelerationClik(ClikController):
     algorithm = 'acceleration'
+    default_threshold = 1e-2     # about 2 % of w(Eq 23's matrix) = 0.72 at the paper's start posture
 
-    def step(self, base_pose: np.ndarray, base_twist: np.ndarray, u1: float, u2: float,
-             reference: tuple[np.ndarray, np.ndarray, np.ndarray]) -> ClikOutput:
-        """One control step with the measured base state and the current thrust command."""
-        terms = self._begin_step(base_pose, base_twist)
+    def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
+        terms = self._begin_step(measured)
+        base_pose, base_twist = measured
         x_des, v_des, a_des = reference
         hb, hbm = terms.hb, terms.hbm
         if self.params.base_velocity == 'measured':
@@ -40,7 +43,8 @@ class AccelerationClik(ClikController):
         else:
             base_velocity = np.linalg.solve(hb, self.momentum.h - hbm @ self.dq)    # Eq 26
         p = (hb @ base_velocity + hbm @ self.dq)[:2]
-        force, moment = self._known_wrench(base_pose, terms, u1, u2, base_velocity)
+        force, moment = known_wrench(self.gravity_model, base_pose, terms.cogs, *thrust)
+        self._keep_wrench(force, moment, base_velocity)
         h_dot = np.array([force[0], force[1], moment - cross(base_velocity[:2], p)])
         ee_acc0, h_dot0 = zero_acceleration_terms(self.model, base_pose, base_velocity, self.q, self.dq)
 

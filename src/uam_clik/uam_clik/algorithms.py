@@ -1,18 +1,28 @@
-"""The CLIK algorithms by name: swapping the controller is a parameter change."""
+"""The CLIK algorithms by name: the one registry that parameter validation, the nodes
+and the command line take their names from. Swapping the controller is a parameter
+change."""
 
 from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from uam_clik.acceleration_clik import AccelerationClik
-from uam_clik.clik import ClikParams
+from uam_clik.controller import ClikController
 from uam_clik.velocity_clik import VelocityClik
 from uam_sim.params import UamParams
 
-CONTROLLERS = {'velocity': VelocityClik, 'acceleration': AccelerationClik}
+if TYPE_CHECKING:
+    from uam_clik.params import ClikParams
+
+CONTROLLERS: dict[str, type[ClikController]] = {cls.algorithm: cls for cls in (VelocityClik, AccelerationClik)}
+ALGORITHMS = tuple(CONTROLLERS)
 
 
-def make_clik(params: ClikParams, model: UamParams, gravity_model: UamParams, q0, dt: float):
+def make_clik(params: ClikParams, model: UamParams, gravity_model: UamParams, q0: Sequence[float],
+              dt: float) -> ClikController:
     """The controller named by params.algorithm, starting at rest at q0.
 
     `model` holds the controller's (perturbed) inertial parameters; `gravity_model`

@@ -12,7 +12,7 @@ Euler, forces of the previous step):
     p_k = p_{k-1} + f_ext,k-1 dt
     K_k = K_{k-1} + (-v_B,k-1 x p_{k-1} + m_ext,k-1) dt
 
-Which masses the gravity terms use is a choice (REFERENCE.md): by default the true
+Which masses the gravity terms use is a choice (docs/conventions.md): by default the true
 ones (gravity "can be predicted with good accuracy"); the controller's perturbed
 ones are the option, which leaves a phantom net force (thrust balances the true
 weight) that the propagation integrates.

@@ -11,10 +11,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
+from typing import NamedTuple
 
 import numpy as np
 
-from uam_sim.params import ParameterError, check_number, vector
+from uam_sim.params import ParameterError, check_number
 
 PROFILES = ('quintic', 'trapezoidal', 'cycloidal')
 SHAPES = ('circle', 'line', 'hold')
@@ -69,7 +71,6 @@ class TrajectoryParams:
     """The scenario's `trajectory` section."""
 
     shape: str = 'circle'
-    start: tuple[float, float] = (-0.12941, -0.49902)  # end-effector start [m] (docs/controllers.md)
     t_path: float = 7.0                               # [s]
     t_post: float = 1.0                               # [s]
     profile: str = 'quintic'
@@ -82,7 +83,6 @@ class TrajectoryParams:
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
             raise ParameterError(f"trajectory.shape: {self.shape!r} is not one of {', '.join(SHAPES)}")
-        object.__setattr__(self, 'start', vector('trajectory.start', self.start, 2))
         check_number('trajectory.t_path', self.t_path, 0.0, None, low_open=True)
         check_number('trajectory.t_post', self.t_post, 0.0, None)
         check_number('trajectory.diameter', self.diameter, 0.0, 10.0, low_open=True)
@@ -98,22 +98,31 @@ class TrajectoryParams:
         return self.t_path + self.t_post
 
 
-class Trajectory:
-    """x_e,des(t), its velocity and acceleration (2,) each."""
+class Reference(NamedTuple):
+    """The desired end-effector motion at one instant (the /uam/ee_reference fields)."""
 
-    def __init__(self, params: TrajectoryParams) -> None:
+    position: np.ndarray        # x_e,des (2,) [m]
+    velocity: np.ndarray        # (2,) [m/s]
+    acceleration: np.ndarray    # (2,) [m/s^2]
+
+
+class Trajectory:
+    """x_e,des(t), its velocity and acceleration (2,) each, from `start` (the end-effector
+    at t = 0, initial.ee_start)."""
+
+    def __init__(self, params: TrajectoryParams, start: Sequence[float]) -> None:
         self.params = params
         self.abscissa = Abscissa(params.t_path, params.profile)
-        self._start = np.asarray(params.start)
+        self._start = np.array(start, dtype=float)
 
-    def __call__(self, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def __call__(self, t: float) -> Reference:
         p = self.params
         s, ds, dds = self.abscissa(t)
         if p.shape == 'hold':
-            return self._start.copy(), np.zeros(2), np.zeros(2)
+            return Reference(self._start.copy(), np.zeros(2), np.zeros(2))
         if p.shape == 'line':
             u = np.array([math.cos(p.line_angle), math.sin(p.line_angle)])
-            return self._start + p.length * s * u, p.length * ds * u, p.length * dds * u
+            return Reference(self._start + p.length * s * u, p.length * ds * u, p.length * dds * u)
         radius = p.diameter / 2
         center = self._start + radius * np.array([math.cos(p.center_angle), math.sin(p.center_angle)])
         sense = -1.0 if p.clockwise else 1.0
@@ -121,5 +130,5 @@ class Trajectory:
         phi, dphi, ddphi = phi0 + sense * 2 * math.pi * s, sense * 2 * math.pi * ds, sense * 2 * math.pi * dds
         radial = np.array([math.cos(phi), math.sin(phi)])
         tangent = np.array([-radial[1], radial[0]])
-        return (center + radius * radial, radius * dphi * tangent,
-                radius * (ddphi * tangent - dphi ** 2 * radial))
+        return Reference(center + radius * radial, radius * dphi * tangent,
+                         radius * (ddphi * tangent - dphi ** 2 * radial))

@@ -20,18 +20,22 @@ from __future__ import annotations
 
 import numpy as np
 
-from uam_clik.clik import ClikController, ClikOutput
+from uam_clik.controller import ClikController, ClikOutput
+from uam_clik.momentum import known_wrench
 from uam_clik.singularity import robust_solve
+from uam_clik.trajectory import Reference
+from uam_sim.control.pid_hover import Thrust
 from uam_sim.model.plant import joint_acceleration_from_velocity
+from uam_sim.sensors.noise import BaseState
 
 
 class VelocityClik(ClikController):
     algorithm = 'velocity'
+    default_threshold = 1e-3     # about 2 % of w(J_gen) = 0.045 at the paper's start posture
 
-    def step(self, base_pose: np.ndarray, base_twist: np.ndarray, u1: float, u2: float,
-             reference: tuple[np.ndarray, np.ndarray, np.ndarray]) -> ClikOutput:
-        """One control step with the measured base state and the current thrust command."""
-        terms = self._begin_step(base_pose, base_twist)
+    def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
+        terms = self._begin_step(measured)
+        base_pose, base_twist = measured
         x_des, v_des, _ = reference
         n = len(self.q)
         hb_inv = np.linalg.solve(terms.hb, np.column_stack([terms.hbm, self.momentum.h]))
@@ -41,7 +45,7 @@ class VelocityClik(ClikController):
         solution = robust_solve(j_gen, rhs, self.params.threshold, self.params.damping)
         dq = solution.x
         ddq = joint_acceleration_from_velocity(dq, self.dq, self.dt)
-        self._known_wrench(base_pose, terms, u1, u2, base_twist)
+        self._keep_wrench(*known_wrench(self.gravity_model, base_pose, terms.cogs, *thrust), base_twist)
         self.q = self.q + 0.5 * self.dt * (self.dq + dq)
         self.dq = dq
         return ClikOutput(self.q, dq, ddq, error, solution.manipulability, solution.singular)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import typing
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, TypeVar
@@ -207,24 +208,54 @@ def unflatten(values: Mapping[str, Any]) -> dict[str, Any]:
     return nested
 
 
+def nested_sections(cls: type) -> dict[str, type]:
+    """The fields of the dataclass `cls` that are dataclasses themselves, by their annotations."""
+    hints = typing.get_type_hints(cls)
+    return {f.name: hints[f.name] for f in dataclasses.fields(cls)
+            if isinstance(hints[f.name], type) and dataclasses.is_dataclass(hints[f.name])}
+
+
 def from_mapping(cls: type[T], data: Mapping[str, Any] | None, prefix: str = '') -> T:
-    """Build `cls` from a mapping, naming any unknown key with the allowed ones."""
+    """Build the dataclass `cls` from a mapping, naming any unknown key with the allowed ones."""
     data = {} if data is None else data
     if not isinstance(data, Mapping):
         raise ParameterError(f'{prefix or cls.__name__}: expected a mapping, got {data!r}')
-    fields = {f.name: f for f in dataclasses.fields(cls)}
-    unknown = sorted(set(data) - set(fields))
+    fields = [f.name for f in dataclasses.fields(cls)]  # type: ignore[arg-type]
+    unknown = sorted(set(data) - set(fields), key=str)
     if unknown:
         where = f'{prefix}.' if prefix else ''
         raise ParameterError(f"unknown key {where}{unknown[0]}; allowed: {', '.join(fields)}")
+    sections = nested_sections(cls)
     kwargs = {}
     for name, value in data.items():
-        nested = NESTED.get((cls, name))
+        nested = sections.get(name)
         kwargs[name] = from_mapping(nested, value, f'{prefix}.{name}' if prefix else name) if nested else value
     return cls(**kwargs)
 
 
-NESTED = {(UamParams, 'uav'): UavParams, (UamParams, 'arm'): ArmParams}
+def to_mapping(instance: Any) -> dict[str, Any]:
+    """A dataclass as plain YAML data (tuples as lists); from_mapping reads it back."""
+    def plain(value: Any) -> Any:
+        if isinstance(value, dict):
+            return {key: plain(v) for key, v in value.items()}
+        if isinstance(value, (list, tuple)):
+            return [plain(v) for v in value]
+        return value
+    return plain(dataclasses.asdict(instance))
+
+
+def flat_parameters(instance: Any, prefix: str) -> dict[str, Any]:
+    """{'prefix.field.leaf': value} for every leaf of the dataclass `instance`: the ROS 2
+    parameters of a section (tuples as lists of floats, the type a parameter file declares)."""
+    values: dict[str, Any] = {}
+    sections = nested_sections(type(instance))
+    for field in dataclasses.fields(instance):
+        name, value = f'{prefix}.{field.name}', getattr(instance, field.name)
+        if field.name in sections:
+            values.update(flat_parameters(value, name))
+        else:
+            values[name] = [float(v) for v in value] if isinstance(value, tuple) else value
+    return values
 
 
 @dataclasses.dataclass(frozen=True)
@@ -235,10 +266,6 @@ class PlantConfig:
     wind: WindParams = dataclasses.field(default_factory=WindParams)
     noise: NoiseParams = dataclasses.field(default_factory=NoiseParams)
     model_error: ModelErrorParams = dataclasses.field(default_factory=ModelErrorParams)
-
-
-NESTED.update({(PlantConfig, 'plant'): UamParams, (PlantConfig, 'wind'): WindParams,
-                (PlantConfig, 'noise'): NoiseParams, (PlantConfig, 'model_error'): ModelErrorParams})
 
 
 def load_plant_config(path: str | Path) -> PlantConfig:

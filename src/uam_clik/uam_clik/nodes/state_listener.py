@@ -1,4 +1,4 @@
-"""Count `/uam/state` messages and exit: the other end of `uam_sim state_talker`.
+"""Count state messages (uam_sim.topics.STATE) and exit: the other end of `uam_sim state_talker`.
 
 Exits 0 after `expected` messages arrived in order, 1 with a message saying what
 did not arrive when `timeout_s` passes first; 0 when stopped by SIGINT or SIGTERM.
@@ -13,7 +13,8 @@ import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 
-from uam_interfaces.msg import UamState
+from uam_sim.nodes.messages import message_class
+from uam_sim.topics import STATE
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
 
 
@@ -30,9 +31,9 @@ class StateListener(Node):
         self.expected = self.get_parameter('expected').value
         self.timeout_s = self.get_parameter('timeout_s').value
         self.steps: list[int] = []
-        self.create_subscription(UamState, '/uam/state', self._on_state, GRAPH_QOS)
+        self.subscription = self.create_subscription(message_class(STATE), STATE.name, self._on_state, GRAPH_QOS)
 
-    def _on_state(self, msg: UamState) -> None:
+    def _on_state(self, msg) -> None:
         self.steps.append(msg.step)
 
     @property
@@ -51,12 +52,12 @@ def main(args=None) -> int:
             return 0
         if not node.finished:
             print(f'state_listener: received {len(node.steps)} of {node.expected} '
-                  f'/uam/state messages within {node.timeout_s} s', file=sys.stderr)
+                  f'{node.subscription.topic_name} messages within {node.timeout_s} s', file=sys.stderr)
             return 1
         if node.steps[:node.expected] != list(range(node.expected)):
             print(f'state_listener: steps out of order: {node.steps[:20]}', file=sys.stderr)
             return 1
-        print(f'state_listener: received {node.expected} /uam/state messages')
+        print(f'state_listener: received {node.expected} {node.subscription.topic_name} messages')
         return 0
     finally:
         node.destroy_node()

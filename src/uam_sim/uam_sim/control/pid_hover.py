@@ -5,15 +5,24 @@
 
 x is not controlled (the base is under-actuated). The feed-forward U1_ff (the
 total weight) and U2_ff (the gravity moment of the initial configuration) make
-t = 0 an equilibrium (REFERENCE.md); the references are the initial z and pitch.
+t = 0 an equilibrium (docs/conventions.md); the references are the initial z and pitch.
 The integrals accumulate by the rectangle rule, the current error included.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Sequence
+from typing import NamedTuple
 
 from uam_sim.params import check_number
+
+
+class Thrust(NamedTuple):
+    """The hover command of one step (the /uam/thrust fields)."""
+
+    u1: float    # thrust along the body z axis [N]
+    u2: float    # torque on the base [N m]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -45,7 +54,7 @@ class PidHover:
         self.integral_z = 0.0
         self.integral_pitch = 0.0
 
-    def update(self, base_pose, base_twist, dt: float) -> tuple[float, float]:
+    def update(self, base_pose: Sequence[float], base_twist: Sequence[float], dt: float) -> Thrust:
         """(U1 [N], U2 [N m]) for the base pose (x, z, pitch) and twist (vx, vz, pitch_rate)."""
         g = self.gains
         ez = float(base_pose[1]) - self.z_ref
@@ -55,4 +64,4 @@ class PidHover:
         vz, pitch_rate = float(base_twist[1]), float(base_twist[2])
         u1 = self.u1_feedforward - g.kp_z * ez - g.kd_z * vz - g.ki_z * self.integral_z
         u2 = self.u2_feedforward - g.kp_pitch * ep - g.kd_pitch * pitch_rate - g.ki_pitch * self.integral_pitch
-        return u1, u2
+        return Thrust(u1, u2)

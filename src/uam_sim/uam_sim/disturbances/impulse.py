@@ -67,6 +67,9 @@ def ee_force(impulses: Iterable[Impulse], t: float) -> np.ndarray:
     return total
 
 
-def impulses_from_list(items: Iterable[Mapping[str, Any]] | None) -> tuple[Impulse, ...]:
-    """Impulses from a YAML list of mappings (unknown keys are errors)."""
-    return tuple(from_mapping(Impulse, item, f'impulses[{i}]') for i, item in enumerate(items or ()))
+def impulses_from_list(items: Iterable[Mapping[str, Any] | Impulse] | None) -> tuple[Impulse, ...]:
+    """Impulses from a YAML list of mappings (unknown keys are errors), or Impulses as they are."""
+    if items is not None and (isinstance(items, (str, bytes, Mapping)) or not hasattr(items, '__iter__')):
+        raise ParameterError(f'impulses: expected a list of impulses, got {items!r}')
+    return tuple(item if isinstance(item, Impulse) else from_mapping(Impulse, item, f'impulses[{i}]')
+                 for i, item in enumerate(items or ()))

@@ -6,19 +6,36 @@ hover equilibrium.
 from __future__ import annotations
 
 import dataclasses
+import math
+from collections.abc import Sequence
 
 import numpy as np
 from scipy.optimize import least_squares
 
-from uam_sim.model.dynamics import gravity_forces
-from uam_sim.model.kinematics import configuration, ee_jacobians, system_cog
-from uam_sim.params import UamParams
+from uam_sim.model.newton_euler import generalized_forces, positions, system_cog
+from uam_sim.model.snapshot import snapshot
+from uam_sim.params import ParameterError, UamParams, vector
 
 ALIGNMENT_TOLERANCE = 0.005     # [m], the paper's +-5 mm
 SINGULAR_MANIPULABILITY = 1e-3  # sqrt(det(J J^T)) [m^2] below which a start counts as singular
 
 
-class InitialConditionError(ValueError):
+@dataclasses.dataclass(frozen=True)
+class InitialParams:
+    """Where a run starts: a scenario's `initial` section (docs/controllers.md)."""
+
+    ee_start: tuple[float, float] = (-0.12941, -0.49902)    # end-effector at t = 0, the path's start [m]
+    base_pose: tuple[float, float, float] = (0.0, 0.0, 0.0)  # (x [m], z [m], pitch [rad]) at t = 0
+    q: tuple[float, ...] = ()                              # joint angles at t = 0 [rad]; empty: solved
+                                                           # for ee_start with the CoGs aligned (Sec 4)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, 'ee_start', vector('initial.ee_start', self.ee_start, 2))
+        object.__setattr__(self, 'base_pose', vector('initial.base_pose', self.base_pose, 3))
+        object.__setattr__(self, 'q', vector('initial.q', self.q))
+
+
+class InitialConditionError(ParameterError):
     """No admissible initial configuration exists for the requested start point."""
 
 
@@ -33,19 +50,44 @@ class InitialCondition:
 
 
 def _residual(params: UamParams, base_pose: np.ndarray, start: np.ndarray, q: np.ndarray) -> np.ndarray:
-    config = configuration(params, base_pose, q)
-    cog = system_cog(params, config)
+    chain = positions(params, base_pose, q)
+    cog_x = system_cog(params, chain)[0]
     # The alignment residual is scaled so that 5 mm weighs like 1e-6 m of end-effector error:
     # the end-effector must be exact, the alignment only within tolerance.
-    return np.concatenate([config.ee - start, [(cog[0] - base_pose[0]) * 2e-4]])
+    return np.array([chain.ee[0] - start[0], chain.ee[1] - start[1], (cog_x - base_pose[0]) * 2e-4])
 
 
-def _manipulability(params: UamParams, base_pose, q) -> float:
-    _, jm = ee_jacobians(params, base_pose, q)
+def _manipulability(params: UamParams, base_pose: np.ndarray, q: np.ndarray) -> float:
+    jm = snapshot(params, base_pose, q).jm
     return float(np.sqrt(max(np.linalg.det(jm @ jm.T), 0.0)))
 
 
-def solve_initial_condition(params: UamParams, start, base_pose=(0.0, 0.0, 0.0),
+def at_posture(params: UamParams, base_pose: Sequence[float], q: Sequence[float]) -> InitialCondition:
+    """The hover equilibrium of the posture (base_pose, q), at rest: thrust the total weight,
+    torque the gravity moment about the base CoG."""
+    base_pose, q = np.asarray(base_pose, float), np.asarray(q, float)
+    chain = positions(params, base_pose, q)
+    u2 = generalized_forces(params, chain)[2]
+    return InitialCondition(base_pose, q, params.total_mass * params.gravity, u2,
+                            system_cog(params, chain)[0] - float(base_pose[0]), _manipulability(params, base_pose, q))
+
+
+def initial_condition(params: UamParams, initial: InitialParams) -> InitialCondition:
+    """The run's start: at the given posture initial.q, or solved for initial.ee_start."""
+    if not initial.q:
+        return solve_initial_condition(params, initial.ee_start, initial.base_pose)
+    if len(initial.q) != params.arm.n:
+        raise ParameterError(f'initial.q: expected {params.arm.n} joint angles (one per link), got {len(initial.q)}')
+    start = at_posture(params, initial.base_pose, initial.q)
+    ee = positions(params, initial.base_pose, initial.q).ee
+    if math.dist(ee, initial.ee_start) > 1e-6:
+        raise ParameterError(f'initial.q: puts the end-effector at ({ee[0]:.6f}, {ee[1]:.6f}), not at '
+                             f'initial.ee_start {list(initial.ee_start)}')
+    return start
+
+
+def solve_initial_condition(params: UamParams, start: Sequence[float],
+                            base_pose: Sequence[float] = InitialParams.base_pose,
                             tolerance: float = ALIGNMENT_TOLERANCE) -> InitialCondition:
     """Joint angles that put the end-effector at `start` with the CoGs aligned.
 
@@ -56,11 +98,10 @@ def solve_initial_condition(params: UamParams, start, base_pose=(0.0, 0.0, 0.0),
     conditioned. Raises InitialConditionError saying why when none is admissible.
     """
     start = np.asarray(start, float)
-    base_pose = np.asarray(base_pose, float)
+    pose = np.asarray(base_pose, float)
     n = params.arm.n
     reach = float(np.sum(params.arm.lengths))
-    first_joint = configuration(params, base_pose, np.zeros(n)).joints[0]
-    distance = float(np.linalg.norm(start - first_joint))
+    distance = float(np.linalg.norm(start - np.array(positions(params, pose, np.zeros(n)).joints[0])))
     if distance > reach:
         raise InitialConditionError(
             f'start point {start.tolist()} is out of reach: {distance:.3f} m from joint 1, arm reach {reach:.3f} m')
@@ -68,13 +109,13 @@ def solve_initial_condition(params: UamParams, start, base_pose=(0.0, 0.0, 0.0),
                for b in (-1.2, -0.6, 0.6, 1.2)]
     candidates = []
     for guess in guesses:
-        fit = least_squares(lambda q: _residual(params, base_pose, start, q), guess, method='lm',
+        fit = least_squares(lambda q: _residual(params, pose, start, q), guess, method='lm',
                             xtol=1e-15, ftol=1e-15, gtol=1e-15)
         q = np.mod(fit.x + np.pi, 2 * np.pi) - np.pi
-        config = configuration(params, base_pose, q)
-        offset = float(system_cog(params, config)[0] - base_pose[0])
-        ee_error = float(np.linalg.norm(config.ee - start))
-        candidates.append((abs(offset) > tolerance, ee_error > 1e-9, -_manipulability(params, base_pose, q),
+        chain = positions(params, pose, q)
+        offset = float(system_cog(params, chain)[0] - pose[0])
+        ee_error = float(np.linalg.norm(np.array(chain.ee) - start))
+        candidates.append((abs(offset) > tolerance, ee_error > 1e-9, -_manipulability(params, pose, q),
                            abs(offset), ee_error, q, offset))
     admissible = [c for c in candidates if not c[0] and not c[1] and -c[2] > SINGULAR_MANIPULABILITY]
     if not admissible:
@@ -85,7 +126,5 @@ def solve_initial_condition(params: UamParams, start, base_pose=(0.0, 0.0, 0.0),
             f'{tolerance * 1e3:.1f} mm of the base CoG vertical and a non-singular arm '
             f'(best: CoG offset {best[3] * 1e3:.1f} mm, manipulability {-best[2]:.2e}, '
             f'end-effector error {best[4]:.1e} m)')
-    _, _, neg_manip, _, _, q, offset = min(admissible, key=lambda c: (round(c[3], 6), c[2]))
-    u1 = params.total_mass * params.gravity
-    u2 = float(gravity_forces(params, base_pose, q)[2])
-    return InitialCondition(base_pose, q, u1, u2, offset, -neg_manip)
+    q = min(admissible, key=lambda c: (round(c[3], 6), c[2]))[5]
+    return at_posture(params, pose, q)

@@ -21,8 +21,15 @@ import math
 
 import numpy as np
 
-from uam_sim.model.kinematics import system_cog
-from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, momentum_of
+from uam_sim.model.newton_euler import (
+    ZERO3,
+    composite_base,
+    forward_recursion,
+    generalized_forces,
+    inverse_dynamics,
+    momentum_of,
+    system_cog,
+)
 from uam_sim.params import UamParams
 
 
@@ -65,16 +72,14 @@ def joint_acceleration_from_velocity(dq_command: np.ndarray, dq: np.ndarray, dt:
 class Plant:
     """The plant's equations for one parameter set, constants unpacked once.
 
-    The step runs 4 times per RK4 step, so `_base_acceleration` is written over
-    plain floats: on arrays of 2 or 3 elements each numpy call costs more than
-    the arithmetic (docs/model.md, benchmark in tools/bench_plant.py).
+    The base row runs 4 times per RK4 step, so it stays over plain floats: on arrays
+    of 2 or 3 elements each numpy call costs more than the arithmetic (docs/model.md,
+    bench/plant_step.py).
     """
 
     def __init__(self, params: UamParams) -> None:
         self.params = params
-        arm = params.arm
-        self.n = arm.n
-        self._links = tuple(zip(arm.masses, arm.inertias, arm.lengths, arm.com_distances))
+        self.n = params.arm.n
         self._total_mass = params.total_mass
 
     def base_acceleration(self, state: PlantState, inputs: PlantInputs) -> np.ndarray:
@@ -85,48 +90,20 @@ class Plant:
     def _base_acceleration(self, y: list[float], u: _InputFloats) -> tuple[float, float, float]:
         """Base row of Eq 5 over floats.
 
-        Moving the links with the commanded q_ddot while the base is held
-        (x_b_ddot = 0) needs, summed over the links about the base CoG, the force
-        sum m_i (a_ci - g) - F_e and the moment sum I_i dw_i + (c_i - r_B) x m_i (a_ci - g)
-        - (p_e - r_B) x F_e: that is H_bm q_ddot + c_b + g_b - J_b^T F_e. H_b is the
-        composite body (mass M, first moment M d, inertia about r_B); it is solved
-        in closed form, the rotation first from the moment about the system CoG.
+        The inverse dynamics of the links moved with the commanded q_ddot while the base
+        is held (x_b_ddot = 0) is H_bm q_ddot + c_b + g_b - J_b^T F_e on the base rows. H_b
+        is the composite body (mass M, first moment, inertia about r_B); it is solved in
+        closed form, the rotation first from the moment about the system CoG.
         """
         n, params = self.n, self.params
-        g = params.gravity
-        x, z, pitch = y[0], y[1], y[2]
-        rate = y[5 + n]
-        cos_p, sin_p = math.cos(pitch), math.sin(pitch)
-        x_o, z_o = params.uav.joint_offset
-        ox, oz = cos_p * x_o - sin_p * z_o, sin_p * x_o + cos_p * z_o
-        px, pz = x + ox, z + oz                          # joint i, then the end-effector
-        ax, az = -rate * rate * ox, -rate * rate * oz    # its acceleration with the base held
-        angle, w, dw = pitch, rate, 0.0
-        force_x, force_z, moment = 0.0, params.uav.mass * g, 0.0
-        first_x = first_z = 0.0
-        inertia = params.uav.inertia
-        for i, (m, inertia_i, length, a) in enumerate(self._links):
-            angle += y[3 + i]
-            w += y[6 + n + i]
-            dw += u.ddq[i]
-            c, s = math.cos(angle), math.sin(angle)
-            tx, tz = -dw * s - w * w * c, dw * c - w * w * s   # d2/dt2 of the unit link vector
-            rx, rz = px + a * c - x, pz + a * s - z            # link CoG relative to r_B
-            fx, fz = m * (ax + a * tx), m * (az + a * tz + g)
-            force_x += fx
-            force_z += fz
-            moment += inertia_i * dw + rx * fz - rz * fx
-            first_x += m * rx
-            first_z += m * rz
-            inertia += inertia_i + m * (rx * rx + rz * rz)
-            px, pz = px + length * c, pz + length * s
-            ax, az = ax + length * tx, az + length * tz
-        moment -= (px - x) * u.ee_z - (pz - z) * u.ee_x
-        rhs_x = -u.u1 * sin_p + u.wind_x - force_x + u.ee_x
-        rhs_z = u.u1 * cos_p + u.wind_z - force_z + u.ee_z
-        rhs_m = u.u2 - moment
+        pitch = y[2]
+        motion = forward_recursion(params, y[:3], y[3 + n:6 + n], ZERO3, y[3:3 + n], y[6 + n:], u.ddq)
+        held_x, held_z, held_m = generalized_forces(params, motion, (u.ee_x, u.ee_z))[:3]
+        kx, kz, inertia = composite_base(params, motion)
+        rhs_x = -u.u1 * math.sin(pitch) + u.wind_x - held_x
+        rhs_z = u.u1 * math.cos(pitch) + u.wind_z - held_z
+        rhs_m = u.u2 - held_m
         total = self._total_mass
-        kx, kz = -first_z, first_x                       # M perp(d): the pitch column of H_b
         angular = (rhs_m - (kx * rhs_x + kz * rhs_z) / total) / (inertia - (kx * kx + kz * kz) / total)
         return (rhs_x - kx * angular) / total, (rhs_z - kz * angular) / total, angular
 
@@ -154,9 +131,8 @@ class Plant:
         acc = self.base_acceleration(state, inputs)
         motion = forward_recursion(params, state.base_pose, state.base_twist, acc, state.q, state.dq, inputs.ddq)
         tau = inverse_dynamics(params, motion, inputs.ee_force)[3:]
-        config = motion.config
-        return Observation(acc, tau, config.ee, motion.joint_velocities[-1],
-                           system_cog(params, config), momentum_of(params, motion))
+        return Observation(acc, tau, np.array(motion.ee), np.array(motion.joint_velocities[-1]),
+                           np.array(system_cog(params, motion)), momentum_of(params, motion))
 
 
 @dataclasses.dataclass(frozen=True)

@@ -1,5 +1,5 @@
 """The kinematic and inertial terms of one configuration that the CLIK algorithms
-use, in one pass over the links (paper Eqs 3, 5, 6).
+use, from the chain's positions (paper Eqs 3, 5, 6).
 
     J_b = [I | perp(p_e - r_B)],  J column j = perp(p_e - p_j)               (Eq 3)
     H_b = [[M I, M perp(d)], [M perp(d)^T, I_B + sum I_i + m_i |c_i - r_B|^2]]
@@ -7,17 +7,18 @@ use, in one pass over the links (paper Eqs 3, 5, 6).
                      sum_{i>=j} I_i + m_i (c_i - r_B) . (c_i - p_j))        (Eq 5, 6)
 
 with d = r_G - r_B. The rows (H_b, H_bm) map xi_dot to the momentum (p, K about
-the base CoG). Written over floats for speed; dynamics.mass_matrix builds the
-same from Jacobians and the tests compare them.
+the base CoG). Written over floats for speed; the oracle's mass_matrix builds the
+same from Jacobians in the tests, which compare them.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import math
+from collections.abc import Sequence
 
 import numpy as np
 
+from uam_sim.model.newton_euler import composite_base, positions
 from uam_sim.params import UamParams
 
 
@@ -41,25 +42,14 @@ class Snapshot:
         return np.hstack([self.jb, self.jm])
 
 
-def snapshot(params: UamParams, base_pose, q) -> Snapshot:
+def snapshot(params: UamParams, base_pose: Sequence[float], q: Sequence[float]) -> Snapshot:
+    """The model terms of the configuration (base_pose, q), from the chain's positions."""
     arm, uav = params.arm, params.uav
     n = arm.n
-    bx, bz, angle = float(base_pose[0]), float(base_pose[1]), float(base_pose[2])
-    c, s = math.cos(angle), math.sin(angle)
-    x_o, z_o = uav.joint_offset
-    px, pz = bx + c * x_o - s * z_o, bz + s * x_o + c * z_o
-    joints, cogs = [], []
-    for i in range(n):
-        angle += float(q[i])
-        c, s = math.cos(angle), math.sin(angle)
-        joints.append((px, pz))
-        cogs.append((px + arm.com_distances[i] * c, pz + arm.com_distances[i] * s))
-        px, pz = px + arm.lengths[i] * c, pz + arm.lengths[i] * s
-    ex, ez = px, pz
-
-    total = params.total_mass
-    first_x = first_z = 0.0
-    inertia = uav.inertia
+    chain = positions(params, base_pose, q)
+    bx, bz = chain.base
+    ex, ez = chain.ee
+    kx, kz, inertia = composite_base(params, chain)
     hbm = np.empty((3, n))
     jm = np.empty((2, n))
     # Suffix sums over links i >= j: mass, first moment sum m c, and the pieces of
@@ -67,7 +57,7 @@ def snapshot(params: UamParams, base_pose, q) -> Snapshot:
     mass = mom_x = mom_z = rel_x = rel_z = rel_c = rot = 0.0
     for j in range(n - 1, -1, -1):
         m = arm.masses[j]
-        cx, cz = cogs[j]
+        cx, cz = chain.cogs[j]
         rx, rz = cx - bx, cz - bz
         mass += m
         mom_x += m * cx
@@ -76,16 +66,13 @@ def snapshot(params: UamParams, base_pose, q) -> Snapshot:
         rel_z += m * rz
         rel_c += m * (rx * cx + rz * cz)
         rot += arm.inertias[j]
-        first_x += m * rx
-        first_z += m * rz
-        inertia += arm.inertias[j] + m * (rx * rx + rz * rz)
-        jx, jz = joints[j]
+        jx, jz = chain.joints[j]
         hbm[0, j] = -(mom_z - mass * jz)
         hbm[1, j] = mom_x - mass * jx
         hbm[2, j] = rot + rel_c - (jx * rel_x + jz * rel_z)
         jm[0, j] = -(ez - jz)
         jm[1, j] = ex - jx
-    kx, kz = -first_z, first_x
+    total = params.total_mass
     hb = np.array([[total, 0.0, kx], [0.0, total, kz], [kx, kz, inertia]])
     jb = np.array([[1.0, 0.0, -(ez - bz)], [0.0, 1.0, ex - bx]])
-    return Snapshot(np.array([ex, ez]), jb, jm, hb, hbm, np.array(cogs))
+    return Snapshot(np.array([ex, ez]), jb, jm, hb, hbm, np.array(chain.cogs))

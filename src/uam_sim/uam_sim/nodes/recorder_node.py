@@ -12,36 +12,15 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ament_index_python.packages import get_package_share_directory
 from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
 from rclpy.node import Node
-from rosgraph_msgs.msg import Clock
 
-from uam_interfaces.msg import (
-    BaseMeasurement,
-    ClikStatus,
-    Disturbance,
-    EndEffectorReference,
-    JointCommand,
-    ThrustCommand,
-    UamState,
-)
+from uam_sim import topics as contract
+from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.runtime import GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds
 from uam_sim.params import ParameterError
-from uam_sim.recording.bag import BagWriter, header_stamp_ns, project_typestore
-
-# A run of N steps has N + 1 messages on every topic: every node answers every state.
-TOPICS = {
-    '/clock': (Clock, 'rosgraph_msgs/msg/Clock'),
-    '/uam/state': (UamState, 'uam_interfaces/msg/UamState'),
-    '/uam/disturbance': (Disturbance, 'uam_interfaces/msg/Disturbance'),
-    '/uam/measured': (BaseMeasurement, 'uam_interfaces/msg/BaseMeasurement'),
-    '/uam/thrust': (ThrustCommand, 'uam_interfaces/msg/ThrustCommand'),
-    '/uam/joint_command': (JointCommand, 'uam_interfaces/msg/JointCommand'),
-    '/uam/ee_reference': (EndEffectorReference, 'uam_interfaces/msg/EndEffectorReference'),
-    '/uam/clik_status': (ClikStatus, 'uam_interfaces/msg/ClikStatus'),
-}
+from uam_sim.recording.bag import BagWriter, header_stamp_ns, message_dir, project_typestore
 
 
 class RecorderNode(Node):
@@ -54,7 +33,7 @@ class RecorderNode(Node):
             integer_range=[IntegerRange(from_value=0, to_value=100_000_000, step=1)]))
         self.declare_parameter('dt', 1e-3, ParameterDescriptor(description='simulation step [s]'))
         self.declare_parameter('run_info', '', ParameterDescriptor(
-            description='YAML of the scenario, parameters, seed and git revision, stored in the bag'))
+            description='YAML of the scenario, parameters and git revision, stored in the bag'))
         path = self.get_parameter('bag_path').value
         if not path:
             raise ParameterError('bag_path: required (a directory that does not exist yet)')
@@ -63,29 +42,31 @@ class RecorderNode(Node):
         self.steps = self.get_parameter('steps').value
         self.dt_ns = dt_nanoseconds(self.get_parameter('dt').value)
         run_info = self.get_parameter('run_info').value
-        typestore = project_typestore(Path(get_package_share_directory('uam_interfaces')) / 'msg')
-        self.bag = BagWriter(Path(path), {topic: spec[1] for topic, spec in TOPICS.items()}, typestore,
-                             {'run_info': run_info} if run_info else {})
+        # A run of N steps has N + 1 messages on every topic: every node answers every state.
+        subscriptions = {topic: self.create_subscription(
+            message_class(topic), topic.name, lambda data, topic=topic: self._on_message(topic, data), GRAPH_QOS,
+            raw=True) for topic in contract.RECORDED}
+        # Recorded under their resolved names, so a namespaced graph keeps its namespace.
+        self.names = {topic: subscription.topic_name for topic, subscription in subscriptions.items()}
+        self.bag = BagWriter(Path(path), {self.names[topic]: topic.msgtype for topic in contract.RECORDED},
+                             project_typestore(message_dir()), {'run_info': run_info} if run_info else {})
         if run_info:
             self.bag.write_run_info(run_info)
-        self.counts = dict.fromkeys(TOPICS, 0)
+        self.counts = dict.fromkeys(contract.RECORDED, 0)
         self.gaps: dict[str, int] = {}
-        self._next_step = dict.fromkeys(TOPICS, 0)
-        for topic, (cls, _) in TOPICS.items():
-            self.create_subscription(cls, topic, lambda data, topic=topic: self._on_message(topic, data),
-                                     GRAPH_QOS, raw=True)
-        self.get_logger().info(f'recording {len(TOPICS)} topics into {path}')
+        self._next_step = dict.fromkeys(contract.RECORDED, 0)
+        self.get_logger().info(f'recording {len(contract.RECORDED)} topics into {path}')
 
-    def _on_message(self, topic: str, data: bytes) -> None:
+    def _on_message(self, topic: contract.Topic, data: bytes) -> None:
         stamp = header_stamp_ns(data)
         step = stamp // self.dt_ns
         if step != self._next_step[topic]:
             missed = step - self._next_step[topic]
-            self.gaps[topic] = self.gaps.get(topic, 0) + missed
-            self.get_logger().error(f'{topic}: expected step {self._next_step[topic]}, got {step} '
+            self.gaps[topic.name] = self.gaps.get(topic.name, 0) + missed
+            self.get_logger().error(f'{topic.name}: expected step {self._next_step[topic]}, got {step} '
                                     f'({missed} messages missing)')
         self._next_step[topic] = step + 1
-        self.bag.write(topic, stamp, data)
+        self.bag.write(self.names[topic], stamp, data)
         self.counts[topic] += 1
 
     @property
@@ -95,7 +76,7 @@ class RecorderNode(Node):
     def destroy_node(self) -> None:
         # However the node ends, the bag is closed: metadata.yaml and the MCAP summary written.
         self.bag.close()
-        summary = ', '.join(f'{topic} {count}' for topic, count in self.counts.items())
+        summary = ', '.join(f'{topic.name} {count}' for topic, count in self.counts.items())
         self.get_logger().info(f'closed {self.bag.path}: {summary}')
         super().destroy_node()
 

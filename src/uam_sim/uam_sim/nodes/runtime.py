@@ -13,13 +13,14 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from uam_sim.params import ParameterError
+from uam_sim.topics import QOS_DEPTH
 
 # Reliable, keep-last with room for a full second at 1 kHz: a subscriber that
 # falls behind by less than that loses nothing. Transient local: a node that
 # matches late still receives what was published before (docs/architecture.md).
 GRAPH_QOS = QoSProfile(
     history=HistoryPolicy.KEEP_LAST,
-    depth=1000,
+    depth=QOS_DEPTH,
     reliability=ReliabilityPolicy.RELIABLE,
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )

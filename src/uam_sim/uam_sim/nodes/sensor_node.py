@@ -1,4 +1,4 @@
-"""The sensor node: /uam/state -> /uam/measured, the base state with Table 4 noise.
+"""The sensor node: the state -> the measurement, the base state with Table 4 noise.
 
 Each state gets exactly one measurement with the same stamp; the noise streams
 are seeded, so the measurement of step k is the same in every run.
@@ -11,7 +11,8 @@ import sys
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
-from uam_interfaces.msg import BaseMeasurement, UamState
+from uam_sim import topics as contract
+from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, run_node
 from uam_sim.params import NoiseParams
@@ -25,15 +26,14 @@ class SensorNode(Node):
         self.declare_parameter('noise_seed', 0, ParameterDescriptor(description='seed of the noise streams'))
         declare_section(self, NoiseParams, 'noise')
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value)
-        self.publisher = self.create_publisher(BaseMeasurement, '/uam/measured', GRAPH_QOS)
-        self.create_subscription(UamState, '/uam/state', self._on_state, GRAPH_QOS)
+        self.message = message_class(contract.MEASURED)
+        self.publisher = self.create_publisher(self.message, contract.MEASURED.name, GRAPH_QOS)
+        self.create_subscription(message_class(contract.STATE), contract.STATE.name, self._on_state, GRAPH_QOS)
 
-    def _on_state(self, state: UamState) -> None:
-        pose, twist = self.sensor.measure(state.base_pose, state.base_twist)
-        message = BaseMeasurement()
+    def _on_state(self, state) -> None:
+        measured = self.sensor.measure(state.base_pose, state.base_twist)
+        message = fill(self.message(), contract.values(contract.MEASURED, measured))
         message.header = state.header
-        message.base_pose = pose
-        message.base_twist = twist
         self.publisher.publish(message)
 
 

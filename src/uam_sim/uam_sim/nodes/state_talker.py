@@ -1,4 +1,4 @@
-"""Publish synthetic `/uam/state` messages: a connectivity probe for the graph.
+"""Publish synthetic state messages (uam_sim.topics.STATE): a connectivity probe for the graph.
 
 It checks that messages, DDS discovery and `ros2 run`-style executables work on
 a machine, before the plant exists or without starting it.
@@ -13,7 +13,8 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.duration import Duration
 from rclpy.node import Node
 
-from uam_interfaces.msg import UamState
+from uam_sim.nodes.messages import message_class
+from uam_sim.topics import STATE
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
 
 
@@ -33,7 +34,7 @@ class StateTalker(Node):
         self._count = self.get_parameter('count').value
         self._n = self.get_parameter('n_joints').value
         self._sent = 0
-        self.publisher = self.create_publisher(UamState, '/uam/state', GRAPH_QOS)
+        self.publisher = self.create_publisher(message_class(STATE), STATE.name, GRAPH_QOS)
         period = 1.0 / self.get_parameter('rate_hz').value
         self._timer = self.create_timer(period, self._on_timer)
 
@@ -45,7 +46,7 @@ class StateTalker(Node):
         # Publishing before discovery matched a subscriber would lose messages.
         if self.publisher.get_subscription_count() == 0 or self.finished:
             return
-        msg = UamState()
+        msg = message_class(STATE)()
         msg.header.stamp = self.get_clock().now().to_msg()
         msg.step = self._sent
         msg.q = [0.001 * self._sent] * self._n

@@ -18,11 +18,24 @@ from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
+from uam_sim.topics import QOS_DEPTH, RUN_INFO
+
 # The QoS every graph topic is offered with (uam_sim.nodes.runtime.GRAPH_QOS).
 _INFINITE = QosTime(sec=2147483647, nsec=4294967295)
-OFFERED_QOS = (Qos(QosHistory.KEEP_LAST, 1000, QosReliability.RELIABLE, QosDurability.TRANSIENT_LOCAL, _INFINITE,
-                   _INFINITE, QosLiveliness.AUTOMATIC, _INFINITE, False),)
-RUN_INFO_TOPIC = '/uam/run_info'
+OFFERED_QOS = (Qos(QosHistory.KEEP_LAST, QOS_DEPTH, QosReliability.RELIABLE, QosDurability.TRANSIENT_LOCAL,
+                   _INFINITE, _INFINITE, QosLiveliness.AUTOMATIC, _INFINITE, False),)
+
+
+MESSAGE_SOURCES = Path(__file__).resolve().parents[3] / 'uam_interfaces' / 'msg'
+
+
+def message_dir() -> Path:
+    """The uam_interfaces .msg files: the installed share directory, else the source tree."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        return Path(get_package_share_directory('uam_interfaces')) / 'msg'
+    except (ImportError, LookupError, ValueError):
+        return MESSAGE_SOURCES
 
 
 def project_typestore(msg_dir: Path) -> Typestore:
@@ -62,13 +75,14 @@ class BagWriter:
         self._writer.write(self._connections[topic], timestamp_ns, data)
 
     def write_run_info(self, text: str) -> None:
-        """The run's scenario, parameters, seed and revision as a std_msgs/String at t = 0."""
-        if RUN_INFO_TOPIC not in self._connections:
-            self._connections[RUN_INFO_TOPIC] = self._writer.add_connection(
-                RUN_INFO_TOPIC, 'std_msgs/msg/String', typestore=self.typestore, serialization_format='cdr',
+        """The run's scenario, parameters and revision as a std_msgs/String at t = 0."""
+        name = RUN_INFO.bag_name
+        if name not in self._connections:
+            self._connections[name] = self._writer.add_connection(
+                name, RUN_INFO.msgtype, typestore=self.typestore, serialization_format='cdr',
                 offered_qos_profiles=OFFERED_QOS)
-        message = self.typestore.types['std_msgs/msg/String'](data=text)
-        self.write(RUN_INFO_TOPIC, 0, self.typestore.serialize_cdr(message, 'std_msgs/msg/String'))
+        message = self.typestore.types[RUN_INFO.msgtype](data=text)
+        self.write(name, 0, self.typestore.serialize_cdr(message, RUN_INFO.msgtype))
 
     def close(self) -> None:
         if not self.closed:

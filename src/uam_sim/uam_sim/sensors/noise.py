@@ -7,9 +7,19 @@ changing one sigma, leaves the others' noise sequences unchanged.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import NamedTuple
+
 import numpy as np
 
 from uam_sim.params import NoiseParams
+
+
+class BaseState(NamedTuple):
+    """The base's pose (x, z, pitch) and twist (vx, vz, pitch_rate): the /uam/measured fields."""
+
+    base_pose: np.ndarray
+    base_twist: np.ndarray
 
 QUANTITIES = ('x', 'z', 'pitch', 'vx', 'vz', 'pitch_rate')
 
@@ -24,9 +34,9 @@ class BaseSensor:
         self._streams = [np.random.default_rng(s)
                          for s in np.random.SeedSequence(seed).spawn(len(QUANTITIES))]
 
-    def measure(self, base_pose: np.ndarray, base_twist: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(noisy base_pose, noisy base_twist); exact copies when noise is disabled."""
+    def measure(self, base_pose: Sequence[float], base_twist: Sequence[float]) -> BaseState:
+        """The noisy base state; exact copies when noise is disabled."""
         if not self.params.enabled:
-            return np.array(base_pose, float), np.array(base_twist, float)
+            return BaseState(np.array(base_pose, float), np.array(base_twist, float))
         noise = self.sigma * np.array([stream.standard_normal() for stream in self._streams])
-        return np.asarray(base_pose) + noise[:3], np.asarray(base_twist) + noise[3:]
+        return BaseState(np.asarray(base_pose) + noise[:3], np.asarray(base_twist) + noise[3:])

@@ -1,0 +1,110 @@
+"""The paper's claim about an experiment, with the thresholds that judge it (a scenario
+file's `claim` section), and the judgement of one scored run against it.
+
+A claim holds when every criterion it sets holds for the run. Criteria:
+
+    max_error            [m]  the error stays below it on the path and in the hold
+    min_fraction_under        more than this share of the path is under the score's threshold
+    min_error            [m]  the error exceeds it and is larger in the hold than on the
+                              path (the open-loop runs that "fail to track")
+    settles_within       [s]  after the first impulse the error is inside the settling band
+                              within `settling_slack` times this; settling later is `partly`
+    larger_than               (needs that experiment's run) the error is larger than its;
+                              when only this fails the verdict is `partly`
+    compare_with              (informative) that experiment's figures shown beside the evidence
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
+from uam_sim.params import ParameterError, check_number
+
+if TYPE_CHECKING:
+    from uam_bringup.scoring.score import Score
+
+VERDICTS = ('reproduced', 'partly', 'not reproduced')
+
+
+def _optional(key: str, value: float | None, low: float, high: float) -> None:
+    if value is not None:
+        check_number(key, value, low, high)
+
+
+@dataclasses.dataclass(frozen=True)
+class Claim:
+    text: str = ''
+    note: str = ''                            # why the result differs from the paper, where it does
+    max_error: float | None = None
+    min_fraction_under: float | None = None
+    min_error: float | None = None
+    settles_within: float | None = None
+    settling_slack: float = 1.2
+    larger_than: str | None = None
+    compare_with: str | None = None
+
+    def __post_init__(self) -> None:
+        for key in ('text', 'note'):
+            if not isinstance(getattr(self, key), str):
+                raise ParameterError(f'claim.{key}: expected text, got {getattr(self, key)!r}')
+        _optional('claim.max_error', self.max_error, 0.0, 10.0)
+        _optional('claim.min_fraction_under', self.min_fraction_under, 0.0, 1.0)
+        _optional('claim.min_error', self.min_error, 0.0, 10.0)
+        _optional('claim.settles_within', self.settles_within, 0.0, 1e4)
+        check_number('claim.settling_slack', self.settling_slack, 1.0, 100.0)
+        for key in ('larger_than', 'compare_with'):
+            if getattr(self, key) is not None and not isinstance(getattr(self, key), str):
+                raise ParameterError(f'claim.{key}: expected a scenario name, got {getattr(self, key)!r}')
+
+
+def _mm(x: float) -> str:
+    return f'{x * 1e3:.2f} mm'
+
+
+def _worst(score: Score) -> float:
+    return max(score.phases['path'].max, score.phases['hold'].max)
+
+
+def judge(claim: Claim, score: Score, others: Mapping[str, Score] | None = None) -> tuple[str, str]:
+    """(verdict, evidence): one of VERDICTS, and the figures it rests on in words."""
+    others = others or {}
+    path, hold = score.phases['path'], score.phases['hold']
+    failed, partly, evidence = False, False, []
+    if claim.min_error is not None:
+        failed |= not (_worst(score) > claim.min_error and hold.max > path.max)
+        evidence.append(f'max {_mm(path.max)} on the path, {_mm(hold.max)} in the hold: the error grows')
+    if claim.min_fraction_under is not None:
+        failed |= not path.fraction_under > claim.min_fraction_under
+        evidence.append(f'{path.fraction_under:.1%} of the path under {score.threshold * 1e3:g} mm, '
+                        f'max {_mm(path.max)}, rms {_mm(path.rmse)}')
+    if claim.max_error is not None:
+        failed |= not _worst(score) < claim.max_error
+        evidence.append(f'max {_mm(_worst(score))}')
+    if claim.settles_within is not None:
+        impulse = score.impulses[0] if score.impulses else None
+        if impulse is None or impulse.settling_time is None:
+            failed = True
+            evidence.append(f'peak {_mm(impulse.peak)}; never settles under {score.band * 1e3:g} mm' if impulse
+                            else 'no impulse in the run')
+        else:
+            slower = impulse.settling_time > claim.settling_slack * claim.settles_within
+            partly |= slower
+            evidence.append(f'peak {_mm(impulse.peak)}; under {score.band * 1e3:g} mm {impulse.settling_time:.2f} s '
+                            f'after the impulse (paper: {claim.settles_within:g} s)'
+                            + (': settles, but slower' if slower else ''))
+    if claim.larger_than is not None and claim.larger_than in others:
+        other = _worst(others[claim.larger_than])
+        partly |= not _worst(score) > other
+        evidence.append(f'{claim.larger_than}: max {_mm(other)}')
+    if claim.compare_with is not None and claim.compare_with in others:
+        other_path = others[claim.compare_with].phases['path']
+        evidence.append(f'{claim.compare_with}: max {_mm(other_path.max)}, rms {_mm(other_path.rmse)} on the path')
+    verdict = 'not reproduced' if failed else 'partly' if partly else 'reproduced'
+    return verdict, '; '.join(evidence) or score.verdict
+
+
+def holds(claim: Claim, score: Score) -> bool:
+    """Whether the run fully bears the claim out on its own (no comparison with other runs)."""
+    return judge(dataclasses.replace(claim, larger_than=None), score)[0] == 'reproduced'

@@ -1,0 +1,275 @@
+"""`uam`: the project's command line, for machines with or without the ROS 2 CLI."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from uam_clik.algorithms import ALGORITHMS
+from uam_sim.params import ParameterError
+
+PAPER_SCENARIOS = ('fig07_vel_open', 'fig08_vel', 'fig09_vel_3dof', 'fig10_vel_impulse',
+                   'fig11_acc_open', 'fig12_acc', 'fig13_acc_3dof', 'fig14_acc_impulse')
+
+SMOKE_MESSAGES = 200
+
+
+def repository_root() -> Path:
+    """The checkout this command runs from (UAM_ROOT, set by tools/env.sh, or the cwd)."""
+    return Path(os.environ.get('UAM_ROOT', os.getcwd()))
+
+
+def scenario_dir() -> Path:
+    return repository_root() / 'config' / 'scenarios'
+
+
+def scenario_path(name: str) -> Path:
+    path = Path(name)
+    if path.suffix == '.yaml' and path.exists():
+        return path
+    path = scenario_dir() / f'{name}.yaml'
+    if not path.exists():
+        known = ', '.join(sorted(p.stem for p in scenario_dir().glob('*.yaml')))
+        raise ParameterError(f"no scenario '{name}' in {scenario_dir()}; known: {known}")
+    return path
+
+
+def smoke(args: argparse.Namespace) -> int:
+    """Two node processes exchange state messages in a domain of their own."""
+    from uam_bringup.domain_id import reserved_domain_id
+    from uam_bringup.executables import find_executable
+    with reserved_domain_id() as domain_id:
+        env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+        env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+        print(f'uam smoke: ROS_DOMAIN_ID={domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}')
+        listener = subprocess.Popen(
+            [find_executable('uam_clik', 'state_listener'), '--ros-args',
+             '-p', f'expected:={args.messages}', '-p', f'timeout_s:={args.timeout}'], env=env)
+        talker = subprocess.Popen(
+            [find_executable('uam_sim', 'state_talker'), '--ros-args',
+             '-p', f'count:={args.messages}', '-p', 'rate_hz:=1000.0'], env=env)
+        try:
+            code = listener.wait(timeout=args.timeout + 30)
+        finally:
+            for process in (listener, talker):
+                if process.poll() is None:
+                    process.terminate()
+                    process.wait(timeout=10)
+    print('uam smoke: ' + ('ok' if code == 0 else f'FAILED (state_listener exit {code})'))
+    return code
+
+
+def list_scenarios(_: argparse.Namespace) -> int:
+    """The scenarios in config/scenarios with their descriptions."""
+    from uam_bringup.scenario import load_scenario
+    for path in sorted(scenario_dir().glob('*.yaml')):
+        print(f'{path.stem:20s} {load_scenario(path).description}')
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run a scenario through the node graph, record it to a bag, and print its score."""
+    if args.list:
+        return list_scenarios(args)
+    if not args.scenario:
+        raise ParameterError('SCENARIO: name a scenario (uam run --list shows them)')
+    from uam_bringup.launcher import run_graph
+    from uam_bringup.scenario import load_scenario
+    overrides = list(args.set) + ([f'clik.algorithm={args.algorithm}'] if args.algorithm else [])
+    scenario = load_scenario(scenario_path(args.scenario), overrides, args.seed)
+    run_name = f'{scenario.name}_{time.strftime("%Y%m%d-%H%M%S")}_{scenario.clik.algorithm}_s{scenario.seed}'
+    bag = Path(args.out) if args.out else repository_root() / 'bags' / run_name
+    if bag.exists():
+        raise ParameterError(f'--out: {bag} exists already; a bag is never overwritten')
+    logs = bag.with_name(bag.name + '.logs')
+    print(f'uam run: {scenario.name} ({scenario.description}), {scenario.duration:g} s, seed {scenario.seed}')
+    result = run_graph(scenario, bag, logs, repository_root(), progress=lambda line: print(f'  {line}', flush=True),
+                       command_timeout_s=args.command_timeout)
+    print(f'uam run: bag {result.bag} (real-time factor {result.real_time_factor:.2f} while stepping; '
+          f'{result.wall_time:.1f} s wall with start-up)')
+    if not result.completed:
+        print(f'uam run: FAILED: {result.reason}', file=sys.stderr)
+        return 1
+    print(score_summary(result.bag))
+    return 0
+
+
+def score_summary(bag: Path) -> str:
+    """The score table of a recorded run (what `uam score BAG` prints)."""
+    from uam_bringup.scoring.bag_reader import read_recording
+    from uam_bringup.scoring.score import score_recording
+    from uam_bringup.scoring.tables import score_table
+    return score_table(score_recording(read_recording(bag)))
+
+
+def score(args: argparse.Namespace) -> int:
+    """Score recorded runs offline (no ROS needed): tables, JSON, CSV, figures."""
+    import json
+
+    from uam_bringup.scoring.bag_reader import BagError, read_recording
+    from uam_bringup.scoring.score import score_recording
+    from uam_bringup.scoring.tables import comparison_table, score_table, scores_csv
+    recordings, scores, failed = [], [], False
+    for bag in args.bags:
+        try:
+            recording = read_recording(bag)
+            result = score_recording(recording, args.threshold * 1e-3, args.band * 1e-3)
+        except BagError as error:
+            print(f'uam score: {error}', file=sys.stderr)
+            failed = True
+            continue
+        except Exception as error:  # a damaged bag must end in one line, never a traceback
+            print(f'uam score: {bag}: cannot be scored ({type(error).__name__}: {error})', file=sys.stderr)
+            failed = True
+            continue
+        recordings.append(recording)
+        scores.append(result)
+        print(score_table(result))
+    if len(scores) > 1:
+        print(comparison_table(scores, args.phase))
+    if args.json and scores:
+        _write(args.json, json.dumps([s.to_dict() for s in scores], indent=2, allow_nan=True) + '\n')
+    if args.csv and scores:
+        _write(args.csv, scores_csv(scores))
+    if args.plot and scores:
+        from uam_bringup.scoring.figures import error_figure, overlay_figure, plane_figure
+        out = Path(args.plot)
+        out.mkdir(parents=True, exist_ok=True)
+        for recording, result in zip(recordings, scores):
+            stem = Path(result.bag).name
+            error_figure(recording, result, out / f'{stem}_error.png')
+            plane_figure(recording, result, out / f'{stem}_plane.png')
+        if len(scores) > 1:
+            overlay_figure(recordings, scores, out / 'comparison_error.png')
+        print(f'figures in {out}')
+    return 1 if failed else 0
+
+
+def compare(args: argparse.Namespace) -> int:
+    """Tabulate scores saved by `uam score --json` (one comparison table, like evo_res)."""
+    import json
+
+    from uam_bringup.scoring.score import Score
+    from uam_bringup.scoring.tables import comparison_table, scores_csv
+    scores = []
+    for path in args.results:
+        try:
+            scores += [Score.from_dict(item) for item in json.loads(Path(path).read_text())]
+        except (OSError, ValueError, KeyError, TypeError) as error:
+            print(f'uam compare: {path}: not a saved score ({type(error).__name__}: {error})', file=sys.stderr)
+            return 1
+    print(comparison_table(scores, args.phase))
+    if args.csv:
+        _write(args.csv, scores_csv(scores))
+    return 0
+
+
+def _write(target: str, text: str) -> None:
+    if target == '-':
+        sys.stdout.write(text)
+    else:
+        Path(target).write_text(text)
+
+
+def reproduce(args: argparse.Namespace) -> int:
+    """Run the eight paper scenarios (through the node graph unless --in-process), score them,
+    and write docs/results.md and docs/figures/."""
+    from uam_bringup.report import results_markdown
+    from uam_bringup.scenario import load_scenario
+    from uam_bringup.scoring.score import score_recording
+    scored = []
+    figures = Path(args.out).parent / 'figures'
+    bags = Path(args.bags) if args.bags else repository_root() / 'bags' / f'reproduce_{time.strftime("%Y%m%d-%H%M%S")}'
+    for i, name in enumerate(PAPER_SCENARIOS, 1):
+        scenario = load_scenario(scenario_path(name))
+        how = 'in-process' if args.in_process else 'node graph'
+        print(f'[{i}/{len(PAPER_SCENARIOS)}] {name}: {scenario.duration:g} s simulated ({how})', flush=True)
+        if args.in_process:
+            from uam_bringup.runner import run_scenario
+            scored.append((scenario, score_recording(run_scenario(scenario).recording())))
+            continue
+        from uam_bringup.launcher import run_graph
+        from uam_bringup.scoring.bag_reader import read_recording
+        from uam_bringup.scoring.figures import error_figure, plane_figure
+        bag = bags / name
+        run = run_graph(scenario, bag, bags / f'{name}.logs', repository_root(),
+                        progress=lambda line: print(f'    {line}', flush=True))
+        if not run.completed:
+            print(f'uam reproduce: {name} failed: {run.reason}', file=sys.stderr)
+            return 1
+        recording = read_recording(bag)
+        score = score_recording(recording)
+        figures.mkdir(parents=True, exist_ok=True)
+        error_figure(recording, score, figures / f'{name}_error.png')
+        plane_figure(recording, score, figures / f'{name}_plane.png')
+        print(f'    real-time factor {run.real_time_factor:.2f}; bag {bag}', flush=True)
+        scored.append((scenario, score))
+    source = ('in-process runner (`uam reproduce --in-process`), seed 1' if args.in_process else
+              f'the node graph with recording (`uam reproduce`), seed 1; bags in `{bags.name}/`, figures in '
+              '[figures/](figures/)')
+    table = results_markdown(scored, source)
+    out = Path(args.out)
+    text = out.read_text() if out.exists() else ''
+    begin, end = '<!-- results:begin -->', '<!-- results:end -->'
+    if begin in text and end in text:
+        text = text[:text.index(begin) + len(begin)] + '\n' + table + text[text.index(end):]
+    else:
+        text = f'{text}{begin}\n{table}{end}\n'
+    out.write_text(text)
+    print(table)
+    print(f'wrote {out}')
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog='uam', description=__doc__)
+    commands = parser.add_subparsers(dest='command', required=True)
+    smoke_parser = commands.add_parser('smoke', help=smoke.__doc__)
+    smoke_parser.add_argument('--messages', type=int, default=SMOKE_MESSAGES)
+    smoke_parser.add_argument('--timeout', type=float, default=60.0, help='seconds')
+    smoke_parser.set_defaults(func=smoke)
+    commands.add_parser('scenarios', help=list_scenarios.__doc__).set_defaults(func=list_scenarios)
+    run_parser = commands.add_parser('run', help=run.__doc__)
+    run_parser.add_argument('scenario', nargs='?', help='a name from config/scenarios or a path to a .yaml')
+    run_parser.add_argument('--list', action='store_true', help='list the scenarios')
+    run_parser.add_argument('--algorithm', choices=ALGORITHMS)
+    run_parser.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                            help='override a scenario value, e.g. --set clik.kp=50 (repeatable)')
+    run_parser.add_argument('--seed', type=int)
+    run_parser.add_argument('--out', help='bag directory to create (default: bags/<run>)')
+    run_parser.add_argument('--command-timeout', type=float, default=10.0,
+                            help='seconds the plant waits for a step\'s commands before failing')
+    run_parser.set_defaults(func=run)
+    reproduce_parser = commands.add_parser('reproduce', help=reproduce.__doc__)
+    reproduce_parser.add_argument('--in-process', action='store_true', help='run in one process, not the graph')
+    reproduce_parser.add_argument('--out', default=str(repository_root() / 'docs' / 'results.md'))
+    reproduce_parser.add_argument('--bags', help='folder for the eight bags (default: bags/reproduce_<time>)')
+    reproduce_parser.set_defaults(func=reproduce)
+    score_parser = commands.add_parser('score', help=score.__doc__)
+    score_parser.add_argument('bags', nargs='+', metavar='BAG', help='rosbag2 directories (or .mcap files)')
+    score_parser.add_argument('--json', metavar='FILE', help="write the scores as JSON ('-': stdout)")
+    score_parser.add_argument('--csv', metavar='FILE', help="write the scores as CSV ('-': stdout)")
+    score_parser.add_argument('--plot', metavar='DIR', help='write PNG figures into DIR')
+    score_parser.add_argument('--threshold', type=float, default=5.0, help='error threshold [mm] (default 5)')
+    score_parser.add_argument('--band', type=float, default=0.1, help='settling band [mm] (default 0.1)')
+    score_parser.add_argument('--phase', default='path', help='phase of the comparison table (default path)')
+    score_parser.set_defaults(func=score)
+    compare_parser = commands.add_parser('compare', help=compare.__doc__)
+    compare_parser.add_argument('results', nargs='+', metavar='JSON', help='files written by uam score --json')
+    compare_parser.add_argument('--phase', default='path', help='phase to compare (default path)')
+    compare_parser.add_argument('--csv', metavar='FILE', help="also write them as CSV ('-': stdout)")
+    compare_parser.set_defaults(func=compare)
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except ParameterError as error:
+        print(f'uam: {error}', file=sys.stderr)
+        return 2
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,205 @@
+"""Running a scenario through the node graph: every node its own process, the same
+executables `ros2 run` starts, in a DDS domain of the run's own.
+
+The launcher derives each node's parameters from the validated scenario and its
+initial condition, solved once here (written as ROS 2 parameter files, passed with
+--params-file), starts the recorder, sensor, PID, CLIK and plant, follows the
+plant's progress events (uam_sim.progress), and stops every process when the run
+ends, fails, or stops answering.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import signal
+import subprocess
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from uam_bringup.domain_id import reserved_domain_id
+from uam_bringup.executables import find_executable
+from uam_bringup.run_info import RunInfo, git_revision
+from uam_bringup.scenario import Scenario
+from uam_sim import progress as status
+from uam_sim.model.initial_condition import InitialCondition, initial_condition
+from uam_sim.params import flat_parameters, unflatten
+from uam_sim.topics import STATE_SUBSCRIBERS
+
+NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'), ('clik', 'uam_clik'),
+         ('plant', 'uam_sim'))
+STOP_TIMEOUT_S = 10.0
+
+
+@dataclasses.dataclass
+class GraphRun:
+    bag: Path
+    logs: Path
+    completed: bool
+    reason: str
+    wall_time: float          # [s] the whole run, process start-up included
+    stepping_time: float      # [s] from the graph connecting to the last step
+    simulated_time: float     # [s]
+
+    @property
+    def real_time_factor(self) -> float:
+        """Simulated seconds per wall second while stepping."""
+        return self.simulated_time / self.stepping_time if self.stepping_time > 0 else 0.0
+
+
+def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path,
+                    command_timeout_s: float) -> dict[str, dict[str, Any]]:
+    """Each node's ROS 2 parameters, derived from the scenario and its solved initial condition."""
+    seeds = scenario.seeds
+    # Every node that needs the posture is handed the one solved here, so none solves it again.
+    start = dataclasses.replace(scenario.initial, base_pose=tuple(initial.base_pose), q=tuple(initial.q))
+    common = {'use_sim_time': True, 'dt': scenario.dt}
+    posture = {**flat_parameters(scenario.plant, 'plant'), **flat_parameters(start, 'initial')}
+    plant = {**common, 'steps': scenario.steps, 'wind_seed': seeds.wind, 'state_subscribers': STATE_SUBSCRIBERS,
+             'command_timeout_s': command_timeout_s, **posture, **flat_parameters(scenario.wind, 'wind')}
+    if scenario.impulses:  # an empty list has no type in a parameter file, so none is written
+        for name in ('start', 'duration', 'peak', 'direction', 'profile'):
+            plant[f'impulses.{name}'] = [getattr(impulse, name) for impulse in scenario.impulses]
+    pid = {**common, **posture, **flat_parameters(scenario.pid, 'pid')}
+    clik = {**common, 'model_error_seed': seeds.model_error, **posture,
+            **flat_parameters(scenario.model_error, 'model_error'), **flat_parameters(scenario.clik, 'clik'),
+            **flat_parameters(scenario.trajectory, 'trajectory')}
+    sensor = {**common, 'noise_seed': seeds.noise, **flat_parameters(scenario.noise, 'noise')}
+    recorder = {**common, 'bag_path': str(bag), 'steps': scenario.steps}
+    return {'plant': plant, 'pid_hover': pid, 'clik': clik, 'sensor': sensor, 'recorder': recorder}
+
+
+def _params_file(path: Path, node: str, parameters: dict[str, Any]) -> None:
+    path.write_text(yaml.safe_dump({node: {'ros__parameters': unflatten(parameters)}}, sort_keys=False))
+
+
+def _tail(path: Path, lines: int = 8) -> str:
+    try:
+        return '\n'.join(path.read_text(errors='replace').strip().splitlines()[-lines:])
+    except OSError:
+        return ''
+
+
+def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: Callable[[str], None] = print,
+              command_timeout_s: float = 10.0, stall_timeout_s: float = 60.0) -> GraphRun:
+    """Run `scenario` through the node graph, recording into the new directory `bag`."""
+    logs.mkdir(parents=True, exist_ok=True)
+    bag.parent.mkdir(parents=True, exist_ok=True)
+    start = time.monotonic()
+    parameters = node_parameters(scenario, initial_condition(scenario.plant, scenario.initial), bag,
+                                 command_timeout_s)
+    parameters['recorder']['run_info'] = RunInfo(scenario, git_revision(root), parameters).to_yaml()
+    processes: dict[str, subprocess.Popen[bytes]] = {}
+    with reserved_domain_id() as domain_id:
+        env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+        env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+        progress(f'ROS_DOMAIN_ID={domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}, logs in {logs}')
+        try:
+            for node, package in NODES:
+                params_path = logs / f'{node}.params.yaml'
+                _params_file(params_path, node, parameters[node])
+                with open(logs / f'{node}.log', 'w') as log:
+                    processes[node] = subprocess.Popen(
+                        [str(find_executable(package, node)), '--ros-args', '--params-file', str(params_path)],
+                        env=env, stdout=log, stderr=subprocess.STDOUT)
+            completed, reason, steps, stepping = _supervise(processes, logs, scenario, progress, stall_timeout_s)
+        finally:
+            _stop_all(processes)
+    wall = time.monotonic() - start
+    return GraphRun(bag, logs, completed, reason, wall, stepping, steps * scenario.dt)
+
+
+def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenario: Scenario,
+               progress: Callable[[str], None], stall_timeout_s: float) -> tuple[bool, str, int, float]:
+    """Follow the run until the plant and the recorder are done, or something fails.
+
+    Returns (completed, reason, steps reached, wall seconds spent stepping).
+    """
+    plant_log = logs / 'plant.log'
+    follower = _LogFollower(plant_log)
+    steps, last_change, last_report = 0, time.monotonic(), 0.0
+    t0: float | None = None
+    stepped_in: float | None = None
+    while True:
+        time.sleep(0.2)
+        # Poll before reading the log, so that the lines of a plant that has just exited are all read.
+        plant_code = processes['plant'].poll()
+        for event in filter(None, map(status.parse, follower.new_lines())):
+            if isinstance(event, status.Progress):
+                steps = event.step
+                last_change = time.monotonic()
+            elif isinstance(event, status.Connected):
+                t0 = time.monotonic()
+                progress('graph connected')
+            elif isinstance(event, status.Stepped):
+                steps, stepped_in = event.steps, event.seconds
+        now = time.monotonic()
+        if t0 is not None and now - last_report > 1.0 and steps:
+            last_report = now
+            progress(f't = {steps * scenario.dt:6.2f} / {scenario.duration:g} s simulated, '
+                     f'real-time factor {steps * scenario.dt / (now - t0):.2f}')
+        # The plant's own measure once it has finished, the launcher's estimate until then.
+        stepping = stepped_in if stepped_in is not None else (now - t0 if t0 is not None else 0.0)
+        for node, process in processes.items():
+            code = process.poll()
+            # The recorder exits 0 once it holds the whole run, possibly before the plant has exited.
+            if code is None or node == 'plant' or (node == 'recorder' and code == 0):
+                continue
+            reason = f'node {node} exited with code {code} during the run:\n{_tail(logs / f"{node}.log")}'
+            return False, reason, steps, stepping
+        if plant_code is not None:
+            if plant_code != 0:
+                return False, f'node plant exited with code {plant_code}:\n{_tail(plant_log)}', steps, stepping
+            completed, reason = _wait_for_recorder(processes['recorder'], logs)
+            return completed, reason, steps, stepping
+        if now - last_change > stall_timeout_s:
+            reason = f'no progress for {stall_timeout_s:g} s (stuck at step {steps}):\n{_tail(plant_log)}'
+            return False, reason, steps, stepping
+
+
+class _LogFollower:
+    """The complete lines appended to a log file since the last call."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.offset = 0
+
+    def new_lines(self) -> list[str]:
+        try:
+            with open(self.path, 'rb') as handle:
+                handle.seek(self.offset)
+                chunk = handle.read()
+        except OSError:
+            return []
+        complete = chunk[:chunk.rfind(b'\n') + 1]
+        self.offset += len(complete)
+        return complete.decode(errors='replace').splitlines()
+
+
+def _wait_for_recorder(recorder: subprocess.Popen[bytes], logs: Path) -> tuple[bool, str]:
+    try:
+        code = recorder.wait(timeout=60.0)
+    except subprocess.TimeoutExpired:
+        return False, f'recorder did not finish within 60 s after the plant:\n{_tail(logs / "recorder.log")}'
+    if code != 0:
+        return False, f'recorder exited with code {code}:\n{_tail(logs / "recorder.log")}'
+    return True, 'completed'
+
+
+def _stop_all(processes: dict[str, subprocess.Popen[bytes]]) -> None:
+    """SIGTERM every node still running (the recorder last, so it closes the bag), then SIGKILL."""
+    order = [n for n in processes if n != 'recorder'] + (['recorder'] if 'recorder' in processes else [])
+    for node in order:
+        if processes[node].poll() is None:
+            processes[node].send_signal(signal.SIGTERM)
+    deadline = time.monotonic() + STOP_TIMEOUT_S
+    for node in order:
+        try:
+            processes[node].wait(timeout=max(0.1, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            processes[node].kill()
+            processes[node].wait()

@@ -1,0 +1,45 @@
+"""The paper reproduction table: each experiment's figures next to the paper's claim,
+with the verdict of its scenario file's claim (uam_bringup.claims)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from uam_bringup.claims import judge
+from uam_bringup.scenario import Scenario
+from uam_bringup.scoring.score import Score
+
+
+def _mm(x: float) -> str:
+    return f'{x * 1e3:.2f} mm'
+
+
+def results_markdown(runs: Sequence[tuple[Scenario, Score]], source: str) -> str:
+    """The table of experiments and claims, then the evidence and notes, experiment by experiment."""
+    scores = {score.scenario: score for _, score in runs}
+    lines = [
+        '| experiment | paper claims | path: max / rms / < 5 mm | hold: max / rms | impulse '
+        '| base max abs x / z / pitch | verdict |',
+        '|---|---|---|---|---|---|---|']
+    verdicts = {}
+    for scenario, score in runs:
+        verdicts[scenario.name] = judge(scenario.claim, score, scores)
+        path, hold = score.phases['path'], score.phases['hold']
+        impulse = '—'
+        if score.impulses:
+            first = score.impulses[0]
+            settle = 'never' if first.settling_time is None else f'{first.settling_time:.2f} s'
+            impulse = f'peak {_mm(first.peak)}, settles in {settle}'
+        b = score.base
+        lines.append(f'| `{scenario.name}` | {scenario.claim.text} | {_mm(path.max)} / {_mm(path.rmse)} / '
+                     f'{path.fraction_under:.1%} | {_mm(hold.max)} / {_mm(hold.rmse)} | {impulse} | '
+                     f'{b["max_abs_x"]:.3f} m / {b["max_abs_z"]:.4f} m / {np.degrees(b["max_abs_pitch"]):.2f}° '
+                     f'| **{verdicts[scenario.name][0]}** |')
+    lines += ['', 'Evidence and differences, experiment by experiment:', '']
+    for scenario, _ in runs:
+        verdict, evidence = verdicts[scenario.name]
+        note = scenario.claim.note
+        lines.append(f'- `{scenario.name}` — {verdict}: {evidence}.' + (f' {note}' if note else ''))
+    return '\n'.join(lines) + '\n\n' + f'_Source: {source}._\n'

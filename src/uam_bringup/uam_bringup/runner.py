@@ -1,0 +1,152 @@
+"""The in-process runner: a scenario in one process, with exactly the step order and
+message content of the node graph (docs/architecture.md).
+
+Step k:  plant  -> /uam/state, /uam/disturbance  (state at t_k)
+         sensor -> /uam/measured                 (noisy base state at t_k)
+         PID    -> /uam/thrust                   (from the true state at t_k)
+         CLIK   -> /uam/joint_command, /uam/ee_reference, /uam/clik_status
+         plant  integrates [t_k, t_k+1) with the thrust and joint command of step k.
+
+The record holds, per topic, one array per message field, indexed by step: N + 1
+entries (t_0 .. t_N) on every topic, since every node answers every state, the
+last one included (its commands are never applied).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from uam_bringup.run_info import RunInfo
+from uam_bringup.scenario import Scenario
+from uam_bringup.scoring.bag_reader import Recording
+from uam_bringup.scoring.metrics import Topics
+from uam_clik.algorithms import make_clik
+from uam_clik.trajectory import Trajectory
+from uam_sim import topics as contract
+from uam_sim.control.pid_hover import PidHover
+from uam_sim.model.initial_condition import InitialCondition, initial_condition
+from uam_sim.model.model_error import controller_model
+from uam_sim.model.plant import PlantState
+from uam_sim.sensors.noise import BaseSensor
+from uam_sim.simulation import PlantSample, PlantSimulation
+
+DIVERGENCE_LIMIT = 100.0   # [m]: a base this far away has left any meaningful experiment
+
+
+@dataclasses.dataclass(frozen=True)
+class Verdict:
+    completed: bool
+    reason: str                          # 'completed', or why the run failed
+    end_time: float                      # [s] simulated time reached
+    first_singular_time: float | None    # [s] first step flagged singular
+    singular_steps: int
+
+    @property
+    def status(self) -> str:
+        return 'completed' if self.completed else 'failed'
+
+
+@dataclasses.dataclass
+class RunRecord:
+    scenario: Scenario
+    initial: InitialCondition
+    topics: Topics
+    verdict: Verdict
+
+    def time(self, topic: contract.Topic) -> np.ndarray:
+        return self.topics[topic.name]['step'] * self.scenario.dt
+
+    def recording(self) -> Recording:
+        """This run as a Recording, scored like a bag (uam_bringup.scoring.score)."""
+        return Recording(Path(self.scenario.name), self.topics, RunInfo(self.scenario), None)
+
+
+class _Recorder:
+    """Per topic, one list per field, appended once per step; arrays at the end."""
+
+    def __init__(self) -> None:
+        self.rows: dict[str, dict[str, list[Any]]] = {}
+
+    def add(self, topic: contract.Topic, step: int, *sources: object) -> None:
+        table = self.rows.setdefault(topic.name, {})
+        table.setdefault('step', []).append(step)
+        for name, value in contract.values(topic, *sources).items():
+            table.setdefault(name, []).append(value)
+
+    def arrays(self) -> Topics:
+        return {topic: {name: np.array(values) for name, values in table.items()}
+                for topic, table in self.rows.items()}
+
+
+def _record_plant(recorder: _Recorder, sample: PlantSample) -> None:
+    recorder.add(contract.STATE, sample.step, sample.state, sample.inputs, sample.observation)
+    recorder.add(contract.DISTURBANCE, sample.step, sample.disturbance)
+
+
+def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) -> RunRecord:
+    """Run `scenario` to its end (or until it diverges) and record every topic.
+
+    `initial` is the scenario's solved initial condition, when the caller has it already.
+    """
+    dt, seeds = scenario.dt, scenario.seeds
+    trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start)
+    if initial is None:
+        initial = initial_condition(scenario.plant, scenario.initial)
+    simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
+                                 PlantState.at_rest(initial.base_pose, initial.q), (initial.u1, initial.u2), dt)
+    sensor = BaseSensor(scenario.noise, seeds.noise)
+    pid = PidHover(scenario.pid, initial.u1, initial.u2, z_ref=float(initial.base_pose[1]),
+                   pitch_ref=float(initial.base_pose[2]))
+    model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
+    gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model
+    clik = make_clik(scenario.clik, model, gravity_model, initial.q, dt)
+
+    recorder = _Recorder()
+    first_singular, singular_steps, failure = None, 0, None
+    for k in range(scenario.steps + 1):
+        sample = simulation.sample()
+        _record_plant(recorder, sample)
+        state = sample.state
+        measured = sensor.measure(state.base_pose, state.base_twist)
+        recorder.add(contract.MEASURED, k, measured)
+        thrust = pid.update(state.base_pose, state.base_twist, dt)
+        recorder.add(contract.THRUST, k, thrust)
+        reference = trajectory(k * dt)
+        recorder.add(contract.EE_REFERENCE, k, reference)
+        out = clik.step(measured, thrust, reference)
+        recorder.add(contract.JOINT_COMMAND, k, out)
+        recorder.add(contract.CLIK_STATUS, k, out)
+        if out.singular:
+            singular_steps += 1
+            if first_singular is None:
+                first_singular = k * dt
+        if k == scenario.steps:
+            break
+        simulation.advance(thrust.u1, thrust.u2, out.ddq)
+        failure = _failure(simulation.state)
+        if failure:
+            _record_plant(recorder, simulation.sample())
+            break
+    end = simulation.time
+    reasons = []
+    if first_singular is not None:
+        reasons.append(f'arm singular from t = {first_singular:.3f} s ({singular_steps} steps with manipulability '
+                       f'below {scenario.clik.threshold:g}; damped least squares used)')
+    if failure:
+        reasons.append(f'{failure} at t = {end:.3f} s')
+    verdict = Verdict(not reasons, '; '.join(reasons) or 'completed', end, first_singular, singular_steps)
+    return RunRecord(scenario, initial, recorder.arrays(), verdict)
+
+
+def _failure(state: PlantState) -> str | None:
+    values = np.concatenate([state.base_pose, state.base_twist, state.q, state.dq])
+    if not np.all(np.isfinite(values)):
+        return 'state not finite'
+    if math.hypot(state.base_pose[0], state.base_pose[1]) > DIVERGENCE_LIMIT:
+        return f'base beyond {DIVERGENCE_LIMIT:g} m'
+    return None

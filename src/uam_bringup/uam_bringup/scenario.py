@@ -1,0 +1,133 @@
+"""Scenario files: everything that determines a run, together with its seed.
+
+A scenario is a YAML file in config/scenarios/ with the sections below; a missing
+key takes the paper's default (the dataclass defaults), an unknown key is an
+error. Any value can be overridden by a dotted key, e.g. `clik.kp=50` or
+`wind.enabled=false`; the value is read as YAML.
+
+    name, description            text
+    claim                        the paper's claim and the thresholds that judge it (claims.py)
+    seed                         one integer; wind, noise and model-error streams derive from it
+    dt                           [s], 1e-3 by default
+    plant, wind, noise, model_error, impulses, initial, pid, clik, trajectory
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from uam_bringup.claims import Claim
+from uam_clik.params import ClikParams
+from uam_clik.trajectory import TrajectoryParams
+from uam_sim.control.pid_hover import PidGains
+from uam_sim.disturbances.impulse import Impulse, impulses_from_list
+from uam_sim.model.initial_condition import InitialParams
+from uam_sim.params import (
+    ModelErrorParams,
+    NoiseParams,
+    ParameterError,
+    UamParams,
+    WindParams,
+    check_number,
+    from_mapping,
+)
+
+
+@dataclasses.dataclass(frozen=True)
+class Seeds:
+    """Independent streams derived from the run's seed."""
+
+    wind: int
+    noise: int
+    model_error: int
+
+    @classmethod
+    def from_seed(cls, seed: int) -> Seeds:
+        children = np.random.SeedSequence(seed).spawn(3)
+        wind, noise, model = (int(c.generate_state(1)[0]) for c in children)
+        return cls(wind, noise, model)
+
+
+@dataclasses.dataclass(frozen=True)
+class Scenario:
+    name: str
+    description: str = ''
+    claim: Claim = dataclasses.field(default_factory=Claim)
+    seed: int = 1
+    dt: float = 1e-3
+    plant: UamParams = dataclasses.field(default_factory=UamParams)
+    wind: WindParams = dataclasses.field(default_factory=WindParams)
+    noise: NoiseParams = dataclasses.field(default_factory=NoiseParams)
+    model_error: ModelErrorParams = dataclasses.field(default_factory=ModelErrorParams)
+    impulses: tuple[Impulse, ...] = ()
+    initial: InitialParams = dataclasses.field(default_factory=InitialParams)
+    pid: PidGains = dataclasses.field(default_factory=PidGains)
+    clik: ClikParams = dataclasses.field(default_factory=ClikParams)
+    trajectory: TrajectoryParams = dataclasses.field(default_factory=TrajectoryParams)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name:
+            raise ParameterError(f'name: every scenario needs a name, got {self.name!r}')
+        object.__setattr__(self, 'impulses', impulses_from_list(self.impulses))
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise ParameterError(f'seed: expected an integer >= 0, got {self.seed!r}')
+        check_number('dt', self.dt, 1e-6, 0.1)
+
+    @property
+    def duration(self) -> float:
+        return self.trajectory.duration
+
+    @property
+    def steps(self) -> int:
+        return int(round(self.duration / self.dt))
+
+    @property
+    def seeds(self) -> Seeds:
+        return Seeds.from_seed(self.seed)
+
+
+def scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
+    """A scenario from its YAML mapping (unknown keys are errors naming the allowed ones)."""
+    if isinstance(data, Mapping) and 'name' not in data:
+        raise ParameterError('name: every scenario needs a name')
+    return from_mapping(Scenario, data, '')
+
+
+def apply_overrides(data: Mapping[str, Any], overrides: Iterable[str]) -> dict[str, Any]:
+    """A copy of `data` with each `dotted.key=value` set (the value parsed as YAML)."""
+    result = copy.deepcopy(dict(data))
+    for item in overrides:
+        key, sep, raw = item.partition('=')
+        if not sep or not key:
+            raise ParameterError(f"override {item!r}: expected key=value, e.g. clik.kp=50")
+        node = result
+        parts = key.split('.')
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise ParameterError(f'override {item!r}: {part} is not a section')
+        node[parts[-1]] = yaml.safe_load(raw)
+    return result
+
+
+def load_scenario_data(path: str | Path) -> dict[str, Any]:
+    with open(path) as handle:
+        data = yaml.safe_load(handle)
+    if not isinstance(data, dict):
+        raise ParameterError(f'{path}: a scenario file holds a mapping')
+    return data
+
+
+def load_scenario(path: str | Path, overrides: Iterable[str] = (), seed: int | None = None) -> Scenario:
+    """The scenario of a file, with dotted-key overrides and an optional seed."""
+    data = apply_overrides(load_scenario_data(path), overrides)
+    if seed is not None:
+        data['seed'] = seed
+    return scenario_from_mapping(data)

@@ -1,0 +1,136 @@
+"""Read a recorded run back into per-topic arrays, without ROS (mcap + rosbags only).
+
+The .mcap of a rosbag2 directory is read sequentially, so a bag cut off half-way (a
+killed recorder, no metadata.yaml, no MCAP summary) still yields every message up to
+its last complete chunk, and says it is partial. Message definitions come from the
+file's own schemas; the run's scenario and parameters from its run info message.
+Topics are those of the graph's contract (uam_sim.topics), in any namespace. The
+arrays have the layout of the in-process runner's record: for each topic (by its
+contract name) a dict of numpy arrays, one per field, plus `step` (stamp / dt).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from mcap.exceptions import McapError
+from mcap.records import Channel, Footer, Message, Schema
+from mcap.stream_reader import StreamReader
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+from rosbags.typesys.store import Typestore
+
+from uam_bringup.run_info import RunInfo
+from uam_bringup.scoring.metrics import Topics
+from uam_sim import topics as contract
+
+DEFAULT_DT = 1e-3    # [s] for a bag without run info
+REQUIRED = (contract.STATE, contract.EE_REFERENCE)
+
+
+class BagError(Exception):
+    """A path that cannot be scored; the message is one line naming what is wrong."""
+
+
+@dataclasses.dataclass
+class Recording:
+    """A recorded run: its topics as arrays and what it says about itself."""
+
+    path: Path
+    topics: Topics
+    run_info: RunInfo | None   # None for a bag without (readable) run info
+    partial: str | None        # why the recording is incomplete, None when it is whole
+
+    @property
+    def dt(self) -> float:
+        return self.run_info.scenario.dt if self.run_info else DEFAULT_DT
+
+
+def _mcap_file(path: Path) -> Path:
+    if not path.exists():
+        raise BagError(f'{path}: no such file or directory')
+    if path.is_file() and path.suffix == '.mcap':
+        return path
+    if not path.is_dir():
+        raise BagError(f'{path}: not a bag (a rosbag2 directory with an .mcap file)')
+    files = sorted(path.glob('*.mcap'))
+    if not files:
+        raise BagError(f'{path}: not a rosbag2 MCAP bag (no .mcap file in it)')
+    return files[0]
+
+
+def read_recording(path: str | Path) -> Recording:
+    path = Path(path)
+    store = get_typestore(Stores.ROS2_KILTED)
+    schemas: dict[int, Schema] = {}
+    channels: dict[int, tuple[contract.Topic | None, str]] = {}
+    raw: dict[contract.Topic, list[tuple[int, bytes]]] = {topic: [] for topic in contract.STEPPED}
+    run_info_text, complete, problem = '', False, None
+    with open(_mcap_file(path), 'rb') as handle:
+        try:
+            for record in StreamReader(handle).records:
+                if isinstance(record, Schema):
+                    schemas[record.id] = record
+                    if record.name.startswith('uam_interfaces/'):
+                        store.register(get_types_from_msg(record.data.decode(), record.name))
+                elif isinstance(record, Channel):
+                    known = [t for t in (*contract.STEPPED, contract.RUN_INFO) if t.matches(record.topic)]
+                    channels[record.id] = (known[0] if known else None, schemas[record.schema_id].name)
+                elif isinstance(record, Message):
+                    topic, msgtype = channels[record.channel_id]
+                    if topic in raw:
+                        raw[topic].append((record.log_time, record.data))
+                    elif topic == contract.RUN_INFO:
+                        run_info_text = store.deserialize_cdr(record.data, msgtype).data
+                elif isinstance(record, Footer):
+                    complete = True
+        except McapError as error:
+            if not channels:
+                raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
+            problem = f'the .mcap ends early ({type(error).__name__})'
+        except (EOFError, ValueError, KeyError, OSError) as error:
+            if not channels:
+                raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
+            problem = f'the .mcap is damaged after its last complete chunk ({type(error).__name__})'
+    if not complete and problem is None:
+        problem = 'the .mcap has no footer'
+    try:
+        run_info = RunInfo.from_yaml(run_info_text) if run_info_text else None
+    except ValueError:
+        run_info = None
+    dt = run_info.scenario.dt if run_info else DEFAULT_DT
+    missing = [topic.bag_name for topic in REQUIRED if not raw[topic]]
+    if missing:
+        raise BagError(f'{path}: no {" and no ".join(missing)} messages; it is not a recording of the uam graph')
+    types = {topic: msgtype for topic, msgtype in channels.values() if topic is not None}
+    topics = _decode(store, raw, types, dt)
+    recorded = len(topics[contract.STATE.name]['step'])
+    if problem is None and run_info is not None and recorded < run_info.scenario.steps + 1:
+        problem = f'{recorded - 1} of {run_info.scenario.steps} steps recorded'
+    if problem is not None:
+        problem = f'{problem}; scored up to t = {topics[contract.STATE.name]["step"][-1] * dt:.3f} s'
+    return Recording(path, topics, run_info, problem)
+
+
+def _decode(store: Typestore, raw: dict[contract.Topic, list[tuple[int, bytes]]],
+            types: dict[contract.Topic, str], dt: float) -> Topics:
+    dt_ns = int(round(dt * 1e9))
+    topics: Topics = {}
+    for topic, messages in raw.items():
+        columns: dict[str, list[Any]] = {name: [] for name in topic.fields}
+        steps = []
+        for timestamp, data in messages:
+            message = store.deserialize_cdr(data, types[topic])
+            steps.append(int(round(timestamp / dt_ns)))
+            for name in topic.fields:
+                columns[name].append(getattr(message, name))
+        topics[topic.name] = {'step': np.array(steps, dtype=int),
+                              **{name: np.array(values) for name, values in columns.items()}}
+    return topics
+
+
+def read_topics(path: str | Path) -> Topics:
+    """Every stepped topic of a recorded run as arrays (see read_recording)."""
+    return read_recording(path).topics

@@ -1,0 +1,77 @@
+"""Metrics of a run over its recorded topics (plain numpy; the same arrays come from the
+in-process runner and from a bag).
+
+The end-effector error is e(t_k) = ||x_e,des(t_k) - x_e(t_k)||, the true end-effector
+position of the state against the reference, matched by step (both are stamped
+with the step's simulated time). Phases: path [0, T_path), hold [T_path, end], and
+after each impulse [start, end].
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from uam_sim.topics import EE_REFERENCE, STATE
+
+Topics = dict[str, dict[str, np.ndarray]]
+
+THRESHOLD = 0.005      # [m] "below 5 mm" (Sec 5.1.1)
+SETTLING_BAND = 1e-4   # [m] "under 0.1 mm" (Sec 5.1.2)
+
+
+@dataclasses.dataclass(frozen=True)
+class ErrorStats:
+    max: float
+    rmse: float
+    mean: float
+    median: float
+    std: float
+    min: float
+    fraction_under: float     # share of samples with e < threshold
+
+    @classmethod
+    def of(cls, e: np.ndarray, threshold: float = THRESHOLD) -> ErrorStats:
+        if len(e) == 0:
+            nan = float('nan')
+            return cls(nan, nan, nan, nan, nan, nan, nan)
+        return cls(float(e.max()), float(np.sqrt(np.mean(e ** 2))), float(e.mean()), float(np.median(e)),
+                   float(e.std()), float(e.min()), float(np.mean(e < threshold)))
+
+
+@dataclasses.dataclass(frozen=True)
+class ImpulseResponse:
+    start: float              # [s]
+    peak: float               # [m]
+    peak_time: float          # [s] after the start
+    settling_time: float | None   # [s] after the start, after which e stays inside the band; None: never
+
+
+def ee_error(topics: Topics) -> tuple[np.ndarray, np.ndarray]:
+    """(steps, e) over the steps present in both the state and the reference."""
+    state, reference = topics[STATE.name], topics[EE_REFERENCE.name]
+    steps, i, j = np.intersect1d(state['step'], reference['step'], return_indices=True)
+    return steps, np.linalg.norm(state['ee_position'][i] - reference['position'][j], axis=1)
+
+
+def impulse_response(t: np.ndarray, e: np.ndarray, start: float, band: float = SETTLING_BAND) -> ImpulseResponse:
+    after = t >= start - 1e-12
+    ta, ea = t[after] - start, e[after]
+    k = int(np.argmax(ea))
+    outside = np.nonzero(ea >= band)[0]
+    if len(outside) == 0:
+        settling = 0.0
+    elif outside[-1] == len(ea) - 1:
+        settling = None
+    else:
+        settling = float(ta[outside[-1] + 1])
+    return ImpulseResponse(start, float(ea[k]), float(ta[k]), settling)
+
+
+def base_excursion(topics: Topics) -> dict[str, float]:
+    pose = topics[STATE.name]['base_pose']
+    cog = topics[STATE.name]['cog_position']
+    return {'max_abs_x': float(np.abs(pose[:, 0]).max()), 'max_abs_z': float(np.abs(pose[:, 1]).max()),
+            'max_abs_pitch': float(np.abs(pose[:, 2]).max()), 'x_drift': float(pose[-1, 0] - pose[0, 0]),
+            'max_cog_offset': float(np.abs(cog[:, 0] - pose[:, 0]).max())}

@@ -1,0 +1,115 @@
+"""The score of a recorded run (docs/scoring.md): what `uam score` prints and saves.
+
+Phases: `path` [0, T_path), `hold` [T_path, end], `whole`, and `impulse_i` [start_i, end]
+for each impulse. The error is the true end-effector position of the state against
+the reference (uam_sim.topics), matched by stamp.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any
+
+import numpy as np
+
+from uam_bringup.scoring.bag_reader import Recording
+from uam_sim.topics import CLIK_STATUS, STATE, THRUST
+from uam_bringup.scoring.metrics import (
+    SETTLING_BAND,
+    THRESHOLD,
+    ErrorStats,
+    ImpulseResponse,
+    base_excursion,
+    ee_error,
+    impulse_response,
+)
+
+SCHEMA_VERSION = 1
+
+
+@dataclasses.dataclass(frozen=True)
+class Score:
+    bag: str
+    scenario: str
+    algorithm: str
+    seed: int | None
+    status: str                          # completed | failed | partial
+    verdict: str                         # why, in a sentence
+    duration: float                      # [s] simulated time scored
+    t_path: float | None
+    threshold: float
+    band: float
+    phases: dict[str, ErrorStats]
+    impulses: list[ImpulseResponse]
+    base: dict[str, float]
+    effort: dict[str, dict[str, float]]
+    events: list[dict[str, Any]]
+
+    def to_dict(self) -> dict[str, Any]:
+        data = dataclasses.asdict(self)
+        data['schema_version'] = SCHEMA_VERSION
+        return data
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Score:
+        """A score saved by `uam score --json` (docs/scoring.md)."""
+        version = data.get('schema_version')
+        if version != SCHEMA_VERSION:
+            raise ValueError(f'schema_version {version!r}: this uam reads version {SCHEMA_VERSION}')
+        fields = {f.name for f in dataclasses.fields(cls)}
+        values = {key: value for key, value in data.items() if key in fields}
+        values['phases'] = {name: ErrorStats(**stats) for name, stats in data['phases'].items()}
+        values['impulses'] = [ImpulseResponse(**impulse) for impulse in data['impulses']]
+        return cls(**values)
+
+
+def _peak_rms(values: np.ndarray) -> dict[str, float]:
+    magnitude = np.abs(values.reshape(len(values), -1)) if len(values) else np.zeros((0, 1))
+    if not magnitude.size:
+        return {'peak': float('nan'), 'rms': float('nan')}
+    return {'peak': float(magnitude.max()), 'rms': float(np.sqrt(np.mean(magnitude ** 2)))}
+
+
+def singular_events(t: np.ndarray, singular: np.ndarray) -> list[dict[str, Any]]:
+    """Onsets and ends of the stretches the CLIK flagged singular."""
+    events = []
+    flags = np.asarray(singular, dtype=bool)
+    changes = np.nonzero(np.diff(np.concatenate([[False], flags, [False]]).astype(int)))[0]
+    for start, end in zip(changes[::2], changes[1::2]):
+        events.append({'time': float(t[start]), 'event': 'singular', 'steps': int(end - start)})
+    return events
+
+
+def score_recording(recording: Recording, threshold: float = THRESHOLD, band: float = SETTLING_BAND) -> Score:
+    topics, dt = recording.topics, recording.dt
+    scenario = recording.run_info.scenario if recording.run_info else None
+    t_path = scenario.trajectory.t_path if scenario else None
+    steps, e = ee_error(topics)
+    t = steps * dt
+    phases = {'whole': ErrorStats.of(e, threshold)}
+    if t_path is not None:
+        phases['path'] = ErrorStats.of(e[t < t_path], threshold)
+        phases['hold'] = ErrorStats.of(e[t >= t_path], threshold)
+    impulses = []
+    for i, impulse in enumerate(scenario.impulses if scenario else ()):
+        if t[-1] >= impulse.start:
+            impulses.append(impulse_response(t, e, impulse.start, band))
+            phases[f'impulse_{i}'] = ErrorStats.of(e[t >= impulse.start], threshold)
+    status_topic = topics[CLIK_STATUS.name]
+    events = singular_events(status_topic['step'] * dt, status_topic['singular']) if len(status_topic['step']) else []
+    state, thrust = topics[STATE.name], topics[THRUST.name]
+    effort = {'u1': _peak_rms(thrust['u1']), 'u2': _peak_rms(thrust['u2']),
+              'joint_rate': _peak_rms(state['dq']), 'joint_acceleration': _peak_rms(state['ddq']),
+              'joint_torque': _peak_rms(state['tau'])}
+    if recording.partial:
+        status, verdict = 'partial', f'partial: {recording.partial}'
+    elif events:
+        status, verdict = 'failed', f'failed: arm singular from t = {events[0]["time"]:.3f} s'
+    elif not np.all(np.isfinite(state['base_pose'])):
+        status, verdict = 'failed', 'failed: the state became non-finite'
+    else:
+        status, verdict = 'completed', 'completed'
+    return Score(str(recording.path), scenario.name if scenario else recording.path.name,
+                 scenario.clik.algorithm if scenario else 'unknown', scenario.seed if scenario else None,
+                 status, verdict, float(t[-1]), t_path, threshold, band, phases, impulses, base_excursion(topics),
+                 effort, events)

@@ -1,0 +1,63 @@
+"""Scores as text: the terminal table, CSV rows, and the comparison of several runs
+(in the manner of evo_res: one row per run, the statistics as columns)."""
+
+from __future__ import annotations
+
+import csv
+import io
+from collections.abc import Sequence
+
+from uam_bringup.scoring.score import Score
+
+STATS = ('max', 'rmse', 'mean', 'median', 'std', 'min', 'fraction_under')
+
+
+def _mm(x: float) -> str:
+    return f'{x * 1e3:9.3f}'
+
+
+def score_table(score: Score) -> str:
+    lines = [f'{score.bag}', f'  scenario {score.scenario}, {score.algorithm} CLIK, seed {score.seed}: '
+             f'{score.verdict} ({score.duration:g} s scored)',
+             f'  end-effector error [mm]   {"max":>9s} {"rmse":>9s} {"mean":>9s} {"median":>9s} {"std":>9s} '
+             f'{"min":>9s}  < {score.threshold * 1e3:g} mm']
+    for phase, stats in score.phases.items():
+        lines.append(f'    {phase:22s} {_mm(stats.max)} {_mm(stats.rmse)} {_mm(stats.mean)} {_mm(stats.median)} '
+                     f'{_mm(stats.std)} {_mm(stats.min)}  {stats.fraction_under:7.1%}')
+    for i, impulse in enumerate(score.impulses):
+        settle = 'never' if impulse.settling_time is None else f'{impulse.settling_time:.3f} s'
+        lines.append(f'  impulse {i} at {impulse.start:g} s: peak {impulse.peak * 1e3:.3f} mm at '
+                     f'+{impulse.peak_time:.3f} s, inside {score.band * 1e3:g} mm after {settle}')
+    b = score.base
+    lines.append(f'  base: max |x| {b["max_abs_x"]:.4f} m, max |z| {b["max_abs_z"]:.4f} m, max |pitch| '
+                 f'{b["max_abs_pitch"]:.4f} rad, x drift {b["x_drift"]:.4f} m, '
+                 f'max CoG offset {b["max_cog_offset"]:.4f} m')
+    lines.append('  effort: ' + ', '.join(f'{name} peak {v["peak"]:.4g} rms {v["rms"]:.4g}'
+                                          for name, v in score.effort.items()))
+    for event in score.events:
+        lines.append(f'  event: {event["event"]} at t = {event["time"]:.3f} s for {event["steps"]} steps')
+    return '\n'.join(lines)
+
+
+def comparison_table(scores: Sequence[Score], phase: str = 'path') -> str:
+    """One row per run: the error statistics of `phase` [mm]."""
+    header = f'{"run":40s} {"status":9s} ' + ' '.join(f'{s:>9s}' for s in STATS[:-1]) + f' {"< thr":>7s}'
+    lines = [f'comparison of the {phase} phase, end-effector error [mm]', header]
+    for score in scores:
+        stats = score.phases.get(phase) or score.phases['whole']
+        name = f'{score.scenario} ({score.algorithm}, seed {score.seed})'
+        lines.append(f'{name[:40]:40s} {score.status:9s} ' + ' '.join(_mm(getattr(stats, s)) for s in STATS[:-1])
+                     + f' {stats.fraction_under:7.1%}')
+    return '\n'.join(lines)
+
+
+def scores_csv(scores: Sequence[Score]) -> str:
+    """One row per run and phase, SI units."""
+    out = io.StringIO()
+    writer = csv.writer(out)
+    writer.writerow(['bag', 'scenario', 'algorithm', 'seed', 'status', 'phase', *STATS])
+    for score in scores:
+        for phase, stats in score.phases.items():
+            writer.writerow([score.bag, score.scenario, score.algorithm, score.seed, score.status, phase,
+                             *(getattr(stats, s) for s in STATS)])
+    return out.getvalue()

@@ -1,1 +1,0 @@
-"""Experiments: scenario files, the in-process runner, and their metrics."""

@@ -1,0 +1,46 @@
+"""The `clik` section of a scenario: which algorithm runs, its gains and its options
+(docs/controllers.md)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+from uam_clik.algorithms import ALGORITHMS, CONTROLLERS
+from uam_sim.params import ParameterError, check_number
+
+GRAVITY_MASSES = ('true', 'model')
+BASE_VELOCITY = ('measured', 'momentum')
+
+
+def _one_of(key: str, value: object, allowed: tuple[str, ...]) -> None:
+    if value not in allowed:
+        raise ParameterError(f"{key}: {value!r} is not one of {', '.join(allowed)}")
+
+
+@dataclasses.dataclass(frozen=True)
+class ClikParams:
+    algorithm: str = 'acceleration'
+    kp: float = 100.0                    # K_P = kp I [1/s] (velocity) or [1/s^2] (acceleration)
+    kd: float = 20.0                     # K_D = kd I [1/s], acceleration level only
+    gravity_masses: str = 'true'         # masses of the known gravity force (Eqs 15, 16)
+    base_velocity: str = 'measured'      # acceleration level: measured, or Eq 26 from the momentum
+    momentum_gain: float = 0.0           # [1/s] pull of the propagated momentum toward Eq 6 with the
+                                         # measured base velocity; 0 is the paper's pure propagation
+    singular_threshold: float = 0.0      # manipulability below which damped least squares takes over;
+                                         # 0: the algorithm's own default
+    damping: float = 0.01                # lambda of damped least squares
+
+    def __post_init__(self) -> None:
+        _one_of('clik.algorithm', self.algorithm, ALGORITHMS)
+        _one_of('clik.gravity_masses', self.gravity_masses, GRAVITY_MASSES)
+        _one_of('clik.base_velocity', self.base_velocity, BASE_VELOCITY)
+        check_number('clik.kp', self.kp, 0.0, 1e6)
+        check_number('clik.kd', self.kd, 0.0, 1e6)
+        check_number('clik.momentum_gain', self.momentum_gain, 0.0, 1e3)
+        check_number('clik.singular_threshold', self.singular_threshold, 0.0, 1e3)
+        check_number('clik.damping', self.damping, 0.0, 1e3, low_open=True)
+
+    @property
+    def threshold(self) -> float:
+        """The singularity threshold in force."""
+        return self.singular_threshold or CONTROLLERS[self.algorithm].default_threshold

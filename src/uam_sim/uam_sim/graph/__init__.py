@@ -1,1 +1,0 @@
-"""Running the node graph: executables, domain ids, processes (no rclpy imports)."""

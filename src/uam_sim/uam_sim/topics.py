@@ -1,0 +1,78 @@
+"""The graph's contract: every topic's name, message type, and the fields a run records.
+
+Nodes, the recorder, the in-process runner, bag export and the bag reader all take
+their topics from here. Names are relative, so a graph started in a namespace
+(`--ros-args -r __ns:=/robot1`) keeps working; `/clock` stays absolute, where ROS
+time sources look for it.
+
+`fields` are the message fields that carry the step's numbers; the in-process runner
+records them as arrays and the bag reader reads them back. Each is the attribute of
+the same name of the objects that produce it (`values`), so a field is named once
+here and once in the `.msg`. `extra` are message fields that identify rather than
+measure (a step counter, an algorithm's name). Every message of a stepped topic is
+stamped with its step's simulated time t_k = k dt, which is how its step is known.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any
+
+
+@dataclasses.dataclass(frozen=True)
+class Topic:
+    name: str                          # relative to the node's namespace; absolute if it starts with '/'
+    msgtype: str                       # e.g. 'uam_interfaces/msg/UamState'
+    fields: tuple[str, ...] = ()       # recorded and scored, one array each
+    extra: tuple[str, ...] = ()        # set by the publisher, not recorded as arrays
+
+    @property
+    def bag_name(self) -> str:
+        """The name in the root namespace, as a bag of a graph run holds it."""
+        return self.name if self.name.startswith('/') else f'/{self.name}'
+
+    def matches(self, recorded: str) -> bool:
+        """Whether a recorded topic name is this topic, in any namespace."""
+        return recorded == self.bag_name or recorded.endswith(f'/{self.name}')
+
+
+def values(topic: Topic, *sources: object) -> dict[str, Any]:
+    """The topic's fields, each taken from the first source that has an attribute of its name."""
+    result = {}
+    for field in topic.fields:
+        for source in sources:
+            if hasattr(source, field):
+                result[field] = getattr(source, field)
+                break
+        else:
+            raise AttributeError(f'{topic.name}: no source has the field {field!r}')
+    return result
+
+
+CLOCK = Topic('/clock', 'rosgraph_msgs/msg/Clock')
+STATE = Topic('uam/state', 'uam_interfaces/msg/UamState',
+              ('base_pose', 'base_twist', 'q', 'dq', 'ddq', 'tau', 'ee_position', 'ee_velocity', 'cog_position',
+               'momentum'), extra=('step',))
+DISTURBANCE = Topic('uam/disturbance', 'uam_interfaces/msg/Disturbance', ('wind_velocity', 'wind_force', 'ee_force'))
+MEASURED = Topic('uam/measured', 'uam_interfaces/msg/BaseMeasurement', ('base_pose', 'base_twist'))
+THRUST = Topic('uam/thrust', 'uam_interfaces/msg/ThrustCommand', ('u1', 'u2'))
+JOINT_COMMAND = Topic('uam/joint_command', 'uam_interfaces/msg/JointCommand', ('q', 'dq', 'ddq'))
+EE_REFERENCE = Topic('uam/ee_reference', 'uam_interfaces/msg/EndEffectorReference',
+                     ('position', 'velocity', 'acceleration'))
+CLIK_STATUS = Topic('uam/clik_status', 'uam_interfaces/msg/ClikStatus',
+                    ('error', 'error_norm', 'manipulability', 'singular'), extra=('algorithm',))
+IMPULSE = Topic('uam/impulse', 'uam_interfaces/msg/ImpulseRequest')
+RUN_INFO = Topic('uam/run_info', 'std_msgs/msg/String')
+
+# One message per step on each, every step including the last: a run of N steps has N + 1.
+STEPPED = (STATE, DISTURBANCE, MEASURED, THRUST, JOINT_COMMAND, EE_REFERENCE, CLIK_STATUS)
+RECORDED = (CLOCK, *STEPPED)
+# Who waits for whom (docs/architecture.md): the plant waits for these subscribers of STATE
+# (sensor, PID hover, recorder) and for publishers of its commands.
+STATE_SUBSCRIBERS = 3
+PLANT_COMMANDS = (THRUST, JOINT_COMMAND)
+
+# QoS of every graph topic: reliable, transient local, keep-last of this depth (one
+# second at 1 kHz; nodes/runtime.py builds the rclpy profile, recording/bag.py the
+# profile a bag states).
+QOS_DEPTH = 1000

@@ -1,0 +1,59 @@
+"""The executables are where `ros2 run` looks, start as a user starts them, talk
+across processes, and shut down cleanly on SIGINT and SIGTERM (the recorder
+closing a readable bag)."""
+
+from __future__ import annotations
+
+import signal
+import time
+
+import pytest
+
+from uam_bringup.executables import executable_dir, find_executable, list_executables
+
+EXPECTED = {
+    'uam_sim': ['state_talker', 'plant', 'sensor', 'pid_hover', 'recorder'],
+    'uam_clik': ['state_listener', 'clik'],
+}
+ALL = [(package, name) for package, names in EXPECTED.items() for name in names]
+
+
+@pytest.mark.parametrize('package', sorted(EXPECTED))
+def test_executables_in_lib_package(package):
+    folder = executable_dir(package)
+    assert folder.parts[-2:] == ('lib', package)
+    assert set(EXPECTED[package]) <= set(list_executables(package))
+
+
+def test_missing_executable_is_named():
+    with pytest.raises(FileNotFoundError, match="no executable 'nope' in package 'uam_sim'"):
+        find_executable('uam_sim', 'nope')
+
+
+def test_state_crosses_processes(start_node):
+    listener = start_node('uam_clik', 'state_listener', '-p', 'expected:=50', '-p', 'timeout_s:=60.0')
+    talker = start_node('uam_sim', 'state_talker', '-p', 'count:=50', '-p', 'rate_hz:=200.0',
+                        '-p', 'n_joints:=3')
+    try:
+        out, err = listener.communicate(timeout=90)
+    except Exception:
+        pytest.fail('state_listener did not exit within 90 s: no /uam/state from state_talker')
+    assert listener.returncode == 0, f'state_listener failed: {err.strip()}'
+    assert 'received 50 /uam/state messages' in out
+    talker.wait(timeout=30)
+    assert talker.returncode == 0, talker.stderr.read()
+
+
+@pytest.mark.parametrize('package,name', ALL)
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
+def test_clean_shutdown(start_node, tmp_path, package, name, sig):
+    args = ('-p', f'bag_path:={tmp_path / "bag"}') if name == 'recorder' else ()
+    process = start_node(package, name, *args)
+    time.sleep(3.0)  # past rclpy.init and node construction
+    assert process.poll() is None, f'{name} exited early: {process.stderr.read()}'
+    process.send_signal(sig)
+    _, err = process.communicate(timeout=20)
+    assert 'Traceback' not in err, err
+    assert process.returncode in (0, -sig), (process.returncode, err)
+    if name == 'recorder':
+        assert (tmp_path / 'bag' / 'metadata.yaml').exists()

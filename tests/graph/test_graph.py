@@ -1,0 +1,199 @@
+"""The node graph: a recorded run through separate processes equals the in-process
+runner, the bag is complete and decodable, bad parameters and dying nodes end the
+run with a clear reason, and parallel runs never see each other."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from rosbags.rosbag2 import Reader
+
+from uam_bringup.runner import run_scenario
+from uam_bringup.scoring.bag_reader import read_recording, read_topics
+from uam_bringup.scoring.metrics import ee_error
+from uam_bringup.executables import find_executable
+
+ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
+              '/uam/ee_reference', '/uam/clik_status', '/uam/run_info'}
+SHORT = ['--set', 'trajectory.t_path=0.4', '--set', 'trajectory.t_post=0.1']
+
+
+def uam(*args: str, timeout: float = 300) -> subprocess.CompletedProcess:
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    return subprocess.run([sys.executable, '-m', 'uam_bringup.cli', *args], env=env, capture_output=True,
+                          text=True, timeout=timeout)
+
+
+def assert_equal_to_in_process(bag: Path) -> None:
+    # The graph runs the very objects of the in-process runner on the very messages, so the
+    # numbers agree to the last bit; the issue asks for 1e-9.
+    expected = run_scenario(read_recording(bag).run_info.scenario).topics
+    recorded = read_topics(bag)
+    for topic, fields in expected.items():
+        for name, values in fields.items():
+            got = recorded[topic][name]
+            assert got.shape == values.shape, (topic, name, got.shape, values.shape)
+            np.testing.assert_allclose(got.astype(float), values.astype(float), rtol=0, atol=1e-9,
+                                       err_msg=f'{topic}.{name}')
+
+
+@pytest.mark.parametrize('scenario, extra', [
+    ('fig12_acc', []),                                                  # acceleration CLIK, all disturbances
+    ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]']),  # velocity CLIK, an impulse
+])
+def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
+    bag = tmp_path / 'bag'
+    result = uam('run', scenario, *SHORT, *extra, '--out', str(bag))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert 'graph connected' in result.stdout and 'real-time factor' in result.stdout
+    assert f'bag {bag}' in result.stdout and 'end-effector error [mm]' in result.stdout
+    assert f'scenario {scenario}' in result.stdout and ': completed' in result.stdout
+    assert sorted(p.suffix for p in bag.iterdir()) == ['.mcap', '.yaml']
+
+    with Reader(bag) as reader:
+        assert set(reader.topics) == ALL_TOPICS
+        counts = {topic: info.msgcount for topic, info in reader.topics.items()}
+        clock = [timestamp for _, timestamp, _ in reader.messages([c for c in reader.connections
+                                                                     if c.topic == '/clock'])]
+    assert counts['/uam/run_info'] == 1
+    assert set(counts[t] for t in ALL_TOPICS - {'/uam/run_info'}) == {501}
+    assert np.all(np.diff(clock) == 1_000_000)            # 1 kHz, monotonic, no gaps
+    topics = read_topics(bag)
+    np.testing.assert_array_equal(topics['uam/state']['step'], np.arange(501))
+    assert_equal_to_in_process(bag)
+
+    metadata = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert metadata['storage_identifier'] == 'mcap' and metadata['version'] == 9
+    info = read_recording(bag).run_info
+    assert info.scenario.seed == 1 and info.git_revision and info.scenario.name == scenario
+    assert info.node_parameters['clik']['clik.algorithm'] == info.scenario.clik.algorithm
+    # The launcher solved the initial condition once and handed the posture to every node.
+    for node in ('plant', 'pid_hover', 'clik'):
+        assert len(info.node_parameters[node]['initial.q']) == info.scenario.plant.arm.n
+
+
+@pytest.mark.parametrize('override, message', [
+    ('clik.algorithm=jerk', "clik.algorithm: 'jerk' is not one of velocity, acceleration"),
+    ('plant.uav.mass=-1', 'uav.mass: -1 is outside the allowed range'),
+])
+def test_bad_parameter_is_named(tmp_path, override, message):
+    result = uam('run', 'fig12_acc', '--set', override, '--out', str(tmp_path / 'bag'))
+    assert result.returncode == 2
+    assert message in result.stderr
+    assert not (tmp_path / 'bag').exists()
+
+
+def test_clik_node_rejects_an_unknown_algorithm(ros_env):
+    result = subprocess.run([str(find_executable('uam_clik', 'clik')), '--ros-args', '-p', 'clik.algorithm:=jerk'],
+                            env=ros_env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2
+    assert "clik.algorithm: 'jerk' is not one of velocity, acceleration" in result.stderr
+
+
+def test_plant_alone_says_what_is_missing(ros_env):
+    result = subprocess.run([str(find_executable('uam_sim', 'plant')), '--ros-args', '-p', 'startup_timeout_s:=2.0',
+                             '-p', 'state_subscribers:=1'], env=ros_env, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 1
+    assert 'graph not connected after 2 s: /uam/state has 0 of 1 subscribers' in result.stderr
+    assert '/uam/thrust 0 publishers' in result.stderr
+
+
+def _kill_mid_run(tmp_path: Path, node: str) -> tuple[subprocess.Popen, str, Path]:
+    """Start `uam run fig12_acc`, SIGKILL `node` once the plant is stepping; (run, stderr, logs)."""
+    bag = tmp_path / 'bag'
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    run = subprocess.Popen([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig12_acc', '--out', str(bag)], env=env,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    logs = tmp_path / 'bag.logs'
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline:
+            time.sleep(0.5)
+            plant_log = logs / 'plant.log'
+            # Past the first 1 MiB chunk of the bag (about 0.7 s simulated).
+            if plant_log.exists() and 'progress 1500 ' in plant_log.read_text():
+                break
+        else:
+            pytest.fail('the run did not get going')
+        params = logs / f'{node}.params.yaml'
+        pid = int(subprocess.run(['pgrep', '-f', '--', f'--params-file {params}'], capture_output=True, text=True,
+                                 check=True).stdout.split()[0])
+        os.kill(pid, signal.SIGKILL)
+        _, err = run.communicate(timeout=120)
+    finally:
+        if run.poll() is None:
+            run.kill()
+    leftovers = subprocess.run(['pgrep', '-f', '--', str(logs)], capture_output=True, text=True)
+    assert leftovers.stdout.strip() == '', 'processes left behind'
+    return run, err, bag
+
+
+def test_killed_node_ends_the_run_and_leaves_a_readable_bag(tmp_path):
+    run, err, bag = _kill_mid_run(tmp_path, 'clik')
+    assert run.returncode == 1
+    assert 'node clik exited with code -9 during the run' in err
+    recording = read_recording(bag)
+    assert 0 < len(recording.topics['uam/state']['step']) < 8001
+    assert recording.partial is not None and 'of 8000 steps recorded' in recording.partial
+
+
+def test_killed_recorder_leaves_a_bag_that_scores_as_partial(tmp_path):
+    # The harshest stop: the recorder itself dies, so no metadata.yaml and no MCAP summary.
+    run, err, bag = _kill_mid_run(tmp_path, 'recorder')
+    assert run.returncode == 1 and 'node recorder exited with code -9' in err
+    assert not (bag / 'metadata.yaml').exists()
+    result = uam('score', str(bag))
+    assert result.returncode == 0, result.stderr
+    assert 'partial: the .mcap ends early' in result.stdout or 'partial: the .mcap has no footer' in result.stdout
+
+
+def test_parallel_runs_do_not_cross_talk(tmp_path):
+    # Two runs at once, with different seeds: if either saw the other's topics its plant
+    # would take foreign commands and its numbers would leave the in-process run's.
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    runs = [subprocess.Popen([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig08_vel', *SHORT, '--seed', str(seed),
+                              '--out', str(tmp_path / f'bag{seed}')], env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True) for seed in (5, 6)]
+    outputs = [run.communicate(timeout=300) for run in runs]
+    for run, (out, err) in zip(runs, outputs):
+        assert run.returncode == 0, out + err
+    domains = {line.split('ROS_DOMAIN_ID=')[1].split(',')[0] for out, _ in outputs for line in out.splitlines()
+               if 'ROS_DOMAIN_ID=' in line}
+    assert len(domains) == 2
+    for seed in (5, 6):
+        assert_equal_to_in_process(tmp_path / f'bag{seed}')
+
+
+def test_list_scenarios():
+    result = uam('run', '--list')
+    assert result.returncode == 0
+    for name in ('fig07_vel_open', 'fig12_acc', 'fig14_acc_impulse'):
+        assert name in result.stdout
+
+
+def test_nodes_started_by_hand_with_their_defaults(start_node, tmp_path):
+    # The README's `ros2 run` lines: every node on its defaults (the paper's Fig 12 setting
+    # without wind or noise seeds given) must form a working graph on its own.
+    bag = tmp_path / 'manual'
+    sim = ('-p', 'use_sim_time:=true')
+    recorder = start_node('uam_sim', 'recorder', *sim, '-p', f'bag_path:={bag}', '-p', 'steps:=200')
+    for package, name in (('uam_sim', 'sensor'), ('uam_sim', 'pid_hover'), ('uam_clik', 'clik')):
+        start_node(package, name, *sim)
+    plant = start_node('uam_sim', 'plant', *sim, '-p', 'steps:=200', '-p', 'state_subscribers:=3')
+    assert plant.wait(timeout=120) == 0, plant.stderr.read()
+    assert recorder.wait(timeout=60) == 0, recorder.stderr.read()
+    recording = read_recording(bag)
+    for topic in ('/uam/state', '/uam/measured', '/uam/thrust', '/uam/joint_command', '/uam/ee_reference'):
+        np.testing.assert_array_equal(recording.topics[topic.lstrip('/')]['step'], np.arange(201))
+    # The defaults agree with each other: the acceleration CLIK tracks its default circle from the
+    # plant's default start, within the paper's 4 mm despite the default noise and model error.
+    _, e = ee_error(recording.topics)
+    assert e.max() < 0.004

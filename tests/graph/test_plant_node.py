@@ -1,0 +1,59 @@
+"""The plant node's own logic, exercised in-process: impulse injection, the lock-step
+gate, and the watchdog's message."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import rclpy
+from builtin_interfaces.msg import Time
+
+from uam_interfaces.msg import ImpulseRequest, JointCommand, ThrustCommand
+from uam_sim.nodes.plant_node import PlantNode
+from uam_sim.topics import JOINT_COMMAND, THRUST
+
+
+@pytest.fixture
+def plant(ros_env, monkeypatch):
+    for key, value in ros_env.items():
+        monkeypatch.setenv(key, value)
+    rclpy.init(args=['--ros-args', '-p', 'steps:=5', '-p', 'command_timeout_s:=0.05'])
+    node = PlantNode()
+    yield node
+    node.destroy_node()
+    rclpy.try_shutdown()
+
+
+def _stamp(step: int) -> Time:
+    return Time(sec=0, nanosec=step * 1_000_000)
+
+
+def test_injected_impulse_acts_from_the_next_step(plant):
+    plant.start()
+    request = ImpulseRequest(start=0.0, duration=0.2, peak=10.0, direction=math.pi, profile='rectangular')
+    plant._on_impulse(request)
+    (impulse,) = plant.simulation.impulses
+    assert impulse.start == pytest.approx(1e-3) and impulse.profile == 'rectangular'
+    plant._on_impulse(ImpulseRequest(start=1.0, duration=-1.0, peak=1.0))   # rejected, logged
+    assert len(plant.simulation.impulses) == 1
+    hover = ThrustCommand(u1=47.088)
+    hover.header.stamp = _stamp(0)
+    hold = JointCommand(ddq=[0.0, 0.0])
+    hold.header.stamp = _stamp(0)
+    plant._on_command(THRUST, hover)
+    assert plant.simulation.step == 0, 'one command alone must not advance the plant'
+    plant._on_command(JOINT_COMMAND, hold)
+    assert plant.simulation.step == 1
+    np.testing.assert_allclose(plant.simulation.sample().disturbance.ee_force, [-10.0, 0.0], atol=1e-12)
+
+
+def test_watchdog_names_the_missing_topic(plant):
+    plant.start()
+    hover = ThrustCommand(u1=47.088)
+    hover.header.stamp = _stamp(0)
+    plant._on_command(THRUST, hover)
+    plant._waiting_since -= 1.0
+    assert plant.poll()
+    assert plant.failure == 'no /uam/joint_command for step 0 (t = 0.000 s) within 0.05 s'

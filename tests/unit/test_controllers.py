@@ -1,0 +1,154 @@
+"""The two CLIK algorithms at single states: the equations they must satisfy, and
+their behaviour at a singular configuration."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+from uam_clik.algorithms import make_clik
+from uam_clik.params import ClikParams
+from uam_clik.momentum import known_wrench
+from uam_clik.singularity import manipulability, robust_solve
+from oracle import dynamics as dyn, kinematics as kin
+from uam_sim.model.snapshot import snapshot
+
+from model_states import params_for, random_state
+
+DT = 1e-3
+
+
+@pytest.mark.parametrize('n', [2, 3])
+def test_snapshot_matches_the_jacobian_built_terms(n):
+    params = params_for(n)
+    rng = np.random.default_rng(n)
+    for _ in range(20):
+        base_pose, q, _, _ = random_state(rng, n)
+        terms = snapshot(params, base_pose, q)
+        h = dyn.mass_matrix(params, base_pose, q)
+        jb, jm = kin.ee_jacobians(params, base_pose, q)
+        np.testing.assert_allclose(terms.momentum_rows, h[:3], atol=1e-13)
+        np.testing.assert_allclose(terms.ee_jacobian, np.hstack([jb, jm]), atol=1e-14)
+        np.testing.assert_allclose(terms.cogs, kin.configuration(params, base_pose, q).cogs, atol=1e-15)
+
+
+def _controller(algorithm, params, q, dq, **overrides):
+    clik = make_clik(ClikParams(algorithm=algorithm, **overrides), params, params, q, DT)
+    clik.dq = np.asarray(dq, dtype=float).copy()
+    return clik
+
+
+@pytest.mark.parametrize('n', [2, 3])
+def test_acceleration_solution_satisfies_eqs_21_and_22(n):
+    # z1 and z2 rebuilt here from the Jacobian-built H, H_dot and the kinematic bias term
+    # (none of the controller's code): the returned q_ddot with the x_b_ddot of Eq 21 must
+    # satisfy Eq 22. With random errors of O(1) m, z2 is O(100) m/s^2 and the rounding of a
+    # 5x5 solve is ~1e-13 relative; the bound is 1e-9 absolute plus 1e-10 relative.
+    params = params_for(n)
+    rng = np.random.default_rng(30 + n)
+    for _ in range(10):
+        base_pose, q, twist, dq = random_state(rng, n)
+        reference = (rng.normal(size=2), rng.normal(size=2), rng.normal(size=2))
+        u1, u2 = 47.0 + rng.normal(), rng.normal()
+        clik = _controller('acceleration', params, q, dq, kp=100.0, kd=20.0)
+        out = clik.step((base_pose, twist), (u1, u2), reference)
+
+        xi_dot = np.concatenate([twist, dq])
+        h = dyn.mass_matrix(params, base_pose, q)
+        h_dot0 = (dyn.mass_matrix_rate(params, base_pose, q, twist, dq) @ xi_dot)[:3]
+        p = (h[:3] @ xi_dot)[:2]
+        force, moment = known_wrench(params, base_pose, kin.configuration(params, base_pose, q).cogs, u1, u2)
+        z1 = np.array([force[0], force[1], moment - kin.cross(twist[:2], p)]) - h_dot0
+        jb, jm = kin.ee_jacobians(params, base_pose, q)
+        ee = kin.configuration(params, base_pose, q).ee
+        z2 = (reference[2] - kin.ee_bias_acceleration(params, base_pose, q, twist, dq)
+              + 100.0 * (reference[0] - ee) + 20.0 * (reference[1] - jb @ twist - jm @ dq))
+        base_acc = np.linalg.solve(h[:3, :3], z1 - h[:3, 3:] @ out.ddq)                 # Eq 21
+        np.testing.assert_allclose(jb @ base_acc + jm @ out.ddq, z2, rtol=1e-10, atol=1e-9)  # Eq 22
+        if n == 3:
+            # Redundant: the minimum-norm solution lies in the row space of Eq 23's matrix.
+            stacked = np.vstack([h[:3], np.hstack([jb, jm])])
+            x = np.concatenate([base_acc, out.ddq])
+            np.testing.assert_allclose(x, np.linalg.pinv(stacked) @ (stacked @ x), atol=1e-9)
+        np.testing.assert_allclose(out.dq, dq + DT * out.ddq, atol=1e-15)
+
+
+@pytest.mark.parametrize('n', [2, 3])
+def test_velocity_solution_reproduces_the_commanded_ee_velocity(n):
+    # Exact model and the true momentum h: the base then moves with x_b_dot = H_b^-1 (h - H_bm q_dot)
+    # (Eq 9) and the end-effector with Eq 3; that must be the commanded velocity (K_P = 0).
+    params = params_for(n)
+    rng = np.random.default_rng(40 + n)
+    for _ in range(10):
+        base_pose, q, _, _ = random_state(rng, n)
+        momentum = rng.normal(size=3)
+        v_des = rng.normal(size=2)
+        clik = _controller('velocity', params, q, np.zeros(n), kp=0.0)
+        clik.momentum.h = momentum.copy()
+        out = clik.step((base_pose, np.zeros(3)), (47.0, 0.0), (np.zeros(2), v_des, np.zeros(2)))
+        h = dyn.mass_matrix(params, base_pose, q)
+        twist = np.linalg.solve(h[:3, :3], momentum - h[:3, 3:] @ out.dq)
+        np.testing.assert_allclose(kin.ee_velocity(params, base_pose, q, twist, out.dq), v_des, atol=1e-11)
+        np.testing.assert_allclose(dyn.momentum(params, base_pose, q, twist, out.dq), momentum, atol=1e-12)
+        if n == 3:
+            # Minimum norm: no component in the null space of J_gen.
+            j_gen = kin.ee_jacobians(params, base_pose, q)[1] - kin.ee_jacobians(params, base_pose, q)[0] @ \
+                np.linalg.solve(h[:3, :3], h[:3, 3:])
+            np.testing.assert_allclose(out.dq, np.linalg.pinv(j_gen) @ (j_gen @ out.dq), atol=1e-10)
+
+
+def test_momentum_propagation_follows_eq14():
+    params = params_for(2)
+    clik = _controller('velocity', params, np.array([-1.3, -1.1]), np.zeros(2))
+    pose, twist = np.array([0.0, 0.0, 0.1]), np.array([0.2, -0.1, 0.0])
+    reference = (clik.q * 0 + np.array([-0.1, -0.5]), np.zeros(2), np.zeros(2))
+    clik.step((pose, twist), (50.0, 0.3), reference)
+    cogs = snapshot(params, pose, np.array([-1.3, -1.1])).cogs
+    force, moment = known_wrench(params, pose, cogs, 50.0, 0.3)
+    clik.step((pose, twist), (50.0, 0.3), reference)
+    # p_1 = f_0 dt; K_1 = (-v_B x p_0 + m_0) dt with p_0 = 0.
+    np.testing.assert_allclose(clik.momentum.h, [force[0] * DT, force[1] * DT, moment * DT], atol=1e-15)
+    assert force[1] == pytest.approx(50.0 * np.cos(0.1) - params.total_mass * params.gravity)
+
+
+def _singular_configuration(params):
+    """q2 where det(J_gen) = 0 near the straight arm, with q1 fixed."""
+    def det_jgen(q2):
+        q = np.array([-1.3, q2])
+        terms = snapshot(params, np.zeros(3), q)
+        return np.linalg.det(terms.jm - terms.jb @ np.linalg.solve(terms.hb, terms.hbm))
+    return np.array([-1.3, brentq(det_jgen, -0.6, 0.6, xtol=1e-15)])
+
+
+@pytest.mark.parametrize('algorithm', ['velocity', 'acceleration'])
+def test_singular_configuration_switches_to_damped_least_squares(algorithm):
+    params = params_for(2)
+    q = _singular_configuration(params)
+    clik = _controller(algorithm, params, q, np.zeros(2), kp=100.0, kd=20.0)
+    reference = (snapshot(params, np.zeros(3), q).ee + np.array([0.01, 0.0]), np.array([0.1, 0.0]), np.zeros(2))
+    out = clik.step((np.zeros(3), np.zeros(3)), (47.088, 0.0), reference)
+    # sqrt(det(A A^T)) of the 5x5 stacked matrix bottoms out at rounding (~1e-7), far below
+    # the thresholds (1e-3, 1e-2).
+    assert out.singular and out.manipulability < 1e-3 * ClikParams(algorithm=algorithm).threshold
+    assert np.all(np.isfinite(out.dq)) and np.all(np.isfinite(out.ddq))
+    # Away from the singularity the same controller uses the plain inverse.
+    regular = _controller(algorithm, params, np.array([-1.3, -1.1]), np.zeros(2)).step(
+        (np.zeros(3), np.zeros(3)), (47.088, 0.0), reference)
+    assert not regular.singular
+
+
+def test_robust_solve():
+    a = np.array([[1.0, 2.0], [2.0, 4.0]])
+    b = np.array([1.0, 0.0])
+    solution = robust_solve(a, b, threshold=1e-6, damping=0.1)
+    assert solution.singular and solution.manipulability == 0.0 and np.all(np.isfinite(solution.x))
+    np.testing.assert_allclose(solution.x, a.T @ np.linalg.solve(a @ a.T + 0.01 * np.eye(2), b))
+    square = np.array([[2.0, 1.0], [0.5, 3.0]])
+    regular = robust_solve(square, b, threshold=1e-6, damping=0.1)
+    np.testing.assert_allclose(regular.x, np.linalg.solve(square, b), atol=1e-14)
+    assert manipulability(square) == pytest.approx(abs(np.linalg.det(square)))
+    wide = np.array([[1.0, 0.0, 1.0], [0.0, 1.0, 1.0]])
+    np.testing.assert_allclose(robust_solve(wide, b, 1e-6, 0.1).x, np.linalg.pinv(wide) @ b, atol=1e-14)
+    nan = robust_solve(np.full((2, 2), np.nan), b, 1e-6, 0.1)
+    assert nan.singular

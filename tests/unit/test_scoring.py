@@ -1,0 +1,215 @@
+"""Offline scoring: exact metrics on a synthetic bag with a known error signal, the
+comparison of two bags, partial and broken inputs, the JSON schema, and that scoring
+needs no ROS."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from uam_bringup.run_info import RunInfo
+from uam_bringup.scenario import scenario_from_mapping
+from uam_bringup.scoring.bag_export import write_bag
+from uam_bringup.scoring.bag_reader import BagError, read_recording
+from uam_bringup.scoring.score import SCHEMA_VERSION, score_recording
+
+DT = 1e-3
+STEPS = 3000                      # 3 s
+T_PATH, IMPULSE = 1.0, 1.5
+TAU = 0.2                         # decay time of the synthetic impulse response [s]
+
+
+def error_signal(t: np.ndarray) -> np.ndarray:
+    """2 mm on the path, zero until the impulse, then 10 mm decaying with TAU."""
+    return np.where(t < T_PATH, 0.002, np.where(t < IMPULSE, 0.0, 0.01 * np.exp(-(t - IMPULSE) / TAU)))
+
+
+def synthetic_topics(error: np.ndarray, singular_from: int | None = None):
+    n = len(error)
+    steps = np.arange(n)
+    zeros2, zeros3 = np.zeros((n, 2)), np.zeros((n, 3))
+    ee = np.column_stack([error, np.zeros(n)])            # reference at the origin: ||e|| = error
+    singular = np.zeros(n, dtype=bool)
+    if singular_from is not None:
+        singular[singular_from:] = True
+    return {
+        'uam/state': {'step': steps, 'base_pose': np.column_stack([np.linspace(0, 0.05, n), zeros2]),
+                       'base_twist': zeros3, 'q': np.tile([-1.3, -1.1], (n, 1)), 'dq': np.full((n, 2), 0.5),
+                       'ddq': np.full((n, 2), -2.0), 'tau': np.full((n, 2), 0.25), 'ee_position': ee,
+                       'ee_velocity': zeros2, 'cog_position': zeros2, 'momentum': zeros3},
+        'uam/disturbance': {'step': steps, 'wind_velocity': zeros2, 'wind_force': zeros2, 'ee_force': zeros2},
+        'uam/measured': {'step': steps, 'base_pose': zeros3, 'base_twist': zeros3},
+        'uam/thrust': {'step': steps, 'u1': np.full(n, 47.0), 'u2': np.where(steps % 2, 1.0, -1.0)},
+        'uam/joint_command': {'step': steps, 'q': np.zeros((n, 2)), 'dq': np.zeros((n, 2)), 'ddq': np.zeros((n, 2))},
+        'uam/ee_reference': {'step': steps, 'position': zeros2, 'velocity': zeros2, 'acceleration': zeros2},
+        'uam/clik_status': {'step': steps, 'error': ee, 'error_norm': error, 'manipulability': np.ones(n),
+                             'singular': singular},
+    }
+
+
+def run_info(name='synthetic', seed=3, steps=STEPS - 1) -> RunInfo:
+    """A run of `steps` steps: the path until T_PATH, one impulse at IMPULSE, velocity level."""
+    return RunInfo(scenario_from_mapping({
+        'name': name, 'seed': seed, 'dt': DT, 'clik': {'algorithm': 'velocity'},
+        'trajectory': {'t_path': min(T_PATH, steps * DT), 't_post': steps * DT - min(T_PATH, steps * DT)},
+        'impulses': [{'start': IMPULSE}]}), 'test')
+
+
+@pytest.fixture
+def synthetic_bag(tmp_path):
+    t = np.arange(STEPS) * DT
+    return write_bag(tmp_path / 'synthetic', synthetic_topics(error_signal(t)), run_info())
+
+
+def test_metrics_of_a_known_signal(synthetic_bag):
+    score = score_recording(read_recording(synthetic_bag), threshold=0.005, band=1e-4)
+    t = np.arange(STEPS) * DT
+    e = error_signal(t)
+    path, hold = score.phases['path'], score.phases['hold']
+    assert path.max == pytest.approx(0.002, abs=1e-15) and path.rmse == pytest.approx(0.002, abs=1e-15)
+    assert path.fraction_under == 1.0 and path.std == pytest.approx(0.0, abs=1e-15)
+    hold_e = e[t >= T_PATH]
+    assert hold.rmse == pytest.approx(math.sqrt(np.mean(hold_e ** 2)), rel=1e-12)
+    assert hold.fraction_under == pytest.approx(np.mean(hold_e < 0.005), abs=1e-15)
+    # Impulse: peak 10 mm at +0 s; inside 0.1 mm from the first sample with 0.01 e^(-x/TAU) < 1e-4,
+    # i.e. x > TAU ln 100 = 0.921 s, on the 1 ms grid.
+    (impulse,) = score.impulses
+    assert impulse.peak == pytest.approx(0.01) and impulse.peak_time == pytest.approx(0.0, abs=1e-12)
+    expected = math.ceil(TAU * math.log(100) / DT) * DT
+    assert impulse.settling_time == pytest.approx(expected, abs=1.5 * DT)
+    assert score.effort['u2'] == {'peak': 1.0, 'rms': 1.0}
+    assert score.effort['joint_torque']['peak'] == pytest.approx(0.25)
+    assert score.base['x_drift'] == pytest.approx(0.05) and score.base['max_abs_x'] == pytest.approx(0.05)
+    assert score.status == 'completed' and score.events == [] and score.algorithm == 'velocity'
+    # A tighter threshold changes the fraction exactly.
+    assert score_recording(read_recording(synthetic_bag), threshold=0.001).phases['path'].fraction_under == 0.0
+
+
+def test_singular_events_and_verdict(tmp_path):
+    t = np.arange(STEPS) * DT
+    bag = write_bag(tmp_path / 'singular', synthetic_topics(error_signal(t), singular_from=2000), run_info())
+    score = score_recording(read_recording(bag))
+    assert score.status == 'failed' and score.verdict == 'failed: arm singular from t = 2.000 s'
+    assert score.events == [{'time': 2.0, 'event': 'singular', 'steps': 1000}]
+
+
+def test_truncated_bag_is_scored_up_to_its_last_message(synthetic_bag, tmp_path):
+    mcap = next(synthetic_bag.glob('*.mcap'))
+    cut = tmp_path / 'cut'
+    cut.mkdir()
+    (cut / 'cut.mcap').write_bytes(mcap.read_bytes()[: mcap.stat().st_size // 2])   # no metadata.yaml either
+    recording = read_recording(cut)
+    score = score_recording(recording)
+    assert score.status == 'partial' and 'scored up to t = ' in score.verdict
+    n = len(recording.topics['uam/state']['step'])
+    assert 0 < n < STEPS
+    np.testing.assert_array_equal(recording.topics['uam/state']['step'], np.arange(n))
+
+
+def _empty_directory(p: Path) -> Path:
+    p.mkdir()
+    return p
+
+
+def _random_mcap(p: Path) -> Path:
+    p.mkdir()
+    (p / 'x.mcap').write_bytes(np.random.default_rng(0).bytes(4096))
+    return p
+
+
+def _text_file(p: Path) -> Path:
+    p = p.with_suffix('.txt')
+    p.write_text('hello')
+    return p
+
+
+@pytest.mark.parametrize('make, message', [
+    (_empty_directory, 'not a rosbag2 MCAP bag (no .mcap file in it)'),
+    (_random_mcap, 'not a readable MCAP file'),
+    (_text_file, 'not a bag'),
+    (lambda p: p / 'missing', 'no such file or directory'),
+])
+def test_broken_inputs_give_one_clear_line(tmp_path, make, message):
+    path = make(tmp_path / 'input')
+    with pytest.raises(BagError, match=re.escape(message)):
+        read_recording(path)
+    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'score', str(path)], capture_output=True,
+                            text=True, timeout=60)
+    assert result.returncode == 1
+    assert result.stderr.count('\n') == 1 and 'Traceback' not in result.stderr
+    assert message in result.stderr
+
+
+def test_bag_without_the_needed_topics(tmp_path):
+    topics = synthetic_topics(np.zeros(10))
+    del topics['uam/ee_reference']
+    bag = write_bag(tmp_path / 'partial_topics', topics, run_info(steps=9))
+    with pytest.raises(BagError, match='no /uam/ee_reference messages'):
+        read_recording(bag)
+
+
+def test_comparison_json_and_csv(synthetic_bag, tmp_path):
+    t = np.arange(STEPS) * DT
+    other = write_bag(tmp_path / 'other', synthetic_topics(2 * error_signal(t)), run_info('other', 4))
+    out = tmp_path / 'scores.json'
+    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'score', str(synthetic_bag), str(other),
+                             '--json', str(out), '--csv', str(tmp_path / 'scores.csv'), '--plot',
+                             str(tmp_path / 'figures')], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert 'comparison of the path phase' in result.stdout
+    rows = [line for line in result.stdout.splitlines() if line.startswith(('synthetic (', 'other ('))]
+    assert len(rows) == 2 and '2.000' in rows[0] and '4.000' in rows[1]
+    data = json.loads(out.read_text())
+    assert [d['scenario'] for d in data] == ['synthetic', 'other']
+    # The schema documented in docs/scoring.md.
+    assert set(data[0]) == {'schema_version', 'bag', 'scenario', 'algorithm', 'seed', 'status', 'verdict',
+                            'duration', 't_path', 'threshold', 'band', 'phases', 'impulses', 'base', 'effort',
+                            'events'}
+    assert data[0]['schema_version'] == SCHEMA_VERSION == 1
+    assert set(data[0]['phases']) == {'whole', 'path', 'hold', 'impulse_0'}
+    assert set(data[0]['phases']['path']) == {'max', 'rmse', 'mean', 'median', 'std', 'min', 'fraction_under'}
+    assert set(data[0]['impulses'][0]) == {'start', 'peak', 'peak_time', 'settling_time'}
+    assert set(data[0]['base']) == {'max_abs_x', 'max_abs_z', 'max_abs_pitch', 'x_drift', 'max_cog_offset'}
+    assert set(data[0]['effort']) == {'u1', 'u2', 'joint_rate', 'joint_acceleration', 'joint_torque'}
+    assert data[1]['phases']['path']['max'] == pytest.approx(0.004)
+    # Saved results tabulated by a second command (evo_res style): the same comparison table.
+    compared = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'compare', str(out)], capture_output=True,
+                              text=True, timeout=60)
+    assert compared.returncode == 0, compared.stderr
+    table = result.stdout[result.stdout.index('comparison of the path phase'):].split('\nfigures in')[0].strip()
+    assert compared.stdout.strip() == table
+    broken = tmp_path / 'broken.json'
+    broken.write_text('[{"schema_version": 99}]')
+    rejected = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'compare', str(broken)], capture_output=True,
+                              text=True, timeout=60)
+    assert rejected.returncode == 1 and 'schema_version 99' in rejected.stderr
+    csv_lines = (tmp_path / 'scores.csv').read_text().splitlines()
+    assert csv_lines[0] == 'bag,scenario,algorithm,seed,status,phase,max,rmse,mean,median,std,min,fraction_under'
+    assert len(csv_lines) == 1 + 2 * 4
+    figures = sorted(p.name for p in (tmp_path / 'figures').iterdir())
+    assert figures == ['comparison_error.png', 'other_error.png', 'other_plane.png', 'synthetic_error.png',
+                       'synthetic_plane.png']
+
+
+def test_scoring_imports_no_ros(synthetic_bag):
+    # `uam score` must run where only numpy, rosbags, mcap, yaml and matplotlib are installed:
+    # with every ROS 2 Python package made unimportable, it still scores the bag.
+    blocker = ('import sys\n'
+               'class Block:\n'
+               '    def find_spec(self, name, path=None, target=None):\n'
+               '        if name.split(".")[0] in {"rclpy", "rosidl_runtime_py", "ament_index_python", '
+               '"uam_interfaces", "rosgraph_msgs", "std_msgs", "builtin_interfaces", "rcl_interfaces"}:\n'
+               '            raise ImportError("blocked: " + name)\n'
+               'sys.meta_path.insert(0, Block())\n'
+               'from uam_bringup.cli import main\n'
+               f'sys.exit(main(["score", "{synthetic_bag}", "--plot", "{synthetic_bag.parent / "f"}"]))\n')
+    result = subprocess.run([sys.executable, '-c', blocker], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert 'completed' in result.stdout

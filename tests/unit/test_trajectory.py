@@ -1,0 +1,75 @@
+"""Trajectories: rest-to-rest abscissa profiles and analytic derivatives of the paths."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from uam_sim.model.initial_condition import InitialParams
+from uam_clik.trajectory import Abscissa, Trajectory, TrajectoryParams
+from uam_sim.params import ParameterError
+
+H = 1e-6
+
+START = InitialParams().ee_start
+
+
+@pytest.mark.parametrize('profile', ['quintic', 'trapezoidal', 'cycloidal'])
+def test_abscissa_rest_to_rest(profile):
+    s = Abscissa(7.0, profile)
+    assert s(0.0) == (0.0, 0.0, 0.0) and s(7.0) == (1.0, 0.0, 0.0) and s(9.0) == (1.0, 0.0, 0.0)
+    for t in np.linspace(0.05, 6.95, 40):
+        pos, vel, acc = s(t)
+        assert 0.0 < pos < 1.0 and vel > 0.0
+        np.testing.assert_allclose(vel, (s(t + H)[0] - s(t - H)[0]) / (2 * H), rtol=1e-6, atol=1e-9)
+        if profile != 'trapezoidal' or all(abs(t - c) > 1e-3 for c in (1.75, 5.25)):
+            np.testing.assert_allclose(acc, (s(t + H)[1] - s(t - H)[1]) / (2 * H), rtol=1e-5, atol=1e-8)
+    # Symmetric profiles cross half-way at half time.
+    assert math.isclose(s(3.5)[0], 0.5, abs_tol=1e-12)
+
+
+def test_quintic_is_smooth_at_the_ends():
+    s = Abscissa(7.0)
+    assert abs(s(1e-3)[2]) < 1e-3 and abs(s(7.0 - 1e-3)[2]) < 1e-3
+
+
+@pytest.mark.parametrize('shape', ['circle', 'line'])
+def test_paths_have_analytic_derivatives(shape):
+    traj = Trajectory(TrajectoryParams(shape=shape), START)
+    for t in np.linspace(0.1, 6.9, 25):
+        x, v, a = traj(t)
+        np.testing.assert_allclose(v, (traj(t + H)[0] - traj(t - H)[0]) / (2 * H), atol=1e-8)
+        np.testing.assert_allclose(a, (traj(t + H)[1] - traj(t - H)[1]) / (2 * H), atol=1e-7)
+
+
+def test_circle_geometry():
+    p = TrajectoryParams()
+    traj = Trajectory(p, START)
+    start = np.asarray(START)
+    center = start + np.array([0.0, 0.075])
+    radii = [np.linalg.norm(traj(t)[0] - center) for t in np.linspace(0, 8, 50)]
+    np.testing.assert_allclose(radii, 0.075, atol=1e-12)
+    np.testing.assert_allclose(traj(0.0)[0], start, atol=1e-15)
+    np.testing.assert_allclose(traj(7.0)[0], start, atol=1e-12)      # a full turn
+    np.testing.assert_allclose(traj(7.5)[0], start, atol=1e-12)      # held during T_post
+    # Counter-clockwise from the bottom: it first moves toward +x.
+    assert traj(0.5)[0][0] > start[0]
+    assert Trajectory(TrajectoryParams(clockwise=True), START)(0.5)[0][0] < start[0]
+
+
+def test_line_and_hold():
+    line = Trajectory(TrajectoryParams(shape='line', length=0.1), START)
+    np.testing.assert_allclose(line(7.0)[0] - line(0.0)[0], [0.1, 0.0], atol=1e-15)
+    hold = Trajectory(TrajectoryParams(shape='hold'), START)
+    np.testing.assert_array_equal(hold(3.0)[1], [0.0, 0.0])
+
+
+def test_bad_trajectory_parameters():
+    with pytest.raises(ParameterError, match="trajectory.shape: 'spiral' is not one of circle, line, hold"):
+        TrajectoryParams(shape='spiral')
+    with pytest.raises(ParameterError, match="trajectory.profile: 'cubic' is not one of"):
+        TrajectoryParams(profile='cubic')
+    with pytest.raises(ParameterError, match=r'trajectory.t_path: 0 is outside the allowed range \(0, inf\]'):
+        TrajectoryParams(t_path=0.0)
