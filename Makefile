@@ -8,8 +8,11 @@ setup:
 run: setup
 	@tools/in-env uam run fig12_acc
 
+# mypy on the ROS-free modules, the unit tests (no ROS importable), then the graph tests.
 test: setup
-	@tools/in-env python -m pytest
+	@tools/in-env mypy
+	@tools/in-env python -m pytest tests/unit
+	@tools/in-env python -m pytest tests/graph
 
 clean:
 	rm -rf build install log .venv

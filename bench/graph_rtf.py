@@ -14,7 +14,7 @@ from pathlib import Path
 
 from uam_bringup.cli import repository_root, scenario_path
 from uam_bringup.launcher import run_graph
-from uam_bringup.scenario import load_scenario_data, scenario_from_mapping
+from uam_bringup.scenario import load_scenario
 
 
 def main() -> None:
@@ -22,13 +22,12 @@ def main() -> None:
     parser.add_argument('--scenario', default='fig12_acc')
     parser.add_argument('--runs', type=int, default=3)
     args = parser.parse_args()
-    data = load_scenario_data(scenario_path(args.scenario))
-    scenario = scenario_from_mapping(data)
+    scenario = load_scenario(scenario_path(args.scenario))
     factors = []
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(args.runs):
             bag = Path(tmp) / f'run{i}'
-            result = run_graph(data, scenario, bag, Path(tmp) / f'run{i}.logs', repository_root(),
+            result = run_graph(scenario, bag, Path(tmp) / f'run{i}.logs', repository_root(),
                                progress=lambda line: None)
             if not result.completed:
                 raise SystemExit(f'run {i} failed: {result.reason}')

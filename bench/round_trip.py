@@ -19,8 +19,8 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from uam_interfaces.msg import ThrustCommand
 from uam_bringup.domain_id import reserved_domain_id
+from uam_interfaces.msg import ThrustCommand
 from uam_sim.nodes.runtime import GRAPH_QOS
 
 VOLATILE = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000, reliability=ReliabilityPolicy.RELIABLE)

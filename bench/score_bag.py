@@ -13,6 +13,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from uam_bringup.run_info import RunInfo
 from uam_bringup.runner import run_scenario
 from uam_bringup.scenario import load_scenario
 from uam_bringup.scoring.bag_export import write_bag
@@ -32,8 +33,7 @@ def main() -> None:
         if bag is None:
             scenario = load_scenario(SCENARIO)
             record = run_scenario(scenario)
-            bag = write_bag(Path(tmp) / 'fig12_acc', record.topics, scenario.dt, record.run_info(),
-                            scenario.clik.algorithm)
+            bag = write_bag(Path(tmp) / 'fig12_acc', record.topics, RunInfo(scenario))
         reads, scores = [], []
         for _ in range(args.runs):
             start = time.perf_counter()

@@ -57,3 +57,13 @@ def test_clean_shutdown(start_node, tmp_path, package, name, sig):
     assert process.returncode in (0, -sig), (process.returncode, err)
     if name == 'recorder':
         assert (tmp_path / 'bag' / 'metadata.yaml').exists()
+
+
+def test_nodes_talk_inside_a_namespace(start_node):
+    # Topic names are relative: a graph started in a namespace keeps its traffic there.
+    listener = start_node('uam_clik', 'state_listener', '-r', '__ns:=/robot1', '-p', 'expected:=20',
+                          '-p', 'timeout_s:=30.0')
+    start_node('uam_sim', 'state_talker', '-r', '__ns:=/robot1', '-p', 'count:=20', '-p', 'rate_hz:=200.0')
+    out, err = listener.communicate(timeout=60)
+    assert listener.returncode == 0, err
+    assert 'received 20 /robot1/uam/state messages' in out

@@ -16,10 +16,10 @@ import pytest
 import yaml
 from rosbags.rosbag2 import Reader
 
+from uam_bringup.executables import find_executable
 from uam_bringup.runner import run_scenario
 from uam_bringup.scoring.bag_reader import read_recording, read_topics
 from uam_bringup.scoring.metrics import ee_error
-from uam_bringup.executables import find_executable
 
 ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
               '/uam/ee_reference', '/uam/clik_status', '/uam/run_info'}

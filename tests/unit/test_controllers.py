@@ -7,14 +7,16 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from uam_clik.algorithms import make_clik
-from uam_clik.params import ClikParams
+from uam_clik.algorithms import ALGORITHMS, CONTROLLERS, make_clik
+from uam_clik.controller import ClikController
 from uam_clik.momentum import known_wrench
+from uam_clik.params import ClikParams
 from uam_clik.singularity import manipulability, robust_solve
-from oracle import dynamics as dyn, kinematics as kin
 from uam_sim.model.snapshot import snapshot
+from uam_sim.params import ParameterError, UamParams
 
 from model_states import params_for, random_state
+from oracle import dynamics as dyn, kinematics as kin
 
 DT = 1e-3
 
@@ -152,3 +154,14 @@ def test_robust_solve():
     np.testing.assert_allclose(robust_solve(wide, b, 1e-6, 0.1).x, np.linalg.pinv(wide) @ b, atol=1e-14)
     nan = robust_solve(np.full((2, 2), np.nan), b, 1e-6, 0.1)
     assert nan.singular
+
+
+def test_one_registry_names_the_algorithms():
+    assert ALGORITHMS == tuple(CONTROLLERS) == ('velocity', 'acceleration')
+    for name, cls in CONTROLLERS.items():
+        assert issubclass(cls, ClikController) and cls.algorithm == name and cls.default_threshold > 0
+        assert ClikParams(algorithm=name).threshold == cls.default_threshold
+    with pytest.raises(ParameterError, match="clik.algorithm: 'jerk' is not one of velocity, acceleration"):
+        ClikParams(algorithm='jerk')
+    with pytest.raises(TypeError, match='abstract'):
+        ClikController(ClikParams(), UamParams(), UamParams(), np.zeros(2), 1e-3)  # type: ignore[abstract]

@@ -6,11 +6,17 @@ import numpy as np
 import pytest
 
 from uam_sim.control.pid_hover import PidGains, PidHover
-from oracle.dynamics import gravity_forces
-from uam_sim.model.initial_condition import InitialConditionError, solve_initial_condition
-from oracle.kinematics import configuration, system_cog
+from uam_sim.model.initial_condition import (
+    InitialConditionError,
+    InitialParams,
+    initial_condition,
+    solve_initial_condition,
+)
 from uam_sim.model.plant import Plant, PlantInputs, PlantState
-from uam_sim.params import ArmParams, UamParams
+from uam_sim.params import ArmParams, ParameterError, UamParams
+
+from oracle.dynamics import gravity_forces
+from oracle.kinematics import configuration, system_cog
 
 START = (-0.12941, -0.49902)
 
@@ -60,3 +66,17 @@ def test_pid_equilibrium_and_signs():
     assert u2 == pytest.approx(-40 * 0.02 - 3 * 0.3 - 35 * 0.02e-3)
     pid.update([0.0, 0.1, 0.02], [0.0, 0.0, 0.0], 1e-3)
     assert pid.integral_z == pytest.approx(0.2e-3)
+
+
+def test_a_given_posture_is_the_solved_one_and_must_reach_the_start():
+    params = UamParams()
+    solved = solve_initial_condition(params, InitialParams().ee_start)
+    given = initial_condition(params, InitialParams(q=tuple(solved.q)))
+    assert (given.u1, given.u2) == (solved.u1, solved.u2)
+    np.testing.assert_array_equal(given.q, solved.q)
+    assert initial_condition(params, InitialParams()).q.tolist() == solved.q.tolist()
+    moved = r'initial.q: puts the end-effector at \(-0.088928, -0.509946\), not at initial.ee_start'
+    with pytest.raises(ParameterError, match=moved):
+        initial_condition(params, InitialParams(q=(solved.q[0] + 0.1, solved.q[1])))
+    with pytest.raises(ParameterError, match='initial.q: expected 2 joint angles'):
+        initial_condition(params, InitialParams(q=(0.1, 0.2, 0.3)))

@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from oracle import kinematics as kin
 from uam_sim.model.newton_euler import zero_acceleration_terms
 from uam_sim.params import UamParams
 
 from model_states import along, gradient, params_for, random_state
+from oracle import kinematics as kin
 
 # Central differences with step h = 1e-6 have truncation error ~h^2 |f'''| ~ 1e-12 and
 # rounding error ~eps |f| / h ~ 1e-10, so 1e-8 fails on any wrong term (a wrong term is

@@ -8,17 +8,22 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
+from uam_bringup.claims import Claim, holds, judge
+from uam_bringup.report import PAPER_SCENARIOS
+from uam_bringup.run_info import RunInfo
 from uam_bringup.runner import run_scenario
 from uam_bringup.scenario import load_scenario, scenario_from_mapping
 from uam_bringup.scoring.metrics import ErrorStats, ee_error, impulse_response
+from uam_bringup.scoring.score import score_recording
+from uam_sim.params import ParameterError, to_mapping
+
 from oracle.dynamics import mass_matrix
 from oracle.kinematics import ee_jacobians
-from uam_sim.params import ParameterError
 
 SCENARIOS = Path(__file__).resolve().parents[2] / 'config' / 'scenarios'
-PAPER = ['fig07_vel_open', 'fig08_vel', 'fig09_vel_3dof', 'fig10_vel_impulse',
-         'fig11_acc_open', 'fig12_acc', 'fig13_acc_3dof', 'fig14_acc_impulse']
+PAPER = PAPER_SCENARIOS
 
 
 @functools.cache
@@ -181,3 +186,40 @@ def test_overrides_and_errors():
         load_scenario(SCENARIOS / 'fig12_acc.yaml', ['plant.uav.mass=-1'])
     with pytest.raises(ParameterError, match='expected key=value'):
         load_scenario(SCENARIOS / 'fig12_acc.yaml', ['clik.kp'])
+
+
+# The verdict of each paper experiment against the claim in its scenario file (seed 1), as
+# docs/results.md states it; the claims' thresholds live next to their text in the files.
+VERDICTS = {'fig07_vel_open': 'reproduced', 'fig08_vel': 'reproduced', 'fig09_vel_3dof': 'reproduced',
+            'fig10_vel_impulse': 'not reproduced', 'fig11_acc_open': 'reproduced', 'fig12_acc': 'reproduced',
+            'fig13_acc_3dof': 'partly', 'fig14_acc_impulse': 'partly'}
+
+
+def test_claims_of_the_scenario_files_judge_the_paper_runs():
+    scores = {name: score_recording(paper_run(name).recording()) for name in PAPER}
+    for name in PAPER:
+        claim = load_scenario(SCENARIOS / f'{name}.yaml').claim
+        verdict, evidence = judge(claim, scores[name], scores)
+        assert verdict == VERDICTS[name], (name, evidence)
+        # Without the other experiments only a claim's own criteria count: fig13 is only
+        # `partly` for not being larger than fig12.
+        assert holds(claim, scores[name]) == (VERDICTS[name] == 'reproduced' or name == 'fig13_acc_3dof'), name
+    fig13 = load_scenario(SCENARIOS / 'fig13_acc_3dof.yaml').claim
+    assert judge(fig13, scores['fig13_acc_3dof'], {})[0] == 'reproduced'   # the "larger than" part needs fig12
+
+
+def test_claim_thresholds_decide_the_verdict():
+    score = score_recording(paper_run('fig12_acc').recording())
+    worst = max(score.phases['path'].max, score.phases['hold'].max)
+    assert judge(Claim(max_error=worst * 1.01), score)[0] == 'reproduced'
+    assert judge(Claim(max_error=worst * 0.99), score)[0] == 'not reproduced'
+    with pytest.raises(ParameterError, match=r'claim.max_error: -1 is outside the allowed range'):
+        Claim(max_error=-1.0)
+
+
+def test_scenario_round_trips_through_its_mapping():
+    # The run info of a bag holds to_mapping(scenario): it must rebuild the very same scenario.
+    for name in PAPER:
+        scenario = load_scenario(SCENARIOS / f'{name}.yaml', ['impulses=[{start: 1.0, peak: 3.0}]'])
+        assert scenario_from_mapping(to_mapping(scenario)) == scenario
+        assert scenario_from_mapping(yaml.safe_load(RunInfo(scenario).to_yaml())['scenario']) == scenario

@@ -13,10 +13,10 @@ import pytest
 
 pin = pytest.importorskip('pinocchio')
 
-from oracle import dynamics as dyn  # noqa: E402
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics  # noqa: E402
 
 from model_states import params_for, random_state  # noqa: E402
+from oracle import dynamics as dyn  # noqa: E402
 
 AXIS = np.array([0.0, -1.0, 0.0])
 

@@ -7,11 +7,12 @@ import dataclasses
 import numpy as np
 import pytest
 
-from oracle import dynamics as dyn, kinematics as kin
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics
-from uam_sim.model.plant import Plant, PlantInputs, PlantState, thrust_wrench
+from uam_sim.model.plant import Plant, PlantInputs, PlantState
 
 from model_states import params_for, random_state
+from oracle import dynamics as dyn, kinematics as kin
+from oracle.dynamics import thrust_wrench
 
 DT = 1e-3
 

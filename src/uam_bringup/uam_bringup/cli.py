@@ -12,9 +12,6 @@ from pathlib import Path
 from uam_clik.algorithms import ALGORITHMS
 from uam_sim.params import ParameterError
 
-PAPER_SCENARIOS = ('fig07_vel_open', 'fig08_vel', 'fig09_vel_3dof', 'fig10_vel_impulse',
-                   'fig11_acc_open', 'fig12_acc', 'fig13_acc_3dof', 'fig14_acc_impulse')
-
 SMOKE_MESSAGES = 200
 
 
@@ -178,7 +175,7 @@ def _write(target: str, text: str) -> None:
 def reproduce(args: argparse.Namespace) -> int:
     """Run the eight paper scenarios (through the node graph unless --in-process), score them,
     and write docs/results.md and docs/figures/."""
-    from uam_bringup.report import results_markdown
+    from uam_bringup.report import PAPER_SCENARIOS, results_markdown
     from uam_bringup.scenario import load_scenario
     from uam_bringup.scoring.score import score_recording
     scored = []

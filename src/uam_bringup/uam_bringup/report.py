@@ -11,6 +11,10 @@ from uam_bringup.claims import judge
 from uam_bringup.scenario import Scenario
 from uam_bringup.scoring.score import Score
 
+# The paper's eight experiments (Figs 7-14), each a file in config/scenarios/.
+PAPER_SCENARIOS = ('fig07_vel_open', 'fig08_vel', 'fig09_vel_3dof', 'fig10_vel_impulse',
+                   'fig11_acc_open', 'fig12_acc', 'fig13_acc_3dof', 'fig14_acc_impulse')
+
 
 def _mm(x: float) -> str:
     return f'{x * 1e3:.2f} mm'

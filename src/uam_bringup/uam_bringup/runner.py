@@ -1,13 +1,14 @@
 """The in-process runner: a scenario in one process, with exactly the step order and
 message content of the node graph (docs/architecture.md).
 
-Step k:  plant  -> /uam/state, /uam/disturbance  (state at t_k)
-         sensor -> /uam/measured                 (noisy base state at t_k)
-         PID    -> /uam/thrust                   (from the true state at t_k)
-         CLIK   -> /uam/joint_command, /uam/ee_reference, /uam/clik_status
+Step k:  plant  -> STATE, DISTURBANCE               (state at t_k)
+         sensor -> MEASURED                         (noisy base state at t_k)
+         PID    -> THRUST                           (from the true state at t_k)
+         CLIK   -> JOINT_COMMAND, EE_REFERENCE, CLIK_STATUS
          plant  integrates [t_k, t_k+1) with the thrust and joint command of step k.
 
-The record holds, per topic, one array per message field, indexed by step: N + 1
+The record holds, per topic of uam_sim.topics (by its name), one array per field and
+`step`, indexed by step: N + 1
 entries (t_0 .. t_N) on every topic, since every node answers every state, the
 last one included (its commands are never applied).
 """
@@ -57,9 +58,6 @@ class RunRecord:
     initial: InitialCondition
     topics: Topics
     verdict: Verdict
-
-    def time(self, topic: contract.Topic) -> np.ndarray:
-        return self.topics[topic.name]['step'] * self.scenario.dt
 
     def recording(self) -> Recording:
         """This run as a Recording, scored like a bag (uam_bringup.scoring.score)."""

@@ -8,7 +8,7 @@ error. Any value can be overridden by a dotted key, e.g. `clik.kp=50` or
     name, description            text
     claim                        the paper's claim and the thresholds that judge it (claims.py)
     seed                         one integer; wind, noise and model-error streams derive from it
-    dt                           [s], 1e-3 by default
+    dt                           [s], uam_sim.params.DT (1 ms) by default
     plant, wind, noise, model_error, impulses, initial, pid, clik, trajectory
 """
 
@@ -30,6 +30,8 @@ from uam_sim.control.pid_hover import PidGains
 from uam_sim.disturbances.impulse import Impulse, impulses_from_list
 from uam_sim.model.initial_condition import InitialParams
 from uam_sim.params import (
+    DT,
+    DT_RANGE,
     ModelErrorParams,
     NoiseParams,
     ParameterError,
@@ -61,7 +63,7 @@ class Scenario:
     description: str = ''
     claim: Claim = dataclasses.field(default_factory=Claim)
     seed: int = 1
-    dt: float = 1e-3
+    dt: float = DT
     plant: UamParams = dataclasses.field(default_factory=UamParams)
     wind: WindParams = dataclasses.field(default_factory=WindParams)
     noise: NoiseParams = dataclasses.field(default_factory=NoiseParams)
@@ -78,7 +80,7 @@ class Scenario:
         object.__setattr__(self, 'impulses', impulses_from_list(self.impulses))
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
             raise ParameterError(f'seed: expected an integer >= 0, got {self.seed!r}')
-        check_number('dt', self.dt, 1e-6, 0.1)
+        check_number('dt', self.dt, *DT_RANGE)
 
     @property
     def duration(self) -> float:

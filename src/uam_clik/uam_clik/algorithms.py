@@ -4,7 +4,6 @@ change."""
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -13,6 +12,7 @@ from uam_clik.acceleration_clik import AccelerationClik
 from uam_clik.controller import ClikController
 from uam_clik.velocity_clik import VelocityClik
 from uam_sim.params import UamParams
+from uam_sim.vectors import Vector
 
 if TYPE_CHECKING:
     from uam_clik.params import ClikParams
@@ -21,7 +21,7 @@ CONTROLLERS: dict[str, type[ClikController]] = {cls.algorithm: cls for cls in (V
 ALGORITHMS = tuple(CONTROLLERS)
 
 
-def make_clik(params: ClikParams, model: UamParams, gravity_model: UamParams, q0: Sequence[float],
+def make_clik(params: ClikParams, model: UamParams, gravity_model: UamParams, q0: Vector,
               dt: float) -> ClikController:
     """The controller named by params.algorithm, starting at rest at q0.
 

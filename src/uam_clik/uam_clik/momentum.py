@@ -25,9 +25,11 @@ import math
 import numpy as np
 
 from uam_sim.params import UamParams
+from uam_sim.vectors import Vector
 
 
-def known_wrench(params: UamParams, base_pose, cogs: np.ndarray, u1: float, u2: float) -> tuple[np.ndarray, float]:
+def known_wrench(params: UamParams, base_pose: Vector, cogs: np.ndarray, u1: float,
+                 u2: float) -> tuple[np.ndarray, float]:
     """(f_ext (2,) [N], m_ext [N m]) of Eqs 15-16 with the masses of `params`.
 
     `cogs` are the link CoG positions (n, 2); m_UAM (r_G - r_B) = sum m_i (c_i - r_B).
@@ -42,10 +44,10 @@ def known_wrench(params: UamParams, base_pose, cogs: np.ndarray, u1: float, u2: 
 class MomentumPropagation:
     """h = (p_x, p_z, K_B) integrated from the known forces by Eq 14."""
 
-    def __init__(self, initial=(0.0, 0.0, 0.0)) -> None:
+    def __init__(self, initial: Vector = (0.0, 0.0, 0.0)) -> None:
         self.h = np.array(initial, dtype=float)
 
-    def advance(self, force: np.ndarray, moment: float, base_velocity, dt: float) -> None:
+    def advance(self, force: np.ndarray, moment: float, base_velocity: Vector, dt: float) -> None:
         """One step of Eq 14 with the forces and base velocity v_B of the previous step."""
         px, pz, k = self.h
         vx, vz = float(base_velocity[0]), float(base_velocity[1])

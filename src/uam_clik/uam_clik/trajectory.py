@@ -11,12 +11,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
 
 from uam_sim.params import ParameterError, check_number
+from uam_sim.vectors import Vector
 
 PROFILES = ('quintic', 'trapezoidal', 'cycloidal')
 SHAPES = ('circle', 'line', 'hold')
@@ -99,7 +99,7 @@ class TrajectoryParams:
 
 
 class Reference(NamedTuple):
-    """The desired end-effector motion at one instant (the /uam/ee_reference fields)."""
+    """The desired end-effector motion at one instant (the fields of uam_sim.topics.EE_REFERENCE)."""
 
     position: np.ndarray        # x_e,des (2,) [m]
     velocity: np.ndarray        # (2,) [m/s]
@@ -110,7 +110,7 @@ class Trajectory:
     """x_e,des(t), its velocity and acceleration (2,) each, from `start` (the end-effector
     at t = 0, initial.ee_start)."""
 
-    def __init__(self, params: TrajectoryParams, start: Sequence[float]) -> None:
+    def __init__(self, params: TrajectoryParams, start: Vector) -> None:
         self.params = params
         self.abscissa = Abscissa(params.t_path, params.profile)
         self._start = np.array(start, dtype=float)

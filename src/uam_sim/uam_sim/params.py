@@ -18,6 +18,8 @@ from typing import Any, TypeVar
 import yaml
 
 KNOTS_TO_MPS = 0.514444
+DT = 1e-3                 # [s] the time step: 1 kHz of simulated time
+DT_RANGE = (1e-6, 0.1)    # [s] the steps a run accepts
 
 
 class ParameterError(ValueError):

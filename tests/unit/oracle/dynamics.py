@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from oracle.kinematics import cog_jacobians, configuration, joint_velocities, link_rate_jacobian, perp
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, momentum_of
 from uam_sim.params import UamParams
+
+from oracle.kinematics import cog_jacobians, configuration, joint_velocities, link_rate_jacobian, perp
 
 
 def mass_matrix(params: UamParams, base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -100,3 +101,8 @@ def energy(params: UamParams, base_pose, q, base_twist, dq) -> float:
     config = configuration(params, base_pose, q)
     height = params.uav.mass * config.base[1] + np.asarray(params.arm.masses) @ config.cogs[:, 1]
     return float(kinetic + params.gravity * height)
+
+
+def thrust_wrench(u1: float, u2: float, pitch: float) -> np.ndarray:
+    """(F_x, F_z, M) of the propellers: U1 along the body z axis (-sin, cos), U2 (Eq 1)."""
+    return np.array([-u1 * np.sin(pitch), u1 * np.cos(pitch), u2])

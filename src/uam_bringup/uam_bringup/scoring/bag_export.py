@@ -25,7 +25,9 @@ def write_bag(path: Path, topics: Topics, run_info: RunInfo) -> Path:
     Header = store.types['std_msgs/msg/Header']
     dt_ns = int(round(run_info.scenario.dt * 1e9))
     extra = {'step': lambda step: step, 'algorithm': lambda _: run_info.scenario.clik.algorithm}
-    rows = [(int(step) * dt_ns, contract.CLOCK.bag_name, contract.CLOCK, None) for step in topics[contract.STATE.name]['step']]
+    # /clock has one message per state; each row: (stamp, name, topic, index in the topic's arrays)
+    rows = [(int(step) * dt_ns, contract.CLOCK.bag_name, contract.CLOCK, i)
+            for i, step in enumerate(topics[contract.STATE.name]['step'])]
     for topic in contract.STEPPED:
         table = topics.get(topic.name)
         for i, step in enumerate(table['step'] if table else ()):

@@ -25,8 +25,8 @@ from rosbags.typesys.store import Typestore
 from uam_bringup.run_info import RunInfo
 from uam_bringup.scoring.metrics import Topics
 from uam_sim import topics as contract
+from uam_sim.params import DT
 
-DEFAULT_DT = 1e-3    # [s] for a bag without run info
 REQUIRED = (contract.STATE, contract.EE_REFERENCE)
 
 
@@ -45,7 +45,7 @@ class Recording:
 
     @property
     def dt(self) -> float:
-        return self.run_info.scenario.dt if self.run_info else DEFAULT_DT
+        return self.run_info.scenario.dt if self.run_info else DT
 
 
 def _mcap_file(path: Path) -> Path:
@@ -83,7 +83,7 @@ def read_recording(path: str | Path) -> Recording:
                     if topic in raw:
                         raw[topic].append((record.log_time, record.data))
                     elif topic == contract.RUN_INFO:
-                        run_info_text = store.deserialize_cdr(record.data, msgtype).data
+                        run_info_text = str(getattr(store.deserialize_cdr(record.data, msgtype), 'data', ''))
                 elif isinstance(record, Footer):
                     complete = True
         except McapError as error:
@@ -100,7 +100,7 @@ def read_recording(path: str | Path) -> Recording:
         run_info = RunInfo.from_yaml(run_info_text) if run_info_text else None
     except ValueError:
         run_info = None
-    dt = run_info.scenario.dt if run_info else DEFAULT_DT
+    dt = run_info.scenario.dt if run_info else DT
     missing = [topic.bag_name for topic in REQUIRED if not raw[topic]]
     if missing:
         raise BagError(f'{path}: no {" and no ".join(missing)} messages; it is not a recording of the uam graph')

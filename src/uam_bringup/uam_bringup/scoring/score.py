@@ -13,7 +13,6 @@ from typing import Any
 import numpy as np
 
 from uam_bringup.scoring.bag_reader import Recording
-from uam_sim.topics import CLIK_STATUS, STATE, THRUST
 from uam_bringup.scoring.metrics import (
     SETTLING_BAND,
     THRESHOLD,
@@ -23,6 +22,7 @@ from uam_bringup.scoring.metrics import (
     ee_error,
     impulse_response,
 )
+from uam_sim.topics import CLIK_STATUS, STATE, THRUST
 
 SCHEMA_VERSION = 1
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import sys
 
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from uam_clik.algorithms import ALGORITHMS, make_clik
@@ -21,7 +21,7 @@ from uam_sim.control.pid_hover import Thrust
 from uam_sim.model.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
-from uam_sim.nodes.parameters import declare_section, read_section
+from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds, stamp, step_of
 from uam_sim.params import ModelErrorParams
@@ -34,8 +34,7 @@ class ClikNode(Node):
 
     def __init__(self) -> None:
         super().__init__('clik')
-        self.declare_parameter('dt', 1e-3, ParameterDescriptor(
-            description='control step [s]', floating_point_range=[FloatingPointRange(from_value=1e-6, to_value=0.1)]))
+        self.dt = declare_dt(self, 'control step [s]')
         self.declare_parameter('model_error_seed', 0, ParameterDescriptor(
             description="seed of a sampled model error (model_error.mode: sampled)"))
         declare_initial(self)
@@ -48,7 +47,6 @@ class ClikNode(Node):
         params = read_section(self, ClikParams, 'clik')
         model = controller_model(plant, read_section(self, ModelErrorParams, 'model_error'),
                                  self.get_parameter('model_error_seed').value)
-        self.dt = self.get_parameter('dt').value
         self.dt_ns = dt_nanoseconds(self.dt)
         self.trajectory = Trajectory(read_section(self, TrajectoryParams, 'trajectory'), start.ee_start)
         self.controller = make_clik(params, model, plant if params.gravity_masses == 'true' else model,

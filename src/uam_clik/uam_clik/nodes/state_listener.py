@@ -14,8 +14,8 @@ from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescri
 from rclpy.node import Node
 
 from uam_sim.nodes.messages import message_class
-from uam_sim.topics import STATE
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
+from uam_sim.topics import STATE
 
 
 class StateListener(Node):

@@ -12,14 +12,14 @@ The integrals accumulate by the rectangle rule, the current error included.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
 from typing import NamedTuple
 
 from uam_sim.params import check_number
+from uam_sim.vectors import Vector
 
 
 class Thrust(NamedTuple):
-    """The hover command of one step (the /uam/thrust fields)."""
+    """The hover command of one step (the fields of uam_sim.topics.THRUST)."""
 
     u1: float    # thrust along the body z axis [N]
     u2: float    # torque on the base [N m]
@@ -54,7 +54,7 @@ class PidHover:
         self.integral_z = 0.0
         self.integral_pitch = 0.0
 
-    def update(self, base_pose: Sequence[float], base_twist: Sequence[float], dt: float) -> Thrust:
+    def update(self, base_pose: Vector, base_twist: Vector, dt: float) -> Thrust:
         """(U1 [N], U2 [N m]) for the base pose (x, z, pitch) and twist (vx, vz, pitch_rate)."""
         g = self.gains
         ez = float(base_pose[1]) - self.z_ref

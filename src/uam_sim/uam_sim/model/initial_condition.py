@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
 
 import numpy as np
 from scipy.optimize import least_squares
@@ -15,6 +14,7 @@ from scipy.optimize import least_squares
 from uam_sim.model.newton_euler import generalized_forces, positions, system_cog
 from uam_sim.model.snapshot import snapshot
 from uam_sim.params import ParameterError, UamParams, vector
+from uam_sim.vectors import Vector
 
 ALIGNMENT_TOLERANCE = 0.005     # [m], the paper's +-5 mm
 SINGULAR_MANIPULABILITY = 1e-3  # sqrt(det(J J^T)) [m^2] below which a start counts as singular
@@ -62,7 +62,7 @@ def _manipulability(params: UamParams, base_pose: np.ndarray, q: np.ndarray) -> 
     return float(np.sqrt(max(np.linalg.det(jm @ jm.T), 0.0)))
 
 
-def at_posture(params: UamParams, base_pose: Sequence[float], q: Sequence[float]) -> InitialCondition:
+def at_posture(params: UamParams, base_pose: Vector, q: Vector) -> InitialCondition:
     """The hover equilibrium of the posture (base_pose, q), at rest: thrust the total weight,
     torque the gravity moment about the base CoG."""
     base_pose, q = np.asarray(base_pose, float), np.asarray(q, float)
@@ -86,8 +86,8 @@ def initial_condition(params: UamParams, initial: InitialParams) -> InitialCondi
     return start
 
 
-def solve_initial_condition(params: UamParams, start: Sequence[float],
-                            base_pose: Sequence[float] = InitialParams.base_pose,
+def solve_initial_condition(params: UamParams, start: Vector,
+                            base_pose: Vector = InitialParams.base_pose,
                             tolerance: float = ALIGNMENT_TOLERANCE) -> InitialCondition:
     """Joint angles that put the end-effector at `start` with the CoGs aligned.
 

@@ -24,11 +24,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Sequence
 
 import numpy as np
 
 from uam_sim.params import UamParams
+from uam_sim.vectors import Vector
 
 Point = tuple[float, float]
 ZERO3 = (0.0, 0.0, 0.0)
@@ -56,14 +56,14 @@ class ChainMotion:
         return self.joints[-1]
 
 
-def cross(a: Sequence[float], b: Sequence[float]) -> float:
+def cross(a: Vector, b: Vector) -> float:
     """Planar cross product a_x b_z - a_z b_x (positive from +x toward +z)."""
     return float(a[0]) * float(b[1]) - float(a[1]) * float(b[0])
 
 
-def forward_recursion(params: UamParams, base_pose: Sequence[float], base_twist: Sequence[float],
-                      base_acceleration: Sequence[float], q: Sequence[float], dq: Sequence[float],
-                      ddq: Sequence[float]) -> ChainMotion:
+def forward_recursion(params: UamParams, base_pose: Vector, base_twist: Vector,
+                      base_acceleration: Vector, q: Vector, dq: Vector,
+                      ddq: Vector) -> ChainMotion:
     """Outward recursion from the base CoG: for a point at r from a pivot on a body
     turning at rate w with acceleration dw, v = v_pivot + w perp(r) and
     a = a_pivot + dw perp(r) - w^2 r. Joint i+1 is at p_i + l_i u_i, CoG i at p_i + a_i u_i."""
@@ -101,13 +101,13 @@ def forward_recursion(params: UamParams, base_pose: Sequence[float], base_twist:
     return motion
 
 
-def positions(params: UamParams, base_pose: Sequence[float], q: Sequence[float]) -> ChainMotion:
+def positions(params: UamParams, base_pose: Vector, q: Vector) -> ChainMotion:
     """The chain at rest in the configuration (base_pose, q): its positions (Fig 3)."""
     n = params.arm.n
     return forward_recursion(params, base_pose, ZERO3, ZERO3, q, (0.0,) * n, (0.0,) * n)
 
 
-def generalized_forces(params: UamParams, motion: ChainMotion, ee_force: Sequence[float] | None = None,
+def generalized_forces(params: UamParams, motion: ChainMotion, ee_force: Vector | None = None,
                        gravity: bool = True) -> list[float]:
     """Q (3+n) that produces `motion`, by the inward recursion.
 
@@ -140,7 +140,7 @@ def generalized_forces(params: UamParams, motion: ChainMotion, ee_force: Sequenc
             *taus]
 
 
-def inverse_dynamics(params: UamParams, motion: ChainMotion, ee_force: Sequence[float] | None = None,
+def inverse_dynamics(params: UamParams, motion: ChainMotion, ee_force: Vector | None = None,
                      gravity: bool = True) -> np.ndarray:
     """Q (3+n) that produces `motion` (generalized_forces as an array)."""
     return np.array(generalized_forces(params, motion, ee_force, gravity))
@@ -190,8 +190,8 @@ def momentum_of(params: UamParams, motion: ChainMotion) -> np.ndarray:
     return np.array([px, pz, k])
 
 
-def zero_acceleration_terms(params: UamParams, base_pose: Sequence[float], base_twist: Sequence[float],
-                            q: Sequence[float], dq: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+def zero_acceleration_terms(params: UamParams, base_pose: Vector, base_twist: Vector,
+                            q: Vector, dq: Vector) -> tuple[np.ndarray, np.ndarray]:
     """(x_e_ddot_0, h_dot_0) of Eqs 27 and 28, from the forward recursion at zero acceleration.
 
     x_e_ddot_0 = J_b_dot x_b_dot + J_dot q_dot (2,) [m/s^2];

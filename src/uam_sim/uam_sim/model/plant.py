@@ -31,6 +31,7 @@ from uam_sim.model.newton_euler import (
     system_cog,
 )
 from uam_sim.params import UamParams
+from uam_sim.vectors import Vector
 
 
 @dataclasses.dataclass(frozen=True)
@@ -43,9 +44,9 @@ class PlantState:
     dq: np.ndarray           # (n,)
 
     @classmethod
-    def at_rest(cls, base_pose, q) -> PlantState:
-        q = np.asarray(q, float)
-        return cls(np.asarray(base_pose, float), np.zeros(3), q, np.zeros_like(q))
+    def at_rest(cls, base_pose: Vector, q: Vector) -> PlantState:
+        angles = np.asarray(q, float)
+        return cls(np.asarray(base_pose, float), np.zeros(3), angles, np.zeros_like(angles))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -57,11 +58,6 @@ class PlantInputs:
     ddq: np.ndarray                                           # joint accelerations [rad/s^2]
     wind_force: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))  # on the base CoG [N]
     ee_force: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))    # on the end-effector [N]
-
-
-def thrust_wrench(u1: float, u2: float, pitch: float) -> np.ndarray:
-    """(F_x, F_z, M) of the propellers: U1 along the body z axis (-sin, cos), U2 (Eq 1)."""
-    return np.array([-u1 * np.sin(pitch), u1 * np.cos(pitch), u2])
 
 
 def joint_acceleration_from_velocity(dq_command: np.ndarray, dq: np.ndarray, dt: float) -> np.ndarray:
@@ -121,9 +117,9 @@ class Plant:
         k3 = self._derivative([a + 0.5 * dt * b for a, b in zip(y, k2)], u)
         k4 = self._derivative([a + dt * b for a, b in zip(y, k3)], u)
         sixth = dt / 6.0
-        y = np.array([a + sixth * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
-                      for a, b1, b2, b3, b4 in zip(y, k1, k2, k3, k4)])
-        return PlantState(y[:3], y[3 + n:6 + n], y[3:3 + n], y[6 + n:])
+        end = np.array([a + sixth * (b1 + 2.0 * b2 + 2.0 * b3 + b4)
+                        for a, b1, b2, b3, b4 in zip(y, k1, k2, k3, k4)])
+        return PlantState(end[:3], end[3 + n:6 + n], end[3:3 + n], end[6 + n:])
 
     def observe(self, state: PlantState, inputs: PlantInputs) -> Observation:
         """Everything the plant publishes about `state` while `inputs` act on it."""

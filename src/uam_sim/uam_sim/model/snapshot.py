@@ -14,12 +14,12 @@ same from Jacobians in the tests, which compare them.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
 
 import numpy as np
 
 from uam_sim.model.newton_euler import composite_base, positions
 from uam_sim.params import UamParams
+from uam_sim.vectors import Vector
 
 
 @dataclasses.dataclass(frozen=True)
@@ -42,9 +42,9 @@ class Snapshot:
         return np.hstack([self.jb, self.jm])
 
 
-def snapshot(params: UamParams, base_pose: Sequence[float], q: Sequence[float]) -> Snapshot:
+def snapshot(params: UamParams, base_pose: Vector, q: Vector) -> Snapshot:
     """The model terms of the configuration (base_pose, q), from the chain's positions."""
-    arm, uav = params.arm, params.uav
+    arm = params.arm
     n = arm.n
     chain = positions(params, base_pose, q)
     bx, bz = chain.base

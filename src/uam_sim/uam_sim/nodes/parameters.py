@@ -11,12 +11,12 @@ from __future__ import annotations
 import array
 from typing import Any, TypeVar
 
-from rcl_interfaces.msg import ParameterDescriptor, ParameterType
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType
 from rclpy.exceptions import ParameterUninitializedException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from uam_sim.params import flat_parameters, from_mapping, unflatten
+from uam_sim.params import DT, DT_RANGE, flat_parameters, from_mapping, unflatten
 
 T = TypeVar('T')
 
@@ -44,6 +44,14 @@ def read_section(node: Node, cls: type[T], prefix: str) -> T:
         value = array_value(node, name) if default == [] else node.get_parameter(name).value
         values[name] = tuple(value) if isinstance(value, (list, tuple, array.array)) else value
     return from_mapping(cls, unflatten(values)[prefix], prefix)
+
+
+def declare_dt(node: Node, description: str) -> float:
+    """Declare the time step `dt` [s] (default and range of uam_sim.params) and return it."""
+    node.declare_parameter('dt', DT, ParameterDescriptor(
+        description=description, floating_point_range=[FloatingPointRange(from_value=DT_RANGE[0],
+                                                                          to_value=DT_RANGE[1])]))
+    return node.get_parameter('dt').value
 
 
 def declare_array(node: Node, name: str, kind: Parameter.Type, description: str) -> None:

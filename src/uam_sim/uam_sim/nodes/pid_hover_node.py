@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import sys
 
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from uam_sim import topics as contract
 from uam_sim.control.pid_hover import PidGains, PidHover
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
-from uam_sim.nodes.parameters import declare_section, read_section
+from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, run_node
 from uam_sim.params import ParameterError
 
@@ -30,16 +30,13 @@ class PidHoverNode(Node):
         super().__init__('pid_hover')
         self.declare_parameter('input_topic', contract.STATE.name, ParameterDescriptor(
             description=f"base state to hold: {' or '.join(INPUTS)}"))
-        self.declare_parameter('dt', 1e-3, ParameterDescriptor(
-            description='step of the integrals [s]',
-            floating_point_range=[FloatingPointRange(from_value=1e-6, to_value=0.1)]))
+        self.dt = declare_dt(self, 'step of the integrals [s]')
         declare_initial(self)
         declare_section(self, PidGains, 'pid')
         name = self.get_parameter('input_topic').value
         if name not in INPUTS:
             raise ParameterError(f"input_topic: {name!r} is not one of {', '.join(INPUTS)}")
         _, _, initial = read_initial(self)
-        self.dt = self.get_parameter('dt').value
         self.pid = PidHover(read_section(self, PidGains, 'pid'), initial.u1, initial.u2,
                             z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]))
         self.message = message_class(contract.THRUST)

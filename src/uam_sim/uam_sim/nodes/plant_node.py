@@ -21,13 +21,12 @@ from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
-from uam_sim import progress
-from uam_sim import topics as contract
+from uam_sim import progress, topics as contract
 from uam_sim.disturbances.impulse import Impulse
 from uam_sim.model.plant import PlantState
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
-from uam_sim.nodes.parameters import array_value, declare_array, declare_section, read_section
+from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds, stamp, step_of
 from uam_sim.params import ParameterError, WindParams
@@ -41,9 +40,7 @@ class PlantNode(Node):
 
     def __init__(self) -> None:
         super().__init__('plant')
-        self.declare_parameter('dt', 1e-3, ParameterDescriptor(
-            description='integration step [s]',
-            floating_point_range=[FloatingPointRange(from_value=1e-6, to_value=0.1)]))
+        self.dt = declare_dt(self, 'integration step [s]')
         self.declare_parameter('steps', 8000, ParameterDescriptor(
             description='steps to simulate; the last state published is step `steps`',
             integer_range=[IntegerRange(from_value=1, to_value=100_000_000, step=1)]))
@@ -67,7 +64,6 @@ class PlantNode(Node):
 
         params, _, initial = read_initial(self)
         wind = read_section(self, WindParams, 'wind')
-        self.dt = self.get_parameter('dt').value
         self.dt_ns = dt_nanoseconds(self.dt)
         self.steps = self.get_parameter('steps').value
         self.command_timeout = self.get_parameter('command_timeout_s').value
@@ -82,7 +78,7 @@ class PlantNode(Node):
         self.disturbance_publisher = self.create_publisher(message_class(contract.DISTURBANCE),
                                                            contract.DISTURBANCE.name, GRAPH_QOS)
         self._pending: dict[contract.Topic, dict[int, object]] = {topic: {} for topic in contract.PLANT_COMMANDS}
-        self._names = {topic: self.create_subscription(
+        self._command_names = {topic: self.create_subscription(
             message_class(topic), topic.name, lambda message, topic=topic: self._on_command(topic, message),
             GRAPH_QOS).topic_name for topic in contract.PLANT_COMMANDS}
         self.create_subscription(message_class(contract.IMPULSE), contract.IMPULSE.name, self._on_impulse, GRAPH_QOS)
@@ -105,7 +101,7 @@ class PlantNode(Node):
                      for i in range(count))
 
     def _command_publishers(self) -> dict[str, int]:
-        return {name: self.count_publishers(name) for name in self._names.values()}
+        return {name: self.count_publishers(name) for name in self._command_names.values()}
 
     def graph_ready(self) -> bool:
         return (self.state_publisher.get_subscription_count() >= self.state_subscribers
@@ -134,7 +130,7 @@ class PlantNode(Node):
         self._pending[topic][step_of(message.header.stamp, self.dt_ns)] = message
         self._advance_if_ready()
 
-    def _on_impulse(self, message: ImpulseRequest) -> None:
+    def _on_impulse(self, message) -> None:
         start = max(message.start, self.simulation.time + self.dt)
         try:
             impulse = Impulse(start, message.duration, message.peak, message.direction, message.profile or 'triangular')
@@ -171,13 +167,14 @@ class PlantNode(Node):
                 self.started_at = time.monotonic()
                 self.start()
             elif waited > self.startup_timeout:
-                publishers = ', '.join(f'{name} {count} publishers' for name, count in self._command_publishers().items())
-                self.failure = (f'graph not connected after {self.startup_timeout:g} s: {self.state_publisher.topic_name} has '
+                publishers = ', '.join(f'{name} {n} publishers' for name, n in self._command_publishers().items())
+                self.failure = (f'graph not connected after {self.startup_timeout:g} s: '
+                                f'{self.state_publisher.topic_name} has '
                                 f'{self.state_publisher.get_subscription_count()} of {self.state_subscribers} '
                                 f'subscribers, {publishers}')
         elif waited > self.command_timeout:
             k = self.simulation.step
-            missing = [self._names[topic] for topic, pending in self._pending.items() if k not in pending]
+            missing = [self._command_names[topic] for topic, pending in self._pending.items() if k not in pending]
             self.failure = (f'no {" and no ".join(missing)} for step {k} (t = {k * self.dt:.3f} s) '
                             f'within {self.command_timeout:g} s')
         return bool(self.finished or self.failure)

@@ -17,6 +17,7 @@ from rclpy.node import Node
 
 from uam_sim import topics as contract
 from uam_sim.nodes.messages import message_class
+from uam_sim.nodes.parameters import declare_dt
 from uam_sim.nodes.runtime import GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds
 from uam_sim.params import ParameterError
@@ -31,7 +32,6 @@ class RecorderNode(Node):
         self.declare_parameter('steps', 0, ParameterDescriptor(
             description='stop once the whole run of this many steps is recorded (0: record until stopped)',
             integer_range=[IntegerRange(from_value=0, to_value=100_000_000, step=1)]))
-        self.declare_parameter('dt', 1e-3, ParameterDescriptor(description='simulation step [s]'))
         self.declare_parameter('run_info', '', ParameterDescriptor(
             description='YAML of the scenario, parameters and git revision, stored in the bag'))
         path = self.get_parameter('bag_path').value
@@ -40,14 +40,10 @@ class RecorderNode(Node):
         if Path(path).exists():
             raise ParameterError(f'bag_path: {path} exists already; a bag is never overwritten')
         self.steps = self.get_parameter('steps').value
-        self.dt_ns = dt_nanoseconds(self.get_parameter('dt').value)
+        self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
         run_info = self.get_parameter('run_info').value
-        # A run of N steps has N + 1 messages on every topic: every node answers every state.
-        subscriptions = {topic: self.create_subscription(
-            message_class(topic), topic.name, lambda data, topic=topic: self._on_message(topic, data), GRAPH_QOS,
-            raw=True) for topic in contract.RECORDED}
         # Recorded under their resolved names, so a namespaced graph keeps its namespace.
-        self.names = {topic: subscription.topic_name for topic, subscription in subscriptions.items()}
+        self.names = {topic: self.resolve_topic_name(topic.name) for topic in contract.RECORDED}
         self.bag = BagWriter(Path(path), {self.names[topic]: topic.msgtype for topic in contract.RECORDED},
                              project_typestore(message_dir()), {'run_info': run_info} if run_info else {})
         if run_info:
@@ -55,6 +51,12 @@ class RecorderNode(Node):
         self.counts = dict.fromkeys(contract.RECORDED, 0)
         self.gaps: dict[str, int] = {}
         self._next_step = dict.fromkeys(contract.RECORDED, 0)
+        # Subscribed last, once the bag is open: the node goes straight on to spin, so the messages
+        # waiting in transient-local history are taken at once. A run of N steps has N + 1
+        # messages on every topic: every node answers every state.
+        for topic in contract.RECORDED:
+            self.create_subscription(message_class(topic), topic.name,
+                                     lambda data, topic=topic: self._on_message(topic, data), GRAPH_QOS, raw=True)
         self.get_logger().info(f'recording {len(contract.RECORDED)} topics into {path}')
 
     def _on_message(self, topic: contract.Topic, data: bytes) -> None:

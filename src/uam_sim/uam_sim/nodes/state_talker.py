@@ -14,8 +14,8 @@ from rclpy.duration import Duration
 from rclpy.node import Node
 
 from uam_sim.nodes.messages import message_class
-from uam_sim.topics import STATE
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
+from uam_sim.topics import STATE
 
 
 class StateTalker(Node):

@@ -58,11 +58,11 @@ class BagWriter:
     """Write serialized messages of known topics into a new rosbag2 MCAP directory."""
 
     def __init__(self, path: Path, topics: Mapping[str, str], typestore: Typestore,
-                 custom_data: Mapping[str, str] = ()) -> None:
+                 custom_data: Mapping[str, str] | None = None) -> None:
         self.path = Path(path)
         self.typestore = typestore
         self._writer = Writer(self.path, version=9, storage_plugin=StoragePlugin.MCAP)
-        for key, value in dict(custom_data).items():
+        for key, value in (custom_data or {}).items():
             self._writer.set_custom_data(key, value)
         self._writer.open()
         self._connections = {topic: self._writer.add_connection(topic, msgtype, typestore=typestore,

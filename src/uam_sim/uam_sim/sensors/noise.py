@@ -7,16 +7,16 @@ changing one sigma, leaves the others' noise sequences unchanged.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import NamedTuple
 
 import numpy as np
 
 from uam_sim.params import NoiseParams
+from uam_sim.vectors import Vector
 
 
 class BaseState(NamedTuple):
-    """The base's pose (x, z, pitch) and twist (vx, vz, pitch_rate): the /uam/measured fields."""
+    """The base's pose (x, z, pitch) and twist (vx, vz, pitch_rate): the fields of uam_sim.topics.MEASURED."""
 
     base_pose: np.ndarray
     base_twist: np.ndarray
@@ -34,7 +34,7 @@ class BaseSensor:
         self._streams = [np.random.default_rng(s)
                          for s in np.random.SeedSequence(seed).spawn(len(QUANTITIES))]
 
-    def measure(self, base_pose: Sequence[float], base_twist: Sequence[float]) -> BaseState:
+    def measure(self, base_pose: Vector, base_twist: Vector) -> BaseState:
         """The noisy base state; exact copies when noise is disabled."""
         if not self.params.enabled:
             return BaseState(np.array(base_pose, float), np.array(base_twist, float))
