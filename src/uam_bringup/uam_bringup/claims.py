@@ -99,9 +99,9 @@ def judge(claim: Claim, score: Score, others: Mapping[str, Score] | None = None)
         partly |= not _worst(score) > other
         evidence.append(f'{claim.larger_than}: max {_mm(other)}')
     if claim.compare_with is not None and claim.compare_with in others:
-        other = others[claim.compare_with].phases['path']
-        evidence.append(f'on the path max {_mm(path.max)} vs {_mm(other.max)}, rms {_mm(path.rmse)} vs '
-                        f'{_mm(other.rmse)} in {claim.compare_with}')
+        compared = others[claim.compare_with].phases['path']
+        evidence.append(f'on the path max {_mm(path.max)} vs {_mm(compared.max)}, rms {_mm(path.rmse)} vs '
+                        f'{_mm(compared.rmse)} in {claim.compare_with}')
     verdict = 'not reproduced' if failed else 'partly' if partly else 'reproduced'
     return verdict, '; '.join(evidence) or score.verdict
 
