@@ -11,7 +11,7 @@ import math
 import numpy as np
 from scipy.optimize import least_squares
 
-from uam_sim.model.newton_euler import generalized_forces, positions, system_cog
+from uam_sim.model.newton_euler import inverse_dynamics, positions, system_cog
 from uam_sim.model.snapshot import snapshot
 from uam_sim.params import ParameterError, UamParams, vector
 from uam_sim.vectors import Vector
@@ -67,7 +67,7 @@ def at_posture(params: UamParams, base_pose: Vector, q: Vector) -> InitialCondit
     torque the gravity moment about the base CoG."""
     base_pose, q = np.asarray(base_pose, float), np.asarray(q, float)
     chain = positions(params, base_pose, q)
-    u2 = generalized_forces(params, chain)[2]
+    u2 = float(inverse_dynamics(params, chain)[2])
     return InitialCondition(base_pose, q, params.total_mass * params.gravity, u2,
                             system_cog(params, chain)[0] - float(base_pose[0]), _manipulability(params, base_pose, q))
 
@@ -80,7 +80,7 @@ def initial_condition(params: UamParams, initial: InitialParams) -> InitialCondi
         raise ParameterError(f'initial.q: expected {params.arm.n} joint angles (one per link), got {len(initial.q)}')
     start = at_posture(params, initial.base_pose, initial.q)
     ee = positions(params, initial.base_pose, initial.q).ee
-    if math.dist(ee, initial.ee_start) > 1e-6:
+    if math.dist(ee.tolist(), initial.ee_start) > 1e-6:
         raise ParameterError(f'initial.q: puts the end-effector at ({ee[0]:.6f}, {ee[1]:.6f}), not at '
                              f'initial.ee_start {list(initial.ee_start)}')
     return start

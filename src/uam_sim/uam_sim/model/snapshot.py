@@ -7,7 +7,7 @@ use, from the chain's positions (paper Eqs 3, 5, 6).
                      sum_{i>=j} I_i + m_i (c_i - r_B) . (c_i - p_j))        (Eq 5, 6)
 
 with d = r_G - r_B. The rows (H_b, H_bm) map xi_dot to the momentum (p, K about
-the base CoG). Written over floats for speed; the oracle's mass_matrix builds the
+the base CoG). The arithmetic is kernels.snapshot; the oracle's mass_matrix builds the
 same from Jacobians in the tests, which compare them.
 """
 
@@ -17,7 +17,8 @@ import dataclasses
 
 import numpy as np
 
-from uam_sim.model.newton_euler import composite_base, positions
+from uam_sim.model import kernels
+from uam_sim.model.newton_euler import chain
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
@@ -43,36 +44,7 @@ class Snapshot:
 
 
 def snapshot(params: UamParams, base_pose: Vector, q: Vector) -> Snapshot:
-    """The model terms of the configuration (base_pose, q), from the chain's positions."""
-    arm = params.arm
-    n = arm.n
-    chain = positions(params, base_pose, q)
-    bx, bz = chain.base
-    ex, ez = chain.ee
-    kx, kz, inertia = composite_base(params, chain)
-    hbm = np.empty((3, n))
-    jm = np.empty((2, n))
-    # Suffix sums over links i >= j: mass, first moment sum m c, and the pieces of
-    # sum m (c - r_B).(c - p_j) = sum m (c - r_B).c - p_j . sum m (c - r_B).
-    mass = mom_x = mom_z = rel_x = rel_z = rel_c = rot = 0.0
-    for j in range(n - 1, -1, -1):
-        m = arm.masses[j]
-        cx, cz = chain.cogs[j]
-        rx, rz = cx - bx, cz - bz
-        mass += m
-        mom_x += m * cx
-        mom_z += m * cz
-        rel_x += m * rx
-        rel_z += m * rz
-        rel_c += m * (rx * cx + rz * cz)
-        rot += arm.inertias[j]
-        jx, jz = chain.joints[j]
-        hbm[0, j] = -(mom_z - mass * jz)
-        hbm[1, j] = mom_x - mass * jx
-        hbm[2, j] = rot + rel_c - (jx * rel_x + jz * rel_z)
-        jm[0, j] = -(ez - jz)
-        jm[1, j] = ex - jx
-    total = params.total_mass
-    hb = np.array([[total, 0.0, kx], [0.0, total, kz], [kx, kz, inertia]])
-    jb = np.array([[1.0, 0.0, -(ez - bz)], [0.0, 1.0, ex - bx]])
-    return Snapshot(np.array([ex, ez]), jb, jm, hb, hbm, np.array(chain.cogs))
+    """The model terms of the configuration (base_pose, q) (kernels.snapshot)."""
+    c = chain(params)
+    return Snapshot(*kernels.snapshot(c.base, c.links, np.asarray(base_pose, dtype=np.float64),
+                                      np.asarray(q, dtype=np.float64)))
