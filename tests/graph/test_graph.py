@@ -79,6 +79,26 @@ def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
     for node in ('plant', 'pid_hover', 'clik'):
         assert len(info.node_parameters[node]['initial.q']) == info.scenario.plant.arm.n
 
+    # `uam run --in-process` writes the same messages, byte for byte, without the graph.
+    in_process = tmp_path / 'in_process'
+    result = uam('run', scenario, *SHORT, *extra, '--in-process', '--out', str(in_process))
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert 'in-process' in result.stdout and f'scenario {scenario}' in result.stdout
+    graph_messages, process_messages = payloads(bag), payloads(in_process)
+    assert set(graph_messages) == set(process_messages) == ALL_TOPICS - {'/uam/run_info'}
+    for topic, messages in graph_messages.items():
+        assert messages == process_messages[topic], topic
+
+
+def payloads(bag: Path) -> dict[str, list[tuple[int, bytes]]]:
+    """(timestamp, serialized message) of every stepped topic, in step order."""
+    with Reader(bag) as reader:
+        found: dict[str, list[tuple[int, bytes]]] = {}
+        for connection, timestamp, data in reader.messages():
+            if connection.topic != '/uam/run_info':
+                found.setdefault(connection.topic, []).append((timestamp, bytes(data)))
+    return {topic: sorted(messages) for topic, messages in found.items()}
+
 
 @pytest.mark.parametrize('override, message', [
     ('clik.algorithm=jerk', "clik.algorithm: 'jerk' is not one of velocity, acceleration"),

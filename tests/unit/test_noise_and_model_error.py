@@ -9,7 +9,7 @@ import pytest
 
 from uam_sim.model.model_error import controller_model
 from uam_sim.params import ArmParams, ModelErrorParams, NoiseParams, UamParams
-from uam_sim.sensors.noise import BaseSensor
+from uam_sim.sensors.noise import BLOCK, QUANTITIES, BaseSensor
 
 N = 100_000
 
@@ -64,3 +64,19 @@ def test_sampled_variation_is_seeded_and_bounded():
     assert controller_model(true, error, 7) == controller_model(true, error, 7)
     with pytest.raises(ValueError, match='needs a seed'):
         controller_model(true, error)
+
+
+def test_noise_drawn_in_blocks_is_one_draw_per_stream_and_step():
+    # The sensor draws BLOCK values per stream at once; the sequence must be the one a draw
+    # per step gives, across block boundaries, so no seed's numbers depend on the block size.
+    seed, steps = 11, 2 * BLOCK + 17
+    streams = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(len(QUANTITIES))]
+    expected = np.array([[stream.standard_normal() for stream in streams] for _ in range(steps)])
+    params = NoiseParams()
+    sigma = np.array([params.position, params.position, params.angle, params.velocity, params.velocity,
+                      params.angular_rate])
+    pose, twist = np.array([1.0, 2.0, 0.1]), np.array([0.3, -0.2, 0.05])
+    sensor = BaseSensor(params, seed)
+    measured = np.array([np.concatenate(sensor.measure(pose, twist)) for _ in range(steps)])
+    noise = expected * sigma
+    np.testing.assert_array_equal(measured, np.column_stack([pose + noise[:, :3], twist + noise[:, 3:]]))

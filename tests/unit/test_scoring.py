@@ -198,18 +198,32 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
                        'synthetic_plane.png']
 
 
+def uam_without_ros(*args: str) -> subprocess.CompletedProcess:
+    """`uam ARGS` in a process where every ROS 2 Python package is unimportable (conftest.RosBlocker)."""
+    script = ('import sys\n'
+              f'sys.path.insert(0, {str(Path(__file__).parent)!r})\n'
+              'from conftest import RosBlocker\n'
+              'sys.meta_path.insert(0, RosBlocker())\n'
+              'from uam_bringup.cli import main\n'
+              f'sys.exit(main({list(args)!r}))\n')
+    return subprocess.run([sys.executable, '-c', script], capture_output=True, text=True, timeout=300)
+
+
 def test_scoring_imports_no_ros(synthetic_bag):
     # `uam score` must run where only numpy, rosbags, mcap, yaml and matplotlib are installed:
     # with every ROS 2 Python package made unimportable, it still scores the bag.
-    blocker = ('import sys\n'
-               'class Block:\n'
-               '    def find_spec(self, name, path=None, target=None):\n'
-               '        if name.split(".")[0] in {"rclpy", "rosidl_runtime_py", "ament_index_python", '
-               '"uam_interfaces", "rosgraph_msgs", "std_msgs", "builtin_interfaces", "rcl_interfaces"}:\n'
-               '            raise ImportError("blocked: " + name)\n'
-               'sys.meta_path.insert(0, Block())\n'
-               'from uam_bringup.cli import main\n'
-               f'sys.exit(main(["score", "{synthetic_bag}", "--plot", "{synthetic_bag.parent / "f"}"]))\n')
-    result = subprocess.run([sys.executable, '-c', blocker], capture_output=True, text=True, timeout=120)
+    result = uam_without_ros('score', str(synthetic_bag), '--plot', str(synthetic_bag.parent / 'f'))
     assert result.returncode == 0, result.stderr
     assert 'completed' in result.stdout
+
+
+def test_in_process_run_needs_no_ros(tmp_path):
+    # `uam run --in-process`: the scenario in one process, its bag and its score, without ROS.
+    bag = tmp_path / 'bag'
+    result = uam_without_ros('run', 'fig12_acc', '--set', 'trajectory.t_path=0.3', '--set', 'trajectory.t_post=0.1',
+                             '--in-process', '--out', str(bag))
+    assert result.returncode == 0, result.stderr
+    assert f'bag {bag} (in-process' in result.stdout and 'scenario fig12_acc' in result.stdout
+    recording = read_recording(bag)
+    assert recording.partial is None and recording.run_info.scenario.trajectory.t_path == 0.3
+    np.testing.assert_array_equal(recording.topics['uam/state']['step'], np.arange(401))

@@ -8,9 +8,13 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from uam_clik.algorithms import ALGORITHMS
 from uam_sim.params import ParameterError
+
+if TYPE_CHECKING:
+    from uam_bringup.scenario import Scenario
 
 SMOKE_MESSAGES = 200
 
@@ -69,12 +73,11 @@ def list_scenarios(_: argparse.Namespace) -> int:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run a scenario through the node graph, record it to a bag, and print its score."""
+    """Run a scenario through the node graph (or in one process), record it to a bag, and print its score."""
     if args.list:
         return list_scenarios(args)
     if not args.scenario:
         raise ParameterError('SCENARIO: name a scenario (uam run --list shows them)')
-    from uam_bringup.launcher import run_graph
     from uam_bringup.scenario import load_scenario
     overrides = list(args.set) + ([f'clik.algorithm={args.algorithm}'] if args.algorithm else [])
     scenario = load_scenario(scenario_path(args.scenario), overrides, args.seed)
@@ -82,8 +85,11 @@ def run(args: argparse.Namespace) -> int:
     bag = Path(args.out) if args.out else repository_root() / 'bags' / run_name
     if bag.exists():
         raise ParameterError(f'--out: {bag} exists already; a bag is never overwritten')
-    logs = bag.with_name(bag.name + '.logs')
     print(f'uam run: {scenario.name} ({scenario.description}), {scenario.duration:g} s, seed {scenario.seed}')
+    if args.in_process:
+        return run_in_process(scenario, bag)
+    from uam_bringup.launcher import run_graph
+    logs = bag.with_name(bag.name + '.logs')
     result = run_graph(scenario, bag, logs, repository_root(), progress=lambda line: print(f'  {line}', flush=True),
                        command_timeout_s=args.command_timeout)
     print(f'uam run: bag {result.bag} (real-time factor {result.real_time_factor:.2f} while stepping; '
@@ -92,6 +98,21 @@ def run(args: argparse.Namespace) -> int:
         print(f'uam run: FAILED: {result.reason}', file=sys.stderr)
         return 1
     print(score_summary(result.bag))
+    return 0
+
+
+def run_in_process(scenario: Scenario, bag: Path) -> int:
+    """The scenario in this process: the bag a graph run records (same topics, same messages), and its score."""
+    from uam_bringup.run_info import RunInfo, git_revision
+    from uam_bringup.runner import run_scenario
+    from uam_bringup.scoring.bag_export import write_bag
+    start = time.perf_counter()
+    record = run_scenario(scenario)
+    stepped = time.perf_counter() - start
+    write_bag(bag, record.topics, RunInfo(scenario, git_revision(repository_root())))
+    print(f'uam run: bag {bag} (in-process: {stepped:.2f} s for {scenario.duration:g} s simulated, '
+          f'{time.perf_counter() - start:.2f} s with the bag)')
+    print(score_summary(bag))
     return 0
 
 
@@ -237,6 +258,8 @@ def main(argv: list[str] | None = None) -> int:
     run_parser.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
                             help='override a scenario value, e.g. --set clik.kp=50 (repeatable)')
     run_parser.add_argument('--seed', type=int)
+    run_parser.add_argument('--in-process', action='store_true',
+                            help='run in this process, without the ROS graph; writes the same bag')
     run_parser.add_argument('--out', help='bag directory to create (default: bags/<run>)')
     run_parser.add_argument('--command-timeout', type=float, default=10.0,
                             help='seconds the plant waits for a step\'s commands before failing')

@@ -65,16 +65,22 @@ class RunRecord:
 
 
 class _Recorder:
-    """Per topic, one list per field, appended once per step; arrays at the end."""
+    """Per topic, one list per field, appended once per step; arrays at the end. Which source
+    object holds which field is resolved on a topic's first message (topics.sources_of)."""
 
     def __init__(self) -> None:
         self.rows: dict[str, dict[str, list[Any]]] = {}
+        self._plans: dict[str, tuple[tuple[int, str, list[Any]], ...]] = {}
 
     def add(self, topic: contract.Topic, step: int, *sources: object) -> None:
-        table = self.rows.setdefault(topic.name, {})
-        table.setdefault('step', []).append(step)
-        for name, value in contract.values(topic, *sources).items():
-            table.setdefault(name, []).append(value)
+        plan = self._plans.get(topic.name)
+        if plan is None:
+            table = self.rows[topic.name] = {'step': [], **{name: [] for name in topic.fields}}
+            plan = self._plans[topic.name] = tuple(
+                (i, name, table[name]) for name, i in zip(topic.fields, contract.sources_of(topic, *sources)))
+        self.rows[topic.name]['step'].append(step)
+        for i, name, column in plan:
+            column.append(getattr(sources[i], name))
 
     def arrays(self) -> Topics:
         return {topic: {name: np.array(values) for name, values in table.items()}
@@ -142,8 +148,8 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
 
 
 def _failure(state: PlantState) -> str | None:
-    values = np.concatenate([state.base_pose, state.base_twist, state.q, state.dq])
-    if not np.all(np.isfinite(values)):
+    # A sum of floats is finite exactly when every one of them is (short of overflowing 1e308).
+    if not math.isfinite(float(state.base_pose.sum() + state.base_twist.sum() + state.q.sum() + state.dq.sum())):
         return 'state not finite'
     if math.hypot(state.base_pose[0], state.base_pose[1]) > DIVERGENCE_LIMIT:
         return f'base beyond {DIVERGENCE_LIMIT:g} m'

@@ -18,14 +18,10 @@ step with the constant q_ddot the plant applies, so they equal the plant's.
 
 from __future__ import annotations
 
-import numpy as np
-
+from uam_clik import kernels
 from uam_clik.controller import ClikController, ClikOutput
-from uam_clik.momentum import known_wrench
-from uam_clik.singularity import robust_solve
 from uam_clik.trajectory import Reference
 from uam_sim.control.pid_hover import Thrust
-from uam_sim.model.newton_euler import cross, zero_acceleration_terms
 from uam_sim.sensors.noise import BaseState
 
 
@@ -34,27 +30,4 @@ class AccelerationClik(ClikController):
     default_threshold = 1e-2     # about 2 % of w(Eq 23's matrix) = 0.72 at the paper's start posture
 
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
-        terms = self._begin_step(measured)
-        base_pose, base_twist = measured
-        x_des, v_des, a_des = reference
-        hb, hbm = terms.hb, terms.hbm
-        if self.params.base_velocity == 'measured':
-            base_velocity = np.asarray(base_twist, dtype=float)
-        else:
-            base_velocity = np.linalg.solve(hb, self.momentum.h - hbm @ self.dq)    # Eq 26
-        p = (hb @ base_velocity + hbm @ self.dq)[:2]
-        force, moment = known_wrench(self.gravity_model, base_pose, terms.cogs, *thrust)
-        self._keep_wrench(force, moment, base_velocity)
-        h_dot = np.array([force[0], force[1], moment - cross(base_velocity[:2], p)])
-        ee_acc0, h_dot0 = zero_acceleration_terms(self.model, base_pose, base_velocity, self.q, self.dq)
-
-        error = x_des - terms.ee
-        error_rate = v_des - terms.jb @ base_velocity - terms.jm @ self.dq
-        z2 = a_des - ee_acc0 + self.params.kp * error + self.params.kd * error_rate
-        stacked = np.vstack([terms.momentum_rows, terms.ee_jacobian])
-        solution = robust_solve(stacked, np.concatenate([h_dot - h_dot0, z2]),
-                                self.params.threshold, self.params.damping)
-        ddq = solution.x[3:]
-        self.q = self.q + self.dt * self.dq + 0.5 * self.dt ** 2 * ddq
-        self.dq = self.dq + self.dt * ddq
-        return ClikOutput(self.q, self.dq, ddq, error, solution.manipulability, solution.singular)
+        return self._run(kernels.acceleration_step, measured, thrust, reference)

@@ -3,21 +3,23 @@
 A controller is built at rest at q0 and called once per step with that step's measured
 base state, thrust command and reference; it returns the joint command and its
 diagnostics. It keeps its own joint angles and rates and the momentum of Eq 14,
-advanced each step with the known wrench of the previous one.
+advanced each step with the known wrench of the previous one. The arithmetic of a
+step is one compiled kernel per algorithm (uam_clik.kernels).
 """
 
 from __future__ import annotations
 
 import abc
 import dataclasses
-from typing import TYPE_CHECKING, ClassVar
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
 from uam_clik.momentum import MomentumPropagation
 from uam_clik.trajectory import Reference
 from uam_sim.control.pid_hover import Thrust
-from uam_sim.model.snapshot import Snapshot, snapshot
+from uam_sim.model.newton_euler import chain
 from uam_sim.params import UamParams
 from uam_sim.sensors.noise import BaseState
 
@@ -25,7 +27,7 @@ if TYPE_CHECKING:
     from uam_clik.params import ClikParams
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(slots=True)
 class ClikOutput:
     """One step of a CLIK: the joint command and the diagnostics of ClikStatus."""
 
@@ -50,30 +52,30 @@ class ClikController(abc.ABC):
     def __init__(self, params: ClikParams, model: UamParams, gravity_model: UamParams, q0: np.ndarray,
                  dt: float) -> None:
         self.params = params
-        self.model = model
-        self.gravity_model = gravity_model
         self.dt = dt
-        self.q = q0.copy()
-        self.dq = np.zeros_like(q0)
+        self.q = np.array(q0, dtype=np.float64)
+        self.dq = np.zeros_like(self.q)
         self.momentum = MomentumPropagation()
-        self._last_wrench: tuple[np.ndarray, float, np.ndarray] | None = None
+        self._model, self._gravity = chain(model), chain(gravity_model)
+        self._gains = np.array([params.kp, params.kd, params.momentum_gain, params.threshold, params.damping])
+        # The known wrench and base velocity of the last step, for this step's Eq 14.
+        self._last: tuple[np.ndarray, float, np.ndarray] | None = None
 
     @abc.abstractmethod
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
         """The joint command of this step from the measured base state, the step's thrust
         command and the desired end-effector position, velocity and acceleration."""
 
-    def _begin_step(self, measured: BaseState) -> Snapshot:
-        """Advance the momentum by Eq 14 (and the optional correction); the model terms at q."""
-        base_pose, base_twist = measured
-        if self._last_wrench is not None:
-            self.momentum.advance(*self._last_wrench, self.dt)
-        terms = snapshot(self.model, base_pose, self.q)
-        if self.params.momentum_gain > 0.0:
-            self.momentum.correct(terms.momentum_rows @ np.concatenate([base_twist, self.dq]),
-                                  self.params.momentum_gain, self.dt)
-        return terms
-
-    def _keep_wrench(self, force: np.ndarray, moment: float, base_velocity: np.ndarray) -> None:
-        """This step's known wrench and base velocity, for the next step's Eq 14."""
-        self._last_wrench = (force, moment, np.asarray(base_velocity[:2], dtype=float))
+    def _run(self, kernel: Callable[..., tuple[Any, ...]], measured: BaseState, thrust: Thrust,
+             reference: Reference) -> ClikOutput:
+        """One step of the algorithm's compiled `kernel` (uam_clik.kernels); keeps its state."""
+        floats = np.float64
+        force, moment, velocity = self._last or (np.zeros(2), 0.0, np.zeros(2))
+        q, dq, ddq, error, w, singular, h, force, moment, velocity = kernel(
+            self._model.base, self._model.links, self._gravity.base, self._gravity.links,
+            np.asarray(measured[0], floats), np.asarray(measured[1], floats), float(thrust[0]), float(thrust[1]),
+            np.asarray(reference[0], floats), np.asarray(reference[1], floats), np.asarray(reference[2], floats),
+            self.q, self.dq, self.momentum.h, self._last is not None, force, moment, velocity, self._gains,
+            self.params.base_velocity == 'momentum', self.dt)
+        self.q, self.dq, self.momentum.h, self._last = q, dq, h, (force, float(moment), velocity)
+        return ClikOutput(q, dq, ddq, error, float(w), bool(singular))

@@ -20,25 +20,24 @@ weight) that the propagation integrates.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from uam_clik import kernels
+from uam_sim.model.newton_euler import chain
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
 
 def known_wrench(params: UamParams, base_pose: Vector, cogs: np.ndarray, u1: float,
                  u2: float) -> tuple[np.ndarray, float]:
-    """(f_ext (2,) [N], m_ext [N m]) of Eqs 15-16 with the masses of `params`.
+    """(f_ext (2,) [N], m_ext [N m]) of Eqs 15-16 with the masses of `params` (kernels.known_wrench).
 
     `cogs` are the link CoG positions (n, 2); m_UAM (r_G - r_B) = sum m_i (c_i - r_B).
     """
-    pitch = float(base_pose[2])
-    g = params.gravity
-    force = np.array([-u1 * math.sin(pitch), u1 * math.cos(pitch) - params.total_mass * g])
-    first_moment_x = float(np.dot(params.arm.masses, np.asarray(cogs)[:, 0] - float(base_pose[0])))
-    return force, u2 - first_moment_x * g
+    c = chain(params)
+    force, moment = kernels.known_wrench(c.base, c.links, np.asarray(base_pose, dtype=np.float64),
+                                         np.asarray(cogs, dtype=np.float64), float(u1), float(u2))
+    return force, float(moment)
 
 
 class MomentumPropagation:
@@ -49,10 +48,8 @@ class MomentumPropagation:
 
     def advance(self, force: np.ndarray, moment: float, base_velocity: Vector, dt: float) -> None:
         """One step of Eq 14 with the forces and base velocity v_B of the previous step."""
-        px, pz, k = self.h
-        vx, vz = float(base_velocity[0]), float(base_velocity[1])
-        moving_point = -(vx * pz - vz * px)
-        self.h = np.array([px + force[0] * dt, pz + force[1] * dt, k + (moving_point + moment) * dt])
+        self.h = kernels.advance_momentum(self.h, np.asarray(force, dtype=np.float64), float(moment),
+                                          np.asarray(base_velocity, dtype=np.float64), dt)
 
     def correct(self, measured: np.ndarray, gain: float, dt: float) -> None:
         """Pull h toward a momentum computed from measurements (Eq 6) at rate `gain` [1/s].
@@ -61,4 +58,4 @@ class MomentumPropagation:
         unknown impulse (docs/controllers.md); this first-order filter does, at the
         price of letting the measurement noise in with bandwidth `gain`.
         """
-        self.h = self.h + min(gain * dt, 1.0) * (np.asarray(measured) - self.h)
+        self.h = kernels.correct_momentum(self.h, np.asarray(measured, dtype=np.float64), gain, dt)

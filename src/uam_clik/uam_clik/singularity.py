@@ -14,6 +14,8 @@ import dataclasses
 
 import numpy as np
 
+from uam_clik import kernels
+
 
 @dataclasses.dataclass(frozen=True)
 class Solution:
@@ -24,19 +26,11 @@ class Solution:
 
 def manipulability(a: np.ndarray) -> float:
     """sqrt(det(A A^T)), zero for a rank-deficient A."""
-    return _sqrt_det(a @ a.T)
-
-
-def _sqrt_det(gram: np.ndarray) -> float:
-    return float(np.sqrt(max(np.linalg.det(gram), 0.0)))
+    return robust_solve(a, np.zeros(len(a)), 0.0, 1.0).manipulability
 
 
 def robust_solve(a: np.ndarray, b: np.ndarray, threshold: float, damping: float) -> Solution:
-    """Minimum-norm solution of A x = b; damped least squares when w(A) < threshold."""
-    gram = a @ a.T
-    w = _sqrt_det(gram)
-    singular = not w >= threshold          # also true for a NaN manipulability
-    if singular:
-        gram = gram + damping ** 2 * np.eye(len(gram))
-    x = a.T @ np.linalg.solve(gram, b)
-    return Solution(x, w, singular)
+    """Minimum-norm solution of A x = b; damped least squares when w(A) < threshold (kernels.robust_solve)."""
+    x, w, singular = kernels.robust_solve(np.ascontiguousarray(a, dtype=np.float64),
+                                          np.asarray(b, dtype=np.float64), float(threshold), float(damping))
+    return Solution(x, float(w), bool(singular))

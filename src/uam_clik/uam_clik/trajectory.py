@@ -118,17 +118,20 @@ class Trajectory:
     def __call__(self, t: float) -> Reference:
         p = self.params
         s, ds, dds = self.abscissa(t)
+        x0, z0 = self._start
         if p.shape == 'hold':
-            return Reference(self._start.copy(), np.zeros(2), np.zeros(2))
+            return Reference(np.array([x0, z0]), np.zeros(2), np.zeros(2))
         if p.shape == 'line':
-            u = np.array([math.cos(p.line_angle), math.sin(p.line_angle)])
-            return Reference(self._start + p.length * s * u, p.length * ds * u, p.length * dds * u)
+            ux, uz = math.cos(p.line_angle), math.sin(p.line_angle)
+            return Reference(np.array([x0 + p.length * s * ux, z0 + p.length * s * uz]),
+                             np.array([p.length * ds * ux, p.length * ds * uz]),
+                             np.array([p.length * dds * ux, p.length * dds * uz]))
         radius = p.diameter / 2
-        center = self._start + radius * np.array([math.cos(p.center_angle), math.sin(p.center_angle)])
+        cx, cz = x0 + radius * math.cos(p.center_angle), z0 + radius * math.sin(p.center_angle)
         sense = -1.0 if p.clockwise else 1.0
         phi0 = p.center_angle + math.pi                 # angle of the start seen from the centre
         phi, dphi, ddphi = phi0 + sense * 2 * math.pi * s, sense * 2 * math.pi * ds, sense * 2 * math.pi * dds
-        radial = np.array([math.cos(phi), math.sin(phi)])
-        tangent = np.array([-radial[1], radial[0]])
-        return Reference(center + radius * radial, radius * dphi * tangent,
-                         radius * (ddphi * tangent - dphi ** 2 * radial))
+        rx, rz = math.cos(phi), math.sin(phi)           # radial unit vector; the tangent is (-rz, rx)
+        return Reference(np.array([cx + radius * rx, cz + radius * rz]),
+                         np.array([radius * dphi * -rz, radius * dphi * rx]),
+                         np.array([radius * (ddphi * -rz - dphi ** 2 * rx), radius * (ddphi * rx - dphi ** 2 * rz)]))

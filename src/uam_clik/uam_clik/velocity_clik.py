@@ -18,14 +18,10 @@ equal to the plant's.
 
 from __future__ import annotations
 
-import numpy as np
-
+from uam_clik import kernels
 from uam_clik.controller import ClikController, ClikOutput
-from uam_clik.momentum import known_wrench
-from uam_clik.singularity import robust_solve
 from uam_clik.trajectory import Reference
 from uam_sim.control.pid_hover import Thrust
-from uam_sim.model.plant import joint_acceleration_from_velocity
 from uam_sim.sensors.noise import BaseState
 
 
@@ -34,18 +30,4 @@ class VelocityClik(ClikController):
     default_threshold = 1e-3     # about 2 % of w(J_gen) = 0.045 at the paper's start posture
 
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
-        terms = self._begin_step(measured)
-        base_pose, base_twist = measured
-        x_des, v_des, _ = reference
-        n = len(self.q)
-        hb_inv = np.linalg.solve(terms.hb, np.column_stack([terms.hbm, self.momentum.h]))
-        j_gen = terms.jm - terms.jb @ hb_inv[:, :n]
-        error = x_des - terms.ee
-        rhs = v_des - terms.jb @ hb_inv[:, n] + self.params.kp * error
-        solution = robust_solve(j_gen, rhs, self.params.threshold, self.params.damping)
-        dq = solution.x
-        ddq = joint_acceleration_from_velocity(dq, self.dq, self.dt)
-        self._keep_wrench(*known_wrench(self.gravity_model, base_pose, terms.cogs, *thrust), base_twist)
-        self.q = self.q + 0.5 * self.dt * (self.dq + dq)
-        self.dq = dq
-        return ClikOutput(self.q, dq, ddq, error, solution.manipulability, solution.singular)
+        return self._run(kernels.velocity_step, measured, thrust, reference)

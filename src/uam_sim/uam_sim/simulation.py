@@ -23,14 +23,14 @@ from uam_sim.model.plant import Observation, Plant, PlantInputs, PlantState
 from uam_sim.params import UamParams, WindParams
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(slots=True)
 class DisturbanceSample:
     wind_velocity: np.ndarray   # (2,) [m/s]
     wind_force: np.ndarray      # (2,) on the base CoG [N]
     ee_force: np.ndarray        # (2,) on the end-effector [N]
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(slots=True)
 class PlantSample:
     step: int
     time: float

@@ -36,17 +36,20 @@ class Topic:
         return recorded == self.bag_name or recorded.endswith(f'/{self.name}')
 
 
+def sources_of(topic: Topic, *sources: object) -> tuple[int, ...]:
+    """For each of the topic's fields, the index of the first source with an attribute of its name."""
+    indices = []
+    for field in topic.fields:
+        found = [i for i, source in enumerate(sources) if hasattr(source, field)]
+        if not found:
+            raise AttributeError(f'{topic.name}: no source has the field {field!r}')
+        indices.append(found[0])
+    return tuple(indices)
+
+
 def values(topic: Topic, *sources: object) -> dict[str, Any]:
     """The topic's fields, each taken from the first source that has an attribute of its name."""
-    result = {}
-    for field in topic.fields:
-        for source in sources:
-            if hasattr(source, field):
-                result[field] = getattr(source, field)
-                break
-        else:
-            raise AttributeError(f'{topic.name}: no source has the field {field!r}')
-    return result
+    return {field: getattr(sources[i], field) for field, i in zip(topic.fields, sources_of(topic, *sources))}
 
 
 CLOCK = Topic('/clock', 'rosgraph_msgs/msg/Clock')

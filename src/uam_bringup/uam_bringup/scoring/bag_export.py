@@ -42,7 +42,9 @@ def write_bag(path: Path, topics: Topics, run_info: RunInfo) -> Path:
             fields = {name: _field(table[name][i]) for name in topic.fields}
             fields.update({name: extra[name](stamp_ns // dt_ns) for name in topic.extra})
             message = cls(header=Header(stamp=stamp, frame_id='world'), **fields)
-        bag.write(topic.bag_name, stamp_ns, store.serialize_cdr(message, topic.msgtype))
+        data = store.serialize_cdr(message, topic.msgtype)
+        # rclpy's serializer pads a message to a multiple of 4 bytes; so do we, for equal bytes.
+        bag.write(topic.bag_name, stamp_ns, bytes(data) + bytes(-len(data) % 4))
     bag.close()
     return Path(path)
 

@@ -77,6 +77,7 @@ class DrydenGust:
     omega: np.ndarray                 # (n,)
     amplitudes: np.ndarray            # (2, n): horizontal, vertical [m/s]
     phases: np.ndarray                # (2, n) [rad]
+    static: np.ndarray                # w_0 of Eq 29 (2,) [m/s]
 
     @classmethod
     def realize(cls, params: WindParams, seed: int) -> DrydenGust:
@@ -84,14 +85,14 @@ class DrydenGust:
         step = frequency_step(params)
         amplitudes = np.sqrt(step * np.vstack([psd_horizontal(params, omega), psd_vertical(params, omega)]))
         phases = np.random.default_rng(seed).uniform(0.0, 2.0 * np.pi, size=(2, params.n_sines))
-        return cls(params, omega, amplitudes, phases)
+        return cls(params, omega, amplitudes, phases, np.asarray(params.static_wind, dtype=float))
 
     def velocity(self, t: float) -> np.ndarray:
         """w(t) = w_0 + dw(t) (Eqs 29, 30): (horizontal, vertical) [m/s]; zero when disabled."""
         if not self.params.enabled:
             return np.zeros(2)
         gust = np.sum(self.amplitudes * np.sin(self.omega * t + self.phases), axis=1)
-        return np.asarray(self.params.static_wind) + gust
+        return self.static + gust
 
 
 def effective_areas(params: WindParams, theta: float = 0.0, phi: float = 0.0) -> tuple[float, float]:

@@ -176,8 +176,10 @@ def _derivative(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z):
 
 
 @jit
-def rk4_step(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z, dt):
-    """Classical 4th-order Runge-Kutta over dt with every input held (zero-order hold)."""
+def rk4_step(base, links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z, dt):
+    """Classical 4th-order Runge-Kutta over dt with every input held (zero-order hold);
+    returns the state vector y at the end of the step."""
+    y = np.concatenate((pose, q, twist, dq))
     k1 = _derivative(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z)
     k2 = _derivative(base, links, y + 0.5 * dt * k1, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z)
     k3 = _derivative(base, links, y + 0.5 * dt * k2, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z)
@@ -186,11 +188,11 @@ def rk4_step(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z, dt):
 
 
 @jit
-def observe(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z):
+def observe(base, links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z):
     """(base acceleration, joint torques, end-effector, its velocity, system CoG, momentum)
-    of the state y while these inputs act on it."""
+    of the state while these inputs act on it."""
     n = links.shape[0]
-    pose, q, twist, dq = y[:3], y[3:3 + n], y[3 + n:6 + n], y[6 + n:]
+    y = np.concatenate((pose, q, twist, dq))
     acc = np.array(base_acceleration(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z))
     _, rates, accels, joints, joint_v, _, cogs, cog_v, cog_a = forward(base, links, pose, twist, acc, q, dq, ddq)
     tau = generalized_forces(base, links, pose[:2], acc, joints, cogs, cog_a, accels, ee_x, ee_z, base[4])[3:]

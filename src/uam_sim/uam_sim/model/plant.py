@@ -27,7 +27,7 @@ from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(slots=True)
 class PlantState:
     """State of the plant at one instant (SI units, angles in rad)."""
 
@@ -42,7 +42,7 @@ class PlantState:
         return cls(np.asarray(base_pose, float), np.zeros(3), angles, np.zeros_like(angles))
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(slots=True)
 class PlantInputs:
     """What acts on the plant during one step, held constant over it."""
 
@@ -51,11 +51,6 @@ class PlantInputs:
     ddq: np.ndarray                                           # joint accelerations [rad/s^2]
     wind_force: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))  # on the base CoG [N]
     ee_force: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))    # on the end-effector [N]
-
-
-def joint_acceleration_from_velocity(dq_command: np.ndarray, dq: np.ndarray, dt: float) -> np.ndarray:
-    """q_ddot that reaches a commanded joint rate at the end of the step (finite difference)."""
-    return (np.asarray(dq_command, float) - dq) / dt
 
 
 class Plant:
@@ -67,14 +62,15 @@ class Plant:
         self._chain = chain(params)
 
     def _arguments(self, state: PlantState, inputs: PlantInputs) -> tuple[Any, ...]:
-        y = np.concatenate([state.base_pose, state.q, state.base_twist, state.dq])
         wind, ee = inputs.wind_force, inputs.ee_force
-        return (self._chain.base, self._chain.links, y, float(inputs.u1), float(inputs.u2),
-                np.asarray(inputs.ddq, dtype=np.float64), float(wind[0]), float(wind[1]), float(ee[0]), float(ee[1]))
+        return (self._chain.base, self._chain.links, state.base_pose, state.q, state.base_twist, state.dq,
+                float(inputs.u1), float(inputs.u2), np.asarray(inputs.ddq, dtype=np.float64), float(wind[0]),
+                float(wind[1]), float(ee[0]), float(ee[1]))
 
     def base_acceleration(self, state: PlantState, inputs: PlantInputs) -> np.ndarray:
         """x_b_ddot (3,) from the first block row of Eq 5 (see the module docstring)."""
-        return np.array(kernels.base_acceleration(*self._arguments(state, inputs)))
+        base, links, pose, q, twist, dq, *rest = self._arguments(state, inputs)
+        return np.array(kernels.base_acceleration(base, links, np.concatenate([pose, q, twist, dq]), *rest))
 
     def step(self, state: PlantState, inputs: PlantInputs, dt: float) -> PlantState:
         """Advance the plant by dt [s]: RK4 with the inputs held over the step."""
@@ -87,7 +83,7 @@ class Plant:
         return Observation(*kernels.observe(*self._arguments(state, inputs)))
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(slots=True)
 class Observation:
     """Ground truth derived from a state and the inputs acting on it (UamState fields)."""
 
