@@ -87,7 +87,7 @@ def test_velocity_solution_reproduces_the_commanded_ee_velocity(n):
         momentum = rng.normal(size=3)
         v_des = rng.normal(size=2)
         clik = _controller('velocity', params, q, np.zeros(n), kp=0.0)
-        clik.momentum.h = momentum.copy()
+        clik.h = momentum.copy()
         out = clik.step((base_pose, np.zeros(3)), (47.0, 0.0), (np.zeros(2), v_des, np.zeros(2)))
         h = dyn.mass_matrix(params, base_pose, q)
         twist = np.linalg.solve(h[:3, :3], momentum - h[:3, 3:] @ out.dq)
@@ -110,7 +110,7 @@ def test_momentum_propagation_follows_eq14():
     force, moment = known_wrench(params, pose, cogs, 50.0, 0.3)
     clik.step((pose, twist), (50.0, 0.3), reference)
     # p_1 = f_0 dt; K_1 = (-v_B x p_0 + m_0) dt with p_0 = 0.
-    np.testing.assert_allclose(clik.momentum.h, [force[0] * DT, force[1] * DT, moment * DT], atol=1e-15)
+    np.testing.assert_allclose(clik.h, [force[0] * DT, force[1] * DT, moment * DT], atol=1e-15)
     assert force[1] == pytest.approx(50.0 * np.cos(0.1) - params.total_mass * params.gravity)
 
 

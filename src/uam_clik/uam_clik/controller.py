@@ -16,7 +16,6 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from uam_clik.momentum import MomentumPropagation
 from uam_clik.trajectory import Reference
 from uam_sim.control.pid_hover import Thrust
 from uam_sim.model.newton_euler import chain
@@ -55,7 +54,7 @@ class ClikController(abc.ABC):
         self.dt = dt
         self.q = np.array(q0, dtype=np.float64)
         self.dq = np.zeros_like(self.q)
-        self.momentum = MomentumPropagation()
+        self.h = np.zeros(3)                  # the momentum of Eq 14: (p_x, p_z, K about the base CoG)
         self._model, self._gravity = chain(model), chain(gravity_model)
         self._gains = np.array([params.kp, params.kd, params.momentum_gain, params.threshold, params.damping])
         # The known wrench and base velocity of the last step, for this step's Eq 14.
@@ -75,7 +74,7 @@ class ClikController(abc.ABC):
             self._model.base, self._model.links, self._gravity.base, self._gravity.links,
             np.asarray(measured[0], floats), np.asarray(measured[1], floats), float(thrust[0]), float(thrust[1]),
             np.asarray(reference[0], floats), np.asarray(reference[1], floats), np.asarray(reference[2], floats),
-            self.q, self.dq, self.momentum.h, self._last is not None, force, moment, velocity, self._gains,
+            self.q, self.dq, self.h, self._last is not None, force, moment, velocity, self._gains,
             self.params.base_velocity == 'momentum', self.dt)
-        self.q, self.dq, self.momentum.h, self._last = q, dq, h, (force, float(moment), velocity)
+        self.q, self.dq, self.h, self._last = q, dq, h, (force, float(moment), velocity)
         return ClikOutput(q, dq, ddq, error, float(w), bool(singular))

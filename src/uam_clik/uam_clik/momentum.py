@@ -7,7 +7,7 @@ Known forces are gravity and the propellers' U1, U2 (Eq 15, 16):
     m_ext = U2 + (r_G - r_B) x (0, -m_UAM g)        (about the base CoG)
 
 The momentum h = (p, K about the base CoG) is propagated by Eq 14 (explicit
-Euler, forces of the previous step):
+Euler, forces of the previous step; kernels.advance_momentum, in each step of the CLIK):
 
     p_k = p_{k-1} + f_ext,k-1 dt
     K_k = K_{k-1} + (-v_B,k-1 x p_{k-1} + m_ext,k-1) dt
@@ -15,7 +15,10 @@ Euler, forces of the previous step):
 Which masses the gravity terms use is a choice (docs/conventions.md): by default the true
 ones (gravity "can be predicted with good accuracy"); the controller's perturbed
 ones are the option, which leaves a phantom net force (thrust balances the true
-weight) that the propagation integrates.
+weight) that the propagation integrates. Not in the paper, and off by default
+(`clik.momentum_gain`): each step pulls h toward Eq 6 with the measured base velocity
+(kernels.correct_momentum), which recovers from an unknown impulse at the price of
+letting the measurement noise in with that bandwidth (docs/controllers.md).
 """
 
 from __future__ import annotations
@@ -38,24 +41,3 @@ def known_wrench(params: UamParams, base_pose: Vector, cogs: np.ndarray, u1: flo
     force, moment = kernels.known_wrench(c.base, c.links, np.asarray(base_pose, dtype=np.float64),
                                          np.asarray(cogs, dtype=np.float64), float(u1), float(u2))
     return force, float(moment)
-
-
-class MomentumPropagation:
-    """h = (p_x, p_z, K_B) integrated from the known forces by Eq 14."""
-
-    def __init__(self, initial: Vector = (0.0, 0.0, 0.0)) -> None:
-        self.h = np.array(initial, dtype=float)
-
-    def advance(self, force: np.ndarray, moment: float, base_velocity: Vector, dt: float) -> None:
-        """One step of Eq 14 with the forces and base velocity v_B of the previous step."""
-        self.h = kernels.advance_momentum(self.h, np.asarray(force, dtype=np.float64), float(moment),
-                                          np.asarray(base_velocity, dtype=np.float64), dt)
-
-    def correct(self, measured: np.ndarray, gain: float, dt: float) -> None:
-        """Pull h toward a momentum computed from measurements (Eq 6) at rate `gain` [1/s].
-
-        Not in the paper: propagation from known forces never recovers from an
-        unknown impulse (docs/controllers.md); this first-order filter does, at the
-        price of letting the measurement noise in with bandwidth `gain`.
-        """
-        self.h = kernels.correct_momentum(self.h, np.asarray(measured, dtype=np.float64), gain, dt)
