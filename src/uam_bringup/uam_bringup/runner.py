@@ -149,7 +149,8 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
 
 def _failure(state: PlantState) -> str | None:
     # A sum of floats is finite exactly when every one of them is (short of overflowing 1e308).
-    if not math.isfinite(float(state.base_pose.sum() + state.base_twist.sum() + state.q.sum() + state.dq.sum())):
+    if not math.isfinite(sum(state.base_pose.tolist()) + sum(state.base_twist.tolist()) + sum(state.q.tolist())
+                         + sum(state.dq.tolist())):
         return 'state not finite'
     if math.hypot(state.base_pose[0], state.base_pose[1]) > DIVERGENCE_LIMIT:
         return f'base beyond {DIVERGENCE_LIMIT:g} m'

@@ -34,12 +34,9 @@ class ClikOutput:
     dq: np.ndarray                # joint rates reached at the end of the step [rad/s]
     ddq: np.ndarray               # joint accelerations over the step [rad/s^2]
     error: np.ndarray             # x_e,des - x_e as the controller sees it [m]
+    error_norm: float             # ||error|| [m]
     manipulability: float         # of the matrix it inverts
     singular: bool                # damped least squares was used
-
-    @property
-    def error_norm(self) -> float:
-        return float(np.linalg.norm(self.error))
 
 
 class ClikController(abc.ABC):
@@ -70,11 +67,11 @@ class ClikController(abc.ABC):
         """One step of the algorithm's compiled `kernel` (uam_clik.kernels); keeps its state."""
         floats = np.float64
         force, moment, velocity = self._last or (np.zeros(2), 0.0, np.zeros(2))
-        q, dq, ddq, error, w, singular, h, force, moment, velocity = kernel(
+        q, dq, ddq, error, error_norm, w, singular, h, force, moment, velocity = kernel(
             self._model.base, self._model.links, self._gravity.base, self._gravity.links,
             np.asarray(measured[0], floats), np.asarray(measured[1], floats), float(thrust[0]), float(thrust[1]),
             np.asarray(reference[0], floats), np.asarray(reference[1], floats), np.asarray(reference[2], floats),
             self.q, self.dq, self.h, self._last is not None, force, moment, velocity, self._gains,
             self.params.base_velocity == 'momentum', self.dt)
         self.q, self.dq, self.h, self._last = q, dq, h, (force, float(moment), velocity)
-        return ClikOutput(q, dq, ddq, error, float(w), bool(singular))
+        return ClikOutput(q, dq, ddq, error, error_norm, float(w), bool(singular))

@@ -46,6 +46,13 @@ def correct_momentum(h, measured, gain, dt):
 
 
 @jit
+def _norm(v):
+    """||v||, by the BLAS dot product as numpy.linalg.norm computes it (a plain sum of squares
+    can differ in the last bit)."""
+    return math.sqrt(np.dot(v, v))
+
+
+@jit
 def _solve(a, b):
     """np.linalg.solve, giving NaN for a non-finite system as numpy does (numba's raises)."""
     if not (np.isfinite(a).all() and np.isfinite(b).all()):
@@ -102,7 +109,7 @@ def velocity_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, 
     ddq = (dq_new - dq) / dt
     force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
     q_new = q + 0.5 * dt * (dq + dq_new)
-    return q_new, dq_new, ddq, error, w, singular, h, force, moment, twist[:2].copy()
+    return q_new, dq_new, ddq, error, _norm(error), w, singular, h, force, moment, twist[:2].copy()
 
 
 @jit
@@ -131,4 +138,4 @@ def acceleration_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_d
     solution, w, singular = robust_solve(stacked, np.concatenate((h_dot - h_dot0, z2)), gains[3], gains[4])
     ddq = solution[3:].copy()
     q_new = q + dt * dq + 0.5 * dt ** 2 * ddq
-    return q_new, dq + dt * ddq, ddq, error, w, singular, h, force, moment, velocity[:2].copy()
+    return q_new, dq + dt * ddq, ddq, error, _norm(error), w, singular, h, force, moment, velocity[:2].copy()

@@ -60,7 +60,7 @@ def _floats(values: Vector) -> np.ndarray:
     return np.asarray(values, dtype=np.float64)
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(slots=True)
 class ChainMotion:
     """Positions, velocities and accelerations of every body of one state."""
 
