@@ -4,15 +4,21 @@ gate, and the watchdog's message."""
 from __future__ import annotations
 
 import math
+import time
 
 import numpy as np
 import pytest
 import rclpy
 from builtin_interfaces.msg import Time
+from rclpy.executors import SingleThreadedExecutor
 
 from uam_interfaces.msg import ImpulseRequest, JointCommand, ThrustCommand
+from uam_sim.model.urdf import urdf
+from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.plant_node import PlantNode
-from uam_sim.topics import JOINT_COMMAND, THRUST
+from uam_sim.nodes.runtime import DESCRIPTION_QOS
+from uam_sim.params import WindParams
+from uam_sim.topics import JOINT_COMMAND, ROBOT_DESCRIPTION, THRUST
 
 
 @pytest.fixture
@@ -57,3 +63,20 @@ def test_watchdog_names_the_missing_topic(plant):
     plant._waiting_since -= 1.0
     assert plant.poll()
     assert plant.failure == 'no /uam/joint_command for step 0 (t = 0.000 s) within 0.05 s'
+
+
+def test_plant_publishes_its_urdf_latched(plant):
+    # robot_description is transient local: a subscriber that comes after the plant still gets it.
+    listener = rclpy.create_node('description_listener')
+    received = []
+    listener.create_subscription(message_class(ROBOT_DESCRIPTION), ROBOT_DESCRIPTION.name,
+                                 lambda message: received.append(message.data), DESCRIPTION_QOS)
+    executor = SingleThreadedExecutor()
+    for node in (plant, listener):
+        executor.add_node(node)
+    deadline = time.monotonic() + 10.0
+    while not received and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.1)
+    executor.shutdown()
+    listener.destroy_node()
+    assert received == [urdf(plant.simulation.plant.params, WindParams())]

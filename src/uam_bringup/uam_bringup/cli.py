@@ -116,6 +116,15 @@ def run_in_process(scenario: Scenario, bag: Path) -> int:
     return 0
 
 
+def print_urdf(args: argparse.Namespace) -> int:
+    """Print the URDF of a scenario's plant (uam_sim.model.urdf), as the plant publishes it."""
+    from uam_bringup.scenario import load_scenario
+    from uam_sim.model.urdf import urdf
+    scenario = load_scenario(scenario_path(args.scenario), args.set)
+    sys.stdout.write(urdf(scenario.plant, scenario.wind))
+    return 0
+
+
 def score_summary(bag: Path) -> str:
     """The score table of a recorded run (what `uam score BAG` prints)."""
     from uam_bringup.scoring.bag_reader import read_recording
@@ -264,6 +273,12 @@ def main(argv: list[str] | None = None) -> int:
     run_parser.add_argument('--command-timeout', type=float, default=10.0,
                             help='seconds the plant waits for a step\'s commands before failing')
     run_parser.set_defaults(func=run)
+    urdf_parser = commands.add_parser('urdf', help=print_urdf.__doc__)
+    urdf_parser.add_argument('scenario', nargs='?', default='fig12_acc',
+                             help='a name from config/scenarios or a path to a .yaml (default fig12_acc)')
+    urdf_parser.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                             help='override a scenario value, e.g. --set plant.uav.mass=5 (repeatable)')
+    urdf_parser.set_defaults(func=print_urdf)
     reproduce_parser = commands.add_parser('reproduce', help=reproduce.__doc__)
     reproduce_parser.add_argument('--in-process', action='store_true', help='run in one process, not the graph')
     reproduce_parser.add_argument('--out', default=str(repository_root() / 'docs' / 'results.md'))

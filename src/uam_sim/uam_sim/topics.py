@@ -66,6 +66,9 @@ CLIK_STATUS = Topic('uam/clik_status', 'uam_interfaces/msg/ClikStatus',
                     ('error', 'error_norm', 'manipulability', 'singular'), extra=('algorithm',))
 IMPULSE = Topic('uam/impulse', 'uam_interfaces/msg/ImpulseRequest')
 RUN_INFO = Topic('uam/run_info', 'std_msgs/msg/String')
+# The URDF of the plant (uam_sim.model.urdf), published once by the plant, transient local,
+# where robot_state_publisher users look for it.
+ROBOT_DESCRIPTION = Topic('robot_description', 'std_msgs/msg/String')
 
 # One message per step on each, every step including the last: a run of N steps has N + 1.
 STEPPED = (STATE, DISTURBANCE, MEASURED, THRUST, JOINT_COMMAND, EE_REFERENCE, CLIK_STATUS)

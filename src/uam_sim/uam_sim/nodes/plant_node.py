@@ -24,10 +24,11 @@ from rclpy.parameter import Parameter
 from uam_sim import progress, topics as contract
 from uam_sim.disturbances.impulse import Impulse
 from uam_sim.model.plant import PlantState
+from uam_sim.model.urdf import urdf
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, run_node
+from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds, stamp, step_of
 from uam_sim.params import ParameterError, WindParams
 from uam_sim.simulation import PlantSample, PlantSimulation
@@ -82,6 +83,9 @@ class PlantNode(Node):
             message_class(topic), topic.name, lambda message, topic=topic: self._on_command(topic, message),
             GRAPH_QOS).topic_name for topic in contract.PLANT_COMMANDS}
         self.create_subscription(message_class(contract.IMPULSE), contract.IMPULSE.name, self._on_impulse, GRAPH_QOS)
+        self.description_publisher = self.create_publisher(
+            message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
+        self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=urdf(params, wind)))
         self._waiting_since = time.monotonic()
         self.started = False
         self.started_at = 0.0

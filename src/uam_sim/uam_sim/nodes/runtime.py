@@ -25,6 +25,10 @@ GRAPH_QOS = QoSProfile(
     durability=DurabilityPolicy.TRANSIENT_LOCAL,
 )
 
+# A latched message (robot_description): the last one, to every subscriber however late.
+DESCRIPTION_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
 # In the PyPI wheels a wait without a deadline busy-loops and ignores SIGTERM,
 # so the loop always waits with a finite timeout and rechecks rclpy.ok(). The
 # EventsExecutor dispatches without rebuilding a wait set per callback, which the
