@@ -56,7 +56,7 @@ def _visual(shape: str, origin: tuple[float, float, float], rpy: tuple[float, fl
     visual = ElementTree.Element('visual')
     ElementTree.SubElement(visual, 'origin', xyz=_fmt(*origin), rpy=_fmt(*rpy))
     geometry = ElementTree.SubElement(visual, 'geometry')
-    ElementTree.SubElement(geometry, shape, **{key: _fmt(value) for key, value in size.items()})
+    ElementTree.SubElement(geometry, shape, {key: _fmt(value) for key, value in size.items()})
     return visual
 
 
