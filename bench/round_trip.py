@@ -80,8 +80,8 @@ def main() -> None:
     if args.pong:
         pong(qos, args.executor, args.count)
         return
-    with reserved_domain_id() as domain_id:
-        env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+    with reserved_domain_id() as reservation:
+        env = dict(os.environ, ROS_DOMAIN_ID=str(reservation.domain_id))
         env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
         os.environ.update(env)
         other = subprocess.Popen([sys.executable, __file__, '--pong', '--qos', args.qos, '--executor', args.executor],

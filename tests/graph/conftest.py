@@ -17,9 +17,9 @@ from uam_bringup.executables import find_executable
 @pytest.fixture
 def ros_env() -> Iterator[dict[str, str]]:
     """Environment for node processes: own domain id, discovery on this host only."""
-    with reserved_domain_id() as domain_id:
+    with reserved_domain_id() as reservation:
         env = dict(os.environ)
-        env['ROS_DOMAIN_ID'] = str(domain_id)
+        env['ROS_DOMAIN_ID'] = str(reservation.domain_id)
         env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
         yield env
 

@@ -4,6 +4,7 @@ run with a clear reason, and parallel runs never see each other."""
 
 from __future__ import annotations
 
+import fcntl
 import os
 import signal
 import subprocess
@@ -16,6 +17,7 @@ import pytest
 import yaml
 from rosbags.rosbag2 import Reader
 
+from uam_bringup.domain_id import lock_path
 from uam_bringup.executables import find_executable
 from uam_bringup.runner import run_scenario
 from uam_bringup.scoring.bag_reader import read_recording, read_topics
@@ -126,34 +128,77 @@ def test_plant_alone_says_what_is_missing(ros_env):
     assert '/uam/thrust 0 publishers' in result.stderr
 
 
-def _kill_mid_run(tmp_path: Path, node: str) -> tuple[subprocess.Popen, str, Path]:
-    """Start `uam run fig12_acc`, SIGKILL `node` once the plant is stepping; (run, stderr, logs)."""
-    bag = tmp_path / 'bag'
+def _running_graph(tmp_path: Path) -> tuple[subprocess.Popen, Path, Path]:
+    """`uam run fig12_acc` started and stepping past its first bag chunk; (run, bag, logs)."""
+    bag, logs = tmp_path / 'bag', tmp_path / 'bag.logs'
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     run = subprocess.Popen([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig12_acc', '--out', str(bag)], env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    logs = tmp_path / 'bag.logs'
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        time.sleep(0.5)
+        plant_log = logs / 'plant.log'
+        # Past the first 1 MiB chunk of the bag (about 0.7 s simulated).
+        if plant_log.exists() and 'progress 1500 ' in plant_log.read_text():
+            return run, bag, logs
+    run.kill()
+    pytest.fail('the run did not get going')
+
+
+def _node_pid(logs: Path, node: str) -> int:
+    params = logs / f'{node}.params.yaml'
+    return int(subprocess.run(['pgrep', '-f', '--', f'--params-file {params}'], capture_output=True, text=True,
+                              check=True).stdout.split()[0])
+
+
+def _nodes_alive(logs: Path) -> bool:
+    return subprocess.run(['pgrep', '-f', '--', str(logs)], capture_output=True, text=True).stdout.strip() != ''
+
+
+def _kill_mid_run(tmp_path: Path, node: str) -> tuple[subprocess.Popen, str, Path]:
+    """Start `uam run fig12_acc`, SIGKILL `node` once the plant is stepping; (run, stderr, bag)."""
+    run, bag, logs = _running_graph(tmp_path)
     try:
-        deadline = time.monotonic() + 120
-        while time.monotonic() < deadline:
-            time.sleep(0.5)
-            plant_log = logs / 'plant.log'
-            # Past the first 1 MiB chunk of the bag (about 0.7 s simulated).
-            if plant_log.exists() and 'progress 1500 ' in plant_log.read_text():
-                break
-        else:
-            pytest.fail('the run did not get going')
-        params = logs / f'{node}.params.yaml'
-        pid = int(subprocess.run(['pgrep', '-f', '--', f'--params-file {params}'], capture_output=True, text=True,
-                                 check=True).stdout.split()[0])
-        os.kill(pid, signal.SIGKILL)
+        os.kill(_node_pid(logs, node), signal.SIGKILL)
         _, err = run.communicate(timeout=120)
     finally:
         if run.poll() is None:
             run.kill()
-    leftovers = subprocess.run(['pgrep', '-f', '--', str(logs)], capture_output=True, text=True)
-    assert leftovers.stdout.strip() == '', 'processes left behind'
+    assert not _nodes_alive(logs), 'processes left behind'
     return run, err, bag
+
+
+@pytest.mark.parametrize('sig', [signal.SIGTERM, signal.SIGHUP])
+def test_a_stopped_launcher_stops_every_node(tmp_path, sig):
+    # As ros2 launch does: SIGTERM or SIGHUP to `uam run` stops the nodes, the recorder last, then exits.
+    run, bag, logs = _running_graph(tmp_path)
+    run.send_signal(sig)
+    _, err = run.communicate(timeout=60)
+    assert run.returncode == 128 + sig, err
+    assert f'stopped by {sig.name}' in err and 'Traceback' not in err
+    assert not _nodes_alive(logs), 'processes left behind'
+    recording = read_recording(bag)
+    assert (bag / 'metadata.yaml').exists() and 'of 8000 steps recorded' in recording.partial
+
+
+def test_a_killed_launcher_takes_its_nodes_and_holds_their_domain(tmp_path):
+    # SIGKILL cannot be handled: the nodes die with the launcher (PR_SET_PDEATHSIG), and since they
+    # hold the domain's lock too, no other run can take the domain while any of them still runs.
+    run, bag, logs = _running_graph(tmp_path)
+    environment = Path(f'/proc/{_node_pid(logs, "plant")}/environ').read_bytes().split(b'\0')
+    domain = int(next(v for v in environment if v.startswith(b'ROS_DOMAIN_ID=')).split(b'=')[1])
+    run.kill()
+    run.wait()
+    deadline = time.monotonic() + 30
+    while _nodes_alive(logs):
+        assert time.monotonic() < deadline, 'nodes outlived their launcher'
+        with open(lock_path(domain), 'w') as handle:
+            try:
+                fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                continue   # held, as it must be while a node runs
+            assert not _nodes_alive(logs), f'domain {domain} free while its nodes still run'
+        time.sleep(0.05)
 
 
 def test_killed_node_ends_the_run_and_leaves_a_readable_bag(tmp_path):

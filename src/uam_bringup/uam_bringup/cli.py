@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -43,7 +44,8 @@ def smoke(args: argparse.Namespace) -> int:
     """Two node processes exchange state messages in a domain of their own."""
     from uam_bringup.domain_id import reserved_domain_id
     from uam_bringup.executables import find_executable
-    with reserved_domain_id() as domain_id:
+    with reserved_domain_id() as reservation:
+        domain_id = reservation.domain_id
         env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
         env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
         print(f'uam smoke: ROS_DOMAIN_ID={domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}')
@@ -304,6 +306,11 @@ def main(argv: list[str] | None = None) -> int:
     except ParameterError as error:
         print(f'uam: {error}', file=sys.stderr)
         return 2
+    except KeyboardInterrupt as stop:   # Ctrl-C, or SIGTERM/SIGHUP to a graph run (launcher.Stopped)
+        number = getattr(stop, 'signal_number', signal.SIGINT)
+        print(f'uam: stopped by {signal.Signals(number).name}; every process it started has ended',
+              file=sys.stderr)
+        return 128 + number
 
 
 if __name__ == '__main__':

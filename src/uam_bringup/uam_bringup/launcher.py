@@ -10,12 +10,14 @@ ends, fails, or stops answering.
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import dataclasses
 import os
 import signal
 import subprocess
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -73,6 +75,42 @@ def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path,
     return {'plant': plant, 'pid_hover': pid, 'clik': clik, 'sensor': sensor, 'recorder': recorder}
 
 
+class Stopped(KeyboardInterrupt):
+    """The launcher was asked to stop (SIGTERM, SIGHUP): handled like Ctrl-C, never caught
+    as an ordinary error; the nodes are stopped on the way out."""
+
+    def __init__(self, signal_number: int) -> None:
+        super().__init__(f'stopped by {signal.Signals(signal_number).name}')
+        self.signal_number = signal_number
+
+
+@contextlib.contextmanager
+def _signals_stop_the_run() -> Iterator[None]:
+    """SIGTERM and SIGHUP end the run as Ctrl-C does: the nodes are stopped before the launcher exits."""
+    def stop(signal_number: int, _frame: object) -> None:
+        for number in previous:   # a second signal must not cut the stopping of the nodes short
+            signal.signal(number, signal.SIG_IGN)
+        raise Stopped(signal_number)
+    previous = {number: signal.signal(number, stop) for number in (signal.SIGTERM, signal.SIGHUP)}
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+
+
+PR_SET_PDEATHSIG = 1   # linux/prctl.h
+
+
+def _die_with(launcher: int) -> Callable[[], None]:
+    """In a node's process, before exec: SIGTERM when the launcher dies, however it dies (even SIGKILL)."""
+    def set_death_signal() -> None:
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+        if os.getppid() != launcher:   # the launcher died before the request took effect
+            os.kill(os.getpid(), signal.SIGTERM)
+    return set_death_signal
+
+
 def _params_file(path: Path, node: str, parameters: dict[str, Any]) -> None:
     path.write_text(yaml.safe_dump({node: {'ros__parameters': unflatten(parameters)}}, sort_keys=False))
 
@@ -94,10 +132,11 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
                                  command_timeout_s)
     parameters['recorder']['run_info'] = RunInfo(scenario, git_revision(root), parameters).to_yaml()
     processes: dict[str, subprocess.Popen[bytes]] = {}
-    with reserved_domain_id() as domain_id:
-        env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+    with reserved_domain_id() as reservation, _signals_stop_the_run():
+        env = dict(os.environ, ROS_DOMAIN_ID=str(reservation.domain_id))
         env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-        progress(f'ROS_DOMAIN_ID={domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}, logs in {logs}')
+        progress(f'ROS_DOMAIN_ID={reservation.domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}, '
+                 f'logs in {logs}')
         try:
             for node, package in NODES:
                 params_path = logs / f'{node}.params.yaml'
@@ -105,7 +144,8 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
                 with open(logs / f'{node}.log', 'w') as log:
                     processes[node] = subprocess.Popen(
                         [str(find_executable(package, node)), '--ros-args', '--params-file', str(params_path)],
-                        env=env, stdout=log, stderr=subprocess.STDOUT)
+                        env=env, stdout=log, stderr=subprocess.STDOUT, pass_fds=(reservation.lock_fd,),
+                        preexec_fn=_die_with(os.getpid()))
             completed, reason, steps, stepping = _supervise(processes, logs, scenario, progress, stall_timeout_s)
         finally:
             _stop_all(processes)
