@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from uam_clik.algorithms import ALGORITHMS
-from uam_sim.params import ParameterError
+from uam_sim.params import ParameterError, check_number
 
 if TYPE_CHECKING:
     from uam_bringup.scenario import Scenario
@@ -85,8 +85,8 @@ def run(args: argparse.Namespace) -> int:
     scenario = load_scenario(scenario_path(args.scenario), overrides, args.seed)
     run_name = f'{scenario.name}_{time.strftime("%Y%m%d-%H%M%S")}_{scenario.clik.algorithm}_s{scenario.seed}'
     bag = Path(args.out) if args.out else repository_root() / 'bags' / run_name
-    if bag.exists():
-        raise ParameterError(f'--out: {bag} exists already; a bag is never overwritten')
+    check_number('--command-timeout', args.command_timeout, 0.01, 3600.0)
+    _check_out(bag)
     print(f'uam run: {scenario.name} ({scenario.description}), {scenario.duration:g} s, seed {scenario.seed}')
     if args.in_process:
         return run_in_process(scenario, bag)
@@ -101,6 +101,19 @@ def run(args: argparse.Namespace) -> int:
         return 1
     print(score_summary(result.bag))
     return 0
+
+
+def _check_out(bag: Path) -> None:
+    """The bag and its logs folder are new, and their folder can be made and written to."""
+    for path in (bag, bag.with_name(bag.name + '.logs')):
+        if path.exists():
+            raise ParameterError(f'--out: {path} exists already; a run never writes over another')
+    try:
+        bag.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise ParameterError(f'--out: cannot create {bag.parent} ({error.strerror or error})') from None
+    if not os.access(bag.parent, os.W_OK | os.X_OK):
+        raise ParameterError(f'--out: {bag.parent} is not writable')
 
 
 def run_in_process(scenario: Scenario, bag: Path) -> int:
@@ -142,6 +155,8 @@ def score(args: argparse.Namespace) -> int:
     from uam_bringup.scoring.bag_reader import BagError, read_recording
     from uam_bringup.scoring.score import score_recording
     from uam_bringup.scoring.tables import comparison_table, score_table, scores_csv
+    check_number('--threshold', args.threshold, 0.0, 1e4, low_open=True)
+    check_number('--band', args.band, 0.0, 1e4, low_open=True)
     recordings, scores, failed = [], [], False
     for bag in args.bags:
         try:
@@ -185,16 +200,30 @@ def compare(args: argparse.Namespace) -> int:
     from uam_bringup.scoring.score import Score
     from uam_bringup.scoring.tables import comparison_table, scores_csv
     scores = []
-    for path in args.results:
+    for path in map(Path, args.results):
         try:
-            scores += [Score.from_dict(item) for item in json.loads(Path(path).read_text())]
-        except (OSError, ValueError, KeyError, TypeError) as error:
+            # Only a regular file of sane size: a FIFO would block, /dev/zero would fill the memory.
+            if not path.is_file():
+                raise ValueError('not a regular file')
+            if path.stat().st_size > MAX_SCORE_FILE:
+                raise ValueError(f'larger than {MAX_SCORE_FILE // 2**20} MiB')
+            items = json.loads(path.read_text())
+            if not isinstance(items, list) or not all(isinstance(item, dict) for item in items):
+                raise ValueError('expected the list of scores that uam score --json writes')
+            scores += [Score.from_dict(item) for item in items]
+        except (OSError, ValueError, KeyError, TypeError, AttributeError, RecursionError) as error:
             print(f'uam compare: {path}: not a saved score ({type(error).__name__}: {error})', file=sys.stderr)
             return 1
+    if not scores:
+        print('uam compare: no scores in ' + ', '.join(args.results), file=sys.stderr)
+        return 1
     print(comparison_table(scores, args.phase))
     if args.csv:
         _write(args.csv, scores_csv(scores))
     return 0
+
+
+MAX_SCORE_FILE = 16 * 2**20   # [bytes] a saved score of a large comparison is a few hundred kB
 
 
 def _write(target: str, text: str) -> None:

@@ -29,7 +29,7 @@ from uam_bringup.run_info import RunInfo, git_revision
 from uam_bringup.scenario import Scenario
 from uam_sim import progress as status
 from uam_sim.model.initial_condition import InitialCondition, initial_condition
-from uam_sim.params import flat_parameters, unflatten
+from uam_sim.params import ParameterError, flat_parameters, unflatten
 from uam_sim.topics import STATE_SUBSCRIBERS
 
 NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'), ('clik', 'uam_clik'),
@@ -125,7 +125,10 @@ def _tail(path: Path, lines: int = 8) -> str:
 def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: Callable[[str], None] = print,
               command_timeout_s: float = 10.0, stall_timeout_s: float = 60.0) -> GraphRun:
     """Run `scenario` through the node graph, recording into the new directory `bag`."""
-    logs.mkdir(parents=True, exist_ok=True)
+    try:
+        logs.mkdir(parents=True)
+    except FileExistsError:
+        raise ParameterError(f'{logs} exists already: another run writes its logs there') from None
     bag.parent.mkdir(parents=True, exist_ok=True)
     start = time.monotonic()
     parameters = node_parameters(scenario, initial_condition(scenario.plant, scenario.initial), bag,

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import re
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -57,6 +58,10 @@ class Seeds:
         return cls(wind, noise, model)
 
 
+NAME = re.compile(r'[A-Za-z0-9_.-]{1,100}')
+MAX_STEPS = 10_000_000   # about 2.8 h at 1 kHz: what one process records in memory and the plant node accepts
+
+
 @dataclasses.dataclass(frozen=True)
 class Scenario:
     name: str
@@ -75,12 +80,20 @@ class Scenario:
     trajectory: TrajectoryParams = dataclasses.field(default_factory=TrajectoryParams)
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not self.name:
-            raise ParameterError(f'name: every scenario needs a name, got {self.name!r}')
+        # The name becomes a directory name under bags/: letters, digits, '_', '-', '.', no path.
+        if not isinstance(self.name, str) or not NAME.fullmatch(self.name) or self.name.strip('.') == '':
+            raise ParameterError(f'name: {self.name!r} must be letters, digits, _ - . (it names the bag directory)')
         object.__setattr__(self, 'impulses', impulses_from_list(self.impulses))
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
             raise ParameterError(f'seed: expected an integer >= 0, got {self.seed!r}')
         check_number('dt', self.dt, *DT_RANGE)
+        if self.steps > MAX_STEPS:
+            raise ParameterError(f'trajectory.t_path + trajectory.t_post over dt: {self.duration:g} s / {self.dt:g} s '
+                                 f'= {self.steps} steps, more than the {MAX_STEPS} a run may have')
+        for i, impulse in enumerate(self.impulses):
+            if impulse.start >= self.duration:
+                raise ParameterError(f'impulses[{i}].start: {impulse.start:g} s is not before the end of the run '
+                                     f'({self.duration:g} s); allowed [0, {self.duration:g})')
 
     @property
     def duration(self) -> float:
@@ -115,16 +128,43 @@ def apply_overrides(data: Mapping[str, Any], overrides: Iterable[str]) -> dict[s
             node = node.setdefault(part, {})
             if not isinstance(node, dict):
                 raise ParameterError(f'override {item!r}: {part} is not a section')
-        node[parts[-1]] = yaml.safe_load(raw)
+        try:
+            node[parts[-1]] = yaml.load(raw, Loader=Yaml12Loader)
+        except yaml.YAMLError as error:
+            raise ParameterError(f"override {item!r}: the value is not YAML ({_first_line(error)})") from None
     return result
 
 
 def load_scenario_data(path: str | Path) -> dict[str, Any]:
-    with open(path) as handle:
-        data = yaml.safe_load(handle)
+    try:
+        with open(path, encoding='utf-8') as handle:
+            data = yaml.load(handle, Loader=Yaml12Loader)
+    except (OSError, UnicodeDecodeError) as error:
+        raise ParameterError(f'{path}: cannot be read as a scenario file ({type(error).__name__}: {error})') from None
+    except yaml.YAMLError as error:
+        raise ParameterError(f'{path}: not a YAML scenario file ({_first_line(error)})') from None
     if not isinstance(data, dict):
         raise ParameterError(f'{path}: a scenario file holds a mapping')
     return data
+
+
+def _first_line(error: Exception) -> str:
+    return ' '.join(str(error).split())
+
+
+class Yaml12Loader(yaml.SafeLoader):
+    """PyYAML's safe loader with YAML 1.2's floats: `1e-4` is a number, as in YAML 1.2 and as a
+    user means it (YAML 1.1, PyYAML's default, wants a dot and reads `1e-4` as text)."""
+
+
+Yaml12Loader.add_implicit_resolver(
+    'tag:yaml.org,2002:float',
+    re.compile(r'''^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+                   |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+                   |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+                   |[-+]?\.(?:inf|Inf|INF)
+                   |\.(?:nan|NaN|NAN))$''', re.X),
+    list('-+0123456789.'))
 
 
 def load_scenario(path: str | Path, overrides: Iterable[str] = (), seed: int | None = None) -> Scenario:

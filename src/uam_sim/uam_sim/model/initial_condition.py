@@ -109,7 +109,8 @@ def solve_initial_condition(params: UamParams, start: Vector,
                for b in (-1.2, -0.6, 0.6, 1.2)]
     candidates = []
     for guess in guesses:
-        fit = least_squares(lambda q: _residual(params, pose, start, q), guess, method='lm',
+        # Levenberg-Marquardt needs as many residuals (3) as unknowns; longer arms take a trust region.
+        fit = least_squares(lambda q: _residual(params, pose, start, q), guess, method='lm' if n <= 3 else 'trf',
                             xtol=1e-15, ftol=1e-15, gtol=1e-15)
         q = np.mod(fit.x + np.pi, 2 * np.pi) - np.pi
         chain = positions(params, pose, q)

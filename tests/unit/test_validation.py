@@ -1,0 +1,120 @@
+"""Every input is checked before anything starts: one line naming what is wrong and what is
+allowed, exit code 2, no traceback, nothing written."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from uam_bringup.cli import main
+from uam_bringup.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+SHORT = ['--set', 'trajectory.t_path=0.05', '--set', 'trajectory.t_post=0.0']
+
+
+@pytest.fixture(autouse=True)
+def repository(monkeypatch):
+    monkeypatch.setenv('UAM_ROOT', str(ROOT))
+
+
+def refused(capsys, *args: str) -> str:
+    """Run `uam ARGS`; it must refuse with exit code 2 and one line on stderr, which is returned."""
+    code = main(list(args))
+    err = capsys.readouterr().err
+    assert code == 2, err
+    assert err.count('\n') == 1 and 'Traceback' not in err, err
+    return err
+
+
+@pytest.mark.parametrize('override, message', [
+    ('clik.kp=[1, 2', "override 'clik.kp=[1, 2': the value is not YAML"),
+    ('impulses=5', 'impulses: expected a list of impulses, got 5'),
+    ('initial.ee_start=[2.0, 0.0]', 'start point [2.0, 0.0] is out of reach'),
+    ('trajectory.t_path=200', 'more than the 10000000 a run may have'),
+    ('impulses=[{start: 9.0}]', 'impulses[0].start: 9 s is not before the end of the run (8 s)'),
+    ('name=../../../x', "name: '../../../x' must be letters, digits"),
+    ('dt=1e-9', 'dt: 1e-09 is outside the allowed range [1e-06, 0.1]'),
+])
+def test_bad_scenario_values_are_refused_before_the_run(capsys, tmp_path, override, message):
+    extra = ['--set', 'dt=1e-6'] if 't_path=200' in override else []
+    assert message in refused(capsys, 'run', 'fig12_acc', '--set', override, *extra, '--in-process',
+                              '--out', str(tmp_path / 'bag'))
+    assert not any(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize('content, message', [
+    (b'\x00\x01\xff\xfe binary', 'cannot be read as a scenario file'),
+    (b'name: [unclosed', 'not a YAML scenario file'),
+    (b'- a list\n- of things\n', 'a scenario file holds a mapping'),
+])
+def test_a_broken_scenario_file_is_named(capsys, tmp_path, content, message):
+    path = tmp_path / 'broken.yaml'
+    path.write_bytes(content)
+    assert message in refused(capsys, 'run', str(path), '--in-process', '--out', str(tmp_path / 'bag'))
+
+
+def test_a_directory_is_not_a_scenario(capsys, tmp_path):
+    folder = tmp_path / 'folder.yaml'
+    folder.mkdir()
+    assert 'cannot be read as a scenario file' in refused(capsys, 'run', str(folder), '--in-process')
+
+
+@pytest.mark.parametrize('value', ['0', '-1', 'nan', 'inf'])
+def test_command_timeout_is_checked(capsys, tmp_path, value):
+    assert '--command-timeout' in refused(capsys, 'run', 'fig12_acc', '--command-timeout', value,
+                                          '--out', str(tmp_path / 'bag'))
+
+
+def test_out_must_be_new_and_writable(capsys, tmp_path):
+    afile = tmp_path / 'file'
+    afile.write_text('')
+    assert '--out: cannot create' in refused(capsys, 'run', 'fig12_acc', '--in-process', '--out', str(afile / 'bag'))
+    assert '--out: cannot create' in refused(capsys, 'run', 'fig12_acc', '--in-process', '--out', '/proc/uam/bag')
+    (tmp_path / 'bag.logs').mkdir()   # the logs of another run: never mixed with a new run's
+    assert 'bag.logs exists already' in refused(capsys, 'run', 'fig12_acc', '--in-process',
+                                                '--out', str(tmp_path / 'bag'))
+
+
+def test_yaml_1_2_numbers():
+    # YAML 1.1 reads 1e-4 as text; a user means a number.
+    scenario = load_scenario(ROOT / 'config' / 'scenarios' / 'fig12_acc.yaml', ['dt=1e-4', 'clik.kp=1e2'])
+    assert scenario.dt == 1e-4 and scenario.clik.kp == 100.0
+
+
+def test_a_four_link_arm_starts(capsys, tmp_path):
+    # The initial-condition solver works for every arm the parameters accept (n >= 4 included).
+    arm = [item for key, value in (('masses', 0.3), ('inertias', 0.0016), ('lengths', 0.25), ('com_distances', 0.125))
+           for item in ('--set', f'plant.arm.{key}={[value] * 4}')]
+    assert main(['run', 'fig12_acc', *arm, *SHORT, '--in-process', '--out', str(tmp_path / 'bag')]) == 0
+    assert 'completed' in capsys.readouterr().out
+
+
+@pytest.mark.parametrize('option', [['--threshold', '-5'], ['--threshold', 'nan'], ['--band', '0']])
+def test_score_options_are_checked(capsys, tmp_path, option):
+    assert option[0] in refused(capsys, 'score', str(tmp_path), *option)
+
+
+@pytest.mark.parametrize('content', ['{"a": 1}', '"text"', '7', '[1, 2]', '[{"schema_version": 1, "phases": []}]',
+                                     '[' * 100_000 + ']' * 100_000])
+def test_compare_refuses_what_is_not_a_saved_score(capsys, tmp_path, content):
+    path = tmp_path / 'scores.json'
+    path.write_text(content)
+    assert main(['compare', str(path)]) == 1
+    err = capsys.readouterr().err
+    assert err.count('\n') == 1 and 'not a saved score' in err and 'Traceback' not in err
+
+
+def test_compare_refuses_an_empty_list_and_what_is_not_a_file(capsys, tmp_path):
+    empty = tmp_path / 'empty.json'
+    empty.write_text('[]')
+    assert main(['compare', str(empty)]) == 1
+    assert 'no scores in' in capsys.readouterr().err
+    fifo = tmp_path / 'fifo'
+    os.mkfifo(fifo)
+    assert main(['compare', str(fifo)]) == 1          # returns at once instead of blocking on the FIFO
+    assert 'not a regular file' in capsys.readouterr().err
+    assert main(['compare', '/dev/zero']) == 1
+    assert 'not a regular file' in capsys.readouterr().err
