@@ -216,7 +216,7 @@ def test_killed_recorder_leaves_a_bag_that_scores_as_partial(tmp_path):
     assert run.returncode == 1 and 'node recorder exited with code -9' in err
     assert not (bag / 'metadata.yaml').exists()
     result = uam('score', str(bag))
-    assert result.returncode == 0, result.stderr
+    assert result.returncode == 3, result.stderr          # scored, but partial
     assert 'partial: the .mcap ends early' in result.stdout or 'partial: the .mcap has no footer' in result.stdout
 
 

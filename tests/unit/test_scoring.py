@@ -17,7 +17,7 @@ import pytest
 from uam_bringup.run_info import RunInfo
 from uam_bringup.scenario import scenario_from_mapping
 from uam_bringup.scoring.bag_export import write_bag
-from uam_bringup.scoring.bag_reader import BagError, read_recording
+from uam_bringup.scoring.bag_reader import BagError, _sequence_damage, read_recording
 from uam_bringup.scoring.score import SCHEMA_VERSION, score_recording
 
 DT = 1e-3
@@ -227,3 +227,54 @@ def test_in_process_run_needs_no_ros(tmp_path):
     recording = read_recording(bag)
     assert recording.partial is None and recording.run_info.scenario.trajectory.t_path == 0.3
     np.testing.assert_array_equal(recording.topics['uam/state']['step'], np.arange(401))
+
+
+def _damaged(topics, topic: str, keep: np.ndarray) -> dict:
+    """`topics` with the messages of `topic` reduced (or repeated) to the rows `keep`."""
+    topics[topic] = {name: values[keep] for name, values in topics[topic].items()}
+    return topics
+
+
+@pytest.mark.parametrize('keep, damage', [
+    (np.r_[0:STEPS, 100:600], '500 duplicated'),                    # a second publisher, say
+    (np.r_[0:1000, 2138:STEPS], '1138 missing'),                     # a recorder that fell behind
+    (np.r_[217:STEPS], '217 missing'),                               # the first messages never arrived
+])
+def test_damaged_message_sequences_are_corrupt(tmp_path, keep, damage):
+    t = np.arange(STEPS) * DT
+    bag = write_bag(tmp_path / 'damaged', _damaged(synthetic_topics(error_signal(t)), 'uam/thrust', keep), run_info())
+    score = score_recording(read_recording(bag))
+    assert score.status == 'corrupt' and damage in score.verdict and '/uam/thrust' in score.verdict
+    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'score', str(bag)], capture_output=True,
+                            text=True, timeout=120)
+    assert result.returncode == 3 and 'corrupt' in result.stdout
+
+
+def test_messages_out_of_step_order_are_corrupt():
+    # A bag written by our recorder holds each topic in arrival order; write_bag sorts, so
+    # the check is exercised on the step sequence itself.
+    t = np.arange(20) * DT
+    topics = _damaged(synthetic_topics(error_signal(t)), 'uam/thrust', np.r_[0:10, 11, 10, 12:20])
+    assert _sequence_damage(topics) == '/uam/thrust: 1 out of order of 20 messages'
+    assert _sequence_damage(synthetic_topics(error_signal(t))) is None
+
+
+@pytest.mark.parametrize('cut', [1, 100])
+def test_a_bag_cut_short_by_a_few_bytes_is_salvaged(synthetic_bag, tmp_path, cut):
+    mcap = next(synthetic_bag.glob('*.mcap'))
+    damaged = tmp_path / 'cut'
+    damaged.mkdir()
+    (damaged / 'cut.mcap').write_bytes(mcap.read_bytes()[:-cut])
+    recording = read_recording(damaged)
+    assert recording.partial and recording.corrupt is None
+    assert len(recording.topics['uam/state']['step']) > STEPS // 2
+
+
+def test_a_half_bag_followed_by_zeros_is_salvaged(synthetic_bag, tmp_path):
+    mcap = next(synthetic_bag.glob('*.mcap'))
+    damaged = tmp_path / 'zeros'
+    damaged.mkdir()
+    data = mcap.read_bytes()
+    (damaged / 'z.mcap').write_bytes(data[:len(data) // 2] + bytes(len(data) // 2))
+    recording = read_recording(damaged)
+    assert recording.partial and 0 < len(recording.topics['uam/state']['step']) < STEPS

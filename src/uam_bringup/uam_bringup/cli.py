@@ -190,7 +190,9 @@ def score(args: argparse.Namespace) -> int:
         if len(scores) > 1:
             overlay_figure(recordings, scores, out / 'comparison_error.png')
         print(f'figures in {out}')
-    return 1 if failed else 0
+    if failed:
+        return 1
+    return DAMAGED if any(s.status in ('partial', 'corrupt') for s in scores) else 0
 
 
 def compare(args: argparse.Namespace) -> int:
@@ -223,6 +225,7 @@ def compare(args: argparse.Namespace) -> int:
     return 0
 
 
+DAMAGED = 3   # exit code of `uam score` when a bag was scored but is partial or corrupt (docs/scoring.md)
 MAX_SCORE_FILE = 16 * 2**20   # [bytes] a saved score of a large comparison is a few hundred kB
 
 

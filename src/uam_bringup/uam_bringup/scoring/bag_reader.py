@@ -12,6 +12,7 @@ contract name) a dict of numpy arrays, one per field, plus `step` (stamp / dt).
 from __future__ import annotations
 
 import dataclasses
+import struct
 from pathlib import Path
 from typing import Any
 
@@ -42,6 +43,7 @@ class Recording:
     topics: Topics
     run_info: RunInfo | None   # None for a bag without (readable) run info
     partial: str | None        # why the recording is incomplete, None when it is whole
+    corrupt: str | None = None  # what is wrong with the messages it holds, None when nothing is
 
     @property
     def dt(self) -> float:
@@ -90,7 +92,7 @@ def read_recording(path: str | Path) -> Recording:
             if not channels:
                 raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
             problem = f'the .mcap ends early ({type(error).__name__})'
-        except (EOFError, ValueError, KeyError, OSError) as error:
+        except (EOFError, ValueError, KeyError, OSError, struct.error) as error:
             if not channels:
                 raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
             problem = f'the .mcap is damaged after its last complete chunk ({type(error).__name__})'
@@ -111,7 +113,24 @@ def read_recording(path: str | Path) -> Recording:
         problem = f'{recorded - 1} of {run_info.scenario.steps} steps recorded'
     if problem is not None:
         problem = f'{problem}; scored up to t = {topics[contract.STATE.name]["step"][-1] * dt:.3f} s'
-    return Recording(path, topics, run_info, problem)
+    return Recording(path, topics, run_info, problem, _sequence_damage(topics))
+
+
+def _sequence_damage(topics: Topics) -> str | None:
+    """What breaks "one message per step, in step order, from step 0" on the recorded topics
+    (a run cut short is partial, not damaged: only what lies inside the recorded span counts)."""
+    found = []
+    for topic in contract.STEPPED:
+        steps = topics[topic.name]['step']
+        if not len(steps):
+            continue
+        distinct = np.unique(steps)
+        counts = {'duplicated': len(steps) - len(distinct), 'out of order': int(np.sum(np.diff(steps) < 0)),
+                  'missing': int(distinct[-1]) + 1 - int(np.sum(distinct >= 0))}   # of the steps 0 .. last
+        if any(counts.values()):
+            found.append(f'{topic.bag_name}: ' + ', '.join(f'{n} {what}' for what, n in counts.items() if n)
+                         + f' of {len(steps)} messages')
+    return '; '.join(found) or None
 
 
 def _decode(store: Typestore, raw: dict[contract.Topic, list[tuple[int, bytes]]],

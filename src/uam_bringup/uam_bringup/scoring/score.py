@@ -33,7 +33,7 @@ class Score:
     scenario: str
     algorithm: str
     seed: int | None
-    status: str                          # completed | failed | partial
+    status: str                          # completed | failed | partial | corrupt
     verdict: str                         # why, in a sentence
     duration: float                      # [s] simulated time scored
     t_path: float | None
@@ -101,7 +101,10 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
     effort = {'u1': _peak_rms(thrust['u1']), 'u2': _peak_rms(thrust['u2']),
               'joint_rate': _peak_rms(state['dq']), 'joint_acceleration': _peak_rms(state['ddq']),
               'joint_torque': _peak_rms(state['tau'])}
-    if recording.partial:
+    if recording.corrupt:
+        status, verdict = 'corrupt', f'corrupt: {recording.corrupt}' + (f'; {recording.partial}' if recording.partial
+                                                                       else '')
+    elif recording.partial:
         status, verdict = 'partial', f'partial: {recording.partial}'
     elif events:
         status, verdict = 'failed', f'failed: arm singular from t = {events[0]["time"]:.3f} s'
