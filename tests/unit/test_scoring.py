@@ -7,12 +7,18 @@ from __future__ import annotations
 import json
 import math
 import re
+import resource
+import struct
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
+import zstandard
+from mcap.data_stream import RecordBuilder
+from mcap.records import Chunk, Header
 
 from uam_bringup.run_info import RunInfo
 from uam_bringup.scenario import scenario_from_mapping
@@ -278,3 +284,46 @@ def test_a_half_bag_followed_by_zeros_is_salvaged(synthetic_bag, tmp_path):
     (damaged / 'z.mcap').write_bytes(data[:len(data) // 2] + bytes(len(data) // 2))
     recording = read_recording(damaged)
     assert recording.partial and 0 < len(recording.topics['uam/state']['step']) < STEPS
+
+
+MCAP_MAGIC = b'\x89MCAP0\r\n'
+
+
+def _mcap_header() -> bytes:
+    builder = RecordBuilder()
+    Header(profile='ros2', library='test').write(builder)
+    return MCAP_MAGIC + builder.end()
+
+
+def _huge_record() -> bytes:
+    return _mcap_header() + struct.pack('<BQ', 0x05, 2 * 2**30) + bytes(64)     # a message claiming 2 GiB
+
+
+def _inflating_chunk() -> bytes:
+    builder = RecordBuilder()
+    Chunk(message_start_time=0, message_end_time=0, uncompressed_size=2**30, uncompressed_crc=0, compression='zstd',
+          data=zstandard.compress(bytes(2**20))).write(builder)               # 1 GiB claimed from ~100 bytes
+    return _mcap_header() + builder.end()
+
+
+def _zeros() -> bytes:
+    return _mcap_header() + bytes(200 * 2**20)                                  # 200 MiB of zeros
+
+
+@pytest.mark.parametrize('content', [_huge_record, _inflating_chunk, _zeros])
+def test_reading_is_bounded(tmp_path, content):
+    # Lengths are checked against the file before anything is allocated and chunks against
+    # MAX_CHUNK before they inflate: `uam score` ends in one line well within 1 GiB and 30 s.
+    bag = tmp_path / 'bag'
+    bag.mkdir()
+    (bag / 'crafted.mcap').write_bytes(content())
+
+    def limit_memory() -> None:
+        resource.setrlimit(resource.RLIMIT_AS, (2**30, 2**30))
+
+    start = time.monotonic()
+    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'score', str(bag)], capture_output=True,
+                            text=True, timeout=30, preexec_fn=limit_memory)
+    assert time.monotonic() - start < 30
+    assert result.returncode == 1 and result.stderr.count('\n') == 1, result.stderr
+    assert 'not a readable MCAP file' in result.stderr and 'MemoryError' not in result.stderr

@@ -13,13 +13,14 @@ from __future__ import annotations
 
 import dataclasses
 import struct
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 import numpy as np
 from mcap.exceptions import McapError
-from mcap.records import Channel, Footer, Message, Schema
-from mcap.stream_reader import StreamReader
+from mcap.records import Channel, Chunk, Footer, Message, Schema
+from mcap.stream_reader import StreamReader, breakup_chunk
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
@@ -70,9 +71,10 @@ def read_recording(path: str | Path) -> Recording:
     channels: dict[int, tuple[contract.Topic | None, str]] = {}
     raw: dict[contract.Topic, list[tuple[int, bytes]]] = {topic: [] for topic in contract.STEPPED}
     run_info_text, complete, problem = '', False, None
-    with open(_mcap_file(path), 'rb') as handle:
+    mcap = _mcap_file(path)
+    with open(mcap, 'rb') as handle:
         try:
-            for record in StreamReader(handle).records:
+            for record in _records(handle, mcap.stat().st_size):
                 if isinstance(record, Schema):
                     schemas[record.id] = record
                     if record.name.startswith('uam_interfaces/'):
@@ -114,6 +116,32 @@ def read_recording(path: str | Path) -> Recording:
     if problem is not None:
         problem = f'{problem}; scored up to t = {topics[contract.STATE.name]["step"][-1] * dt:.3f} s'
     return Recording(path, topics, run_info, problem, _sequence_damage(topics))
+
+
+MAX_CHUNK = 64 * 2**20   # [bytes] uncompressed; rosbags writes chunks of about 1 MiB
+
+
+class _StrictReader(StreamReader):
+    """mcap's sequential reader, refusing the record opcodes the MCAP spec reserves: zeros read
+    as opcode 0 records of length 0, which the reader would otherwise skip nine bytes at a time."""
+
+    def _read_record(self, opcode: int, length: int) -> Any:
+        if opcode == 0 or 0x10 <= opcode < 0x80:
+            raise McapError(f'invalid record opcode {opcode:#04x}')
+        return super()._read_record(opcode, length)
+
+
+def _records(handle: BinaryIO, size: int) -> Iterator[Any]:
+    """The records of an .mcap of `size` bytes, chunks opened one by one, with every length
+    checked before anything is allocated: no record longer than the file, no chunk that
+    inflates beyond MAX_CHUNK. Damage raises McapError (or a read error) where it starts."""
+    for record in _StrictReader(handle, emit_chunks=True, record_size_limit=size).records:
+        if isinstance(record, Chunk):
+            if record.uncompressed_size > MAX_CHUNK:
+                raise McapError(f'a chunk claims {record.uncompressed_size} bytes uncompressed')
+            yield from breakup_chunk(record)
+        else:
+            yield record
 
 
 def _sequence_damage(topics: Topics) -> str | None:
