@@ -189,6 +189,10 @@ def _finish(node: PlantNode, interrupted: bool) -> int:
         node.get_logger().fatal(node.failure)
         print(f'plant: {node.failure}', file=sys.stderr)
         return 1
+    if interrupted and node.started and not node.finished:
+        # Stopped between its first and its last step: the run is incomplete, whoever asked.
+        print(f'plant: stopped by a signal at step {node.simulation.step} of {node.steps}', file=sys.stderr)
+        return 1
     if not interrupted:
         for publisher in (node.clock_publisher, node.state_publisher, node.disturbance_publisher):
             publisher.wait_for_all_acked(Duration(seconds=5.0))

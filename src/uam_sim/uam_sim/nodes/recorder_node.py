@@ -2,8 +2,8 @@
 
 Raw subscriptions hand over the serialized bytes, which go to the bag as they
 are (no deserialization). The bag timestamp of a message is its own stamp. The
-recorder checks that every topic's stamps advance one step at a time and reports
-any gap: it never drops a message silently. It stops by itself once it holds the
+recorder checks that every topic's stamps advance one step at a time and stops at
+the first gap, saying what was lost: it never goes on past a hole. It stops by itself once it holds the
 whole run (`steps` steps), or on SIGINT/SIGTERM, and always closes the bag.
 """
 
@@ -49,7 +49,7 @@ class RecorderNode(Node):
         if run_info:
             self.bag.write_run_info(run_info)
         self.counts = dict.fromkeys(contract.RECORDED, 0)
-        self.gaps: dict[str, int] = {}
+        self.failure: str | None = None
         self._next_step = dict.fromkeys(contract.RECORDED, 0)
         # Subscribed last, once the bag is open: the node goes straight on to spin, so the messages
         # waiting in transient-local history are taken at once. A run of N steps has N + 1
@@ -62,11 +62,12 @@ class RecorderNode(Node):
     def _on_message(self, topic: contract.Topic, data: bytes) -> None:
         stamp = header_stamp_ns(data)
         step = stamp // self.dt_ns
-        if step != self._next_step[topic]:
-            missed = step - self._next_step[topic]
-            self.gaps[topic.name] = self.gaps.get(topic.name, 0) + missed
-            self.get_logger().error(f'{topic.name}: expected step {self._next_step[topic]}, got {step} '
-                                    f'({missed} messages missing)')
+        expected = self._next_step[topic]
+        if step != expected:
+            # Outside the lock-step the recorder can fall behind; it never goes on with a hole.
+            what = f'{step - expected} messages lost' if step > expected else 'a repeated or out-of-order message'
+            self.failure = f'{topic.name}: step {step} arrived where step {expected} was due ({what})'
+            self.get_logger().error(self.failure)
         self._next_step[topic] = step + 1
         self.bag.write(self.names[topic], stamp, data)
         self.counts[topic] += 1
@@ -84,14 +85,15 @@ class RecorderNode(Node):
 
 
 def _finish(node: RecorderNode, interrupted: bool) -> int:
-    if node.gaps:
-        print(f'recorder: could not keep up, messages missing: {node.gaps}', file=sys.stderr)
+    if node.failure:
+        print(f'recorder: {node.failure}; the bag holds everything before', file=sys.stderr)
         return 1
     return 0
 
 
 def main() -> int:
-    return run_node(RecorderNode, 'recorder', done=lambda node: node.complete, finish=_finish)
+    return run_node(RecorderNode, 'recorder', done=lambda node: node.complete or node.failure is not None,
+                    finish=_finish)
 
 
 if __name__ == '__main__':
