@@ -118,3 +118,10 @@ def test_compare_refuses_an_empty_list_and_what_is_not_a_file(capsys, tmp_path):
     assert 'not a regular file' in capsys.readouterr().err
     assert main(['compare', '/dev/zero']) == 1
     assert 'not a regular file' in capsys.readouterr().err
+
+
+def test_runs_never_take_the_readmes_example_domain():
+    from uam_bringup.domain_id import DOMAIN_IDS, EXAMPLE_IDS
+    readme = (ROOT / 'README.md').read_text()
+    assert all(f'ROS_DOMAIN_ID={i}' in readme for i in EXAMPLE_IDS)
+    assert not set(EXAMPLE_IDS) & set(DOMAIN_IDS) and 0 not in DOMAIN_IDS

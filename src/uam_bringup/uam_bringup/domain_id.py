@@ -18,8 +18,10 @@ from collections.abc import Iterator
 from pathlib import Path
 
 # Fast DDS maps a domain to UDP ports 7400 + 250 * id + ...; ids above 232 do not
-# fit in 16 bits, and 0 is everyone's default, so runs use 1..100.
-DOMAIN_IDS = range(1, 101)
+# fit in 16 bits, and 0 is everyone's default, so runs use 1..100, except the id the
+# README's manual example exports (a graph started by hand there must not meet a run).
+EXAMPLE_IDS = (42,)
+DOMAIN_IDS = tuple(i for i in range(1, 101) if i not in EXAMPLE_IDS)
 LOCK_DIR = Path(tempfile.gettempdir()) / 'uam-ros-domain-ids'
 
 
@@ -57,5 +59,5 @@ def reserved_domain_id() -> Iterator[Reservation]:
             handle.close()
         return
     raise RuntimeError(
-        f'every ROS_DOMAIN_ID in {DOMAIN_IDS.start}..{DOMAIN_IDS.stop - 1} is held by '
-        f'another run on this host (locks in {LOCK_DIR})')
+        f'every ROS_DOMAIN_ID in {DOMAIN_IDS[0]}..{DOMAIN_IDS[-1]} is held by another run on this host '
+        f'(locks in {LOCK_DIR})')
