@@ -147,8 +147,14 @@ def zero_acceleration_terms(base, links, pose, twist, q, dq):
 
 
 @jit
-def base_acceleration(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z):
-    """x_b_ddot from the first block row of Eq 5. The base rows of the inverse dynamics of
+def base_acceleration(base, links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z):
+    """x_b_ddot from the first block row of Eq 5 (_base_row)."""
+    return _base_row(base, links, np.concatenate((pose, q, twist, dq)), u1, u2, ddq, wind_x, wind_z, ee_x, ee_z)
+
+
+@jit
+def _base_row(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z):
+    """x_b_ddot from the first block row of Eq 5, for the state vector y. The base rows of the inverse dynamics of
     the links moved with q_ddot while the base is held (x_b_ddot = 0) are
     H_bm q_ddot + c_b + g_b - J_b^T F_e; H_b (the composite body) is solved in closed form,
     the rotation first from the moment about the system CoG, then the translation."""
@@ -170,7 +176,7 @@ def _derivative(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z):
     n = links.shape[0]
     out = np.empty(6 + 2 * n)
     out[:3 + n] = y[3 + n:]
-    out[3 + n:6 + n] = base_acceleration(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z)
+    out[3 + n:6 + n] = _base_row(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z)
     out[6 + n:] = ddq
     return out
 
@@ -192,8 +198,7 @@ def observe(base, links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, 
     """(base acceleration, joint torques, end-effector, its velocity, system CoG, momentum)
     of the state while these inputs act on it."""
     n = links.shape[0]
-    y = np.concatenate((pose, q, twist, dq))
-    acc = np.array(base_acceleration(base, links, y, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z))
+    acc = np.array(base_acceleration(base, links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z))
     _, rates, accels, joints, joint_v, _, cogs, cog_v, cog_a = forward(base, links, pose, twist, acc, q, dq, ddq)
     tau = generalized_forces(base, links, pose[:2], acc, joints, cogs, cog_a, accels, ee_x, ee_z, base[4])[3:]
     cog = system_cog(base, links, pose[:2], cogs)

@@ -69,8 +69,7 @@ class Plant:
 
     def base_acceleration(self, state: PlantState, inputs: PlantInputs) -> np.ndarray:
         """x_b_ddot (3,) from the first block row of Eq 5 (see the module docstring)."""
-        base, links, pose, q, twist, dq, *rest = self._arguments(state, inputs)
-        return np.array(kernels.base_acceleration(base, links, np.concatenate([pose, q, twist, dq]), *rest))
+        return np.array(kernels.base_acceleration(*self._arguments(state, inputs)))
 
     def step(self, state: PlantState, inputs: PlantInputs, dt: float) -> PlantState:
         """Advance the plant by dt [s]: RK4 with the inputs held over the step."""
