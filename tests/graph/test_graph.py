@@ -49,7 +49,7 @@ def assert_equal_to_in_process(bag: Path) -> None:
 
 
 @pytest.mark.parametrize('scenario, extra', [
-    ('fig12_acc', []),                                                  # acceleration CLIK, all disturbances
+    ('fig12_acc', ['--set', 'clik.kd=20']),         # acceleration CLIK, all disturbances; an integer for a double
     ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]']),  # velocity CLIK, an impulse
 ])
 def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):

@@ -89,3 +89,15 @@ def test_yaml_overrides(tmp_path):
     config = load_plant_config(path)
     assert config.plant.arm.n == 3 and not config.noise.enabled
     assert config.wind == WindParams()
+
+
+def test_flat_parameters_write_a_float_field_as_a_float():
+    # A scenario's `clik.kd: 30` is an int in YAML; the node declares a double and refuses an int.
+    from uam_clik.params import ClikParams
+    from uam_clik.trajectory import TrajectoryParams
+    from uam_sim.params import flat_parameters
+    clik = flat_parameters(ClikParams(kd=30, kp=50), 'clik')
+    assert type(clik['clik.kd']) is float and type(clik['clik.kp']) is float
+    assert clik['clik.algorithm'] == 'acceleration'
+    assert type(flat_parameters(TrajectoryParams(t_post=0), 'trajectory')['trajectory.t_post']) is float
+    assert type(flat_parameters(UamParams(), 'plant')['plant.arm.masses']) is list

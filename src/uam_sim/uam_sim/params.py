@@ -251,12 +251,18 @@ def flat_parameters(instance: Any, prefix: str) -> dict[str, Any]:
     parameters of a section (tuples as lists of floats, the type a parameter file declares)."""
     values: dict[str, Any] = {}
     sections = nested_sections(type(instance))
+    hints = typing.get_type_hints(type(instance))
     for field in dataclasses.fields(instance):
         name, value = f'{prefix}.{field.name}', getattr(instance, field.name)
         if field.name in sections:
             values.update(flat_parameters(value, name))
+        elif isinstance(value, tuple):
+            values[name] = [float(v) for v in value]
+        elif hints[field.name] is float and not isinstance(value, bool):
+            # YAML reads `30` as an int; a parameter declared double refuses an integer.
+            values[name] = float(value)
         else:
-            values[name] = [float(v) for v in value] if isinstance(value, tuple) else value
+            values[name] = value
     return values
 
 
