@@ -12,7 +12,7 @@ import statistics
 import tempfile
 from pathlib import Path
 
-from uam_bringup.cli import repository_root, scenario_path
+from uam_bringup.cli import logs_of, repository_root, scenario_path
 from uam_bringup.launcher import run_graph
 from uam_bringup.scenario import load_scenario
 
@@ -27,7 +27,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(args.runs):
             bag = Path(tmp) / f'run{i}'
-            result = run_graph(scenario, bag, Path(tmp) / f'run{i}.logs', repository_root(),
+            result = run_graph(scenario, bag, logs_of(bag), repository_root(),
                                progress=lambda line: None)
             if not result.completed:
                 raise SystemExit(f'run {i} failed: {result.reason}')

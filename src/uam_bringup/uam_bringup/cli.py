@@ -91,9 +91,8 @@ def run(args: argparse.Namespace) -> int:
     if args.in_process:
         return run_in_process(scenario, bag)
     from uam_bringup.launcher import run_graph
-    logs = bag.with_name(bag.name + '.logs')
-    result = run_graph(scenario, bag, logs, repository_root(), progress=lambda line: print(f'  {line}', flush=True),
-                       command_timeout_s=args.command_timeout)
+    result = run_graph(scenario, bag, logs_of(bag), repository_root(),
+                       progress=lambda line: print(f'  {line}', flush=True), command_timeout_s=args.command_timeout)
     print(f'uam run: bag {result.bag} (real-time factor {result.real_time_factor:.2f} while stepping; '
           f'{result.wall_time:.1f} s wall with start-up)')
     if not result.completed:
@@ -103,9 +102,14 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+def logs_of(bag: Path) -> Path:
+    """Where a graph run keeps its node logs and parameter files: beside its bag."""
+    return bag.with_name(bag.name + '.logs')
+
+
 def _check_out(bag: Path) -> None:
     """The bag and its logs folder are new, and their folder can be made and written to."""
-    for path in (bag, bag.with_name(bag.name + '.logs')):
+    for path in (bag, logs_of(bag)):
         if path.exists():
             raise ParameterError(f'--out: {path} exists already; a run never writes over another')
     try:
@@ -257,7 +261,7 @@ def reproduce(args: argparse.Namespace) -> int:
         from uam_bringup.scoring.bag_reader import read_recording
         from uam_bringup.scoring.figures import error_figure, plane_figure
         bag = bags / name
-        run = run_graph(scenario, bag, bags / f'{name}.logs', repository_root(),
+        run = run_graph(scenario, bag, logs_of(bag), repository_root(),
                         progress=lambda line: print(f'    {line}', flush=True))
         if not run.completed:
             print(f'uam reproduce: {name} failed: {run.reason}', file=sys.stderr)
