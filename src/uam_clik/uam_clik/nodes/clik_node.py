@@ -23,7 +23,8 @@ from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, run_node
-from uam_sim.nodes.stamps import dt_nanoseconds, stamp, step_of
+from uam_sim.nodes.stamps import dt_nanoseconds, stamp
+from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ModelErrorParams
 from uam_sim.sensors.noise import BaseState
 
@@ -43,27 +44,28 @@ class ClikNode(Node):
                         {'clik.algorithm': f"CLIK algorithm, one of: {' | '.join(ALGORITHMS)}"})
         declare_section(self, TrajectoryParams, 'trajectory')
 
-        plant, start, initial = read_initial(self)
-        params = read_section(self, ClikParams, 'clik')
-        model = controller_model(plant, read_section(self, ModelErrorParams, 'model_error'),
-                                 self.get_parameter('model_error_seed').value)
         self.dt_ns = dt_nanoseconds(self.dt)
-        self.trajectory = Trajectory(read_section(self, TrajectoryParams, 'trajectory'), start.ee_start)
-        self.controller = make_clik(params, model, plant if params.gravity_masses == 'true' else model,
-                                    initial.q, self.dt)
+        # Endpoints before the slow set-up (as in the PID node): matched with the recorder sooner.
         self.step = 0
-        self._pending: dict[contract.Topic, dict[int, object]] = {topic: {} for topic in INPUTS}
+        self.inputs = StepInputs(INPUTS, self.dt_ns)
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in (contract.JOINT_COMMAND, contract.EE_REFERENCE, contract.CLIK_STATUS)}
         for topic in INPUTS:
             self.create_subscription(message_class(topic), topic.name,
                                      lambda message, topic=topic: self._on_input(topic, message), GRAPH_QOS)
+        plant, start, initial = read_initial(self)
+        params = read_section(self, ClikParams, 'clik')
+        model = controller_model(plant, read_section(self, ModelErrorParams, 'model_error'),
+                                 self.get_parameter('model_error_seed').value)
+        self.trajectory = Trajectory(read_section(self, TrajectoryParams, 'trajectory'), start.ee_start)
+        self.controller = make_clik(params, model, plant if params.gravity_masses == 'true' else model,
+                                    initial.q, self.dt)
         self.get_logger().info(f'{params.algorithm}-level CLIK, start q = {initial.q.round(4).tolist()}')
 
     def _on_input(self, topic: contract.Topic, message) -> None:
-        self._pending[topic][step_of(message.header.stamp, self.dt_ns)] = message
-        while all(self.step in pending for pending in self._pending.values()):
-            measured, thrust = (self._pending[topic].pop(self.step) for topic in INPUTS)
+        self.inputs.add(topic, message)
+        while (inputs := self.inputs.take(self.step)) is not None:
+            measured, thrust = inputs
             self._compute(BaseState(measured.base_pose, measured.base_twist), Thrust(thrust.u1, thrust.u2))
             self.step += 1
 

@@ -36,12 +36,15 @@ class PidHoverNode(Node):
         name = self.get_parameter('input_topic').value
         if name not in INPUTS:
             raise ParameterError(f"input_topic: {name!r} is not one of {', '.join(INPUTS)}")
-        _, _, initial = read_initial(self)
-        self.pid = PidHover(read_section(self, PidGains, 'pid'), initial.u1, initial.u2,
-                            z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]))
+        # Endpoints before the slow set-up (the posture, the compiled kernels): the longer they exist
+        # before the plant steps, the surer their matching with the recorder is done by then; no
+        # callback runs before the node spins.
         self.message = message_class(contract.THRUST)
         self.publisher = self.create_publisher(self.message, contract.THRUST.name, GRAPH_QOS)
         self.create_subscription(message_class(INPUTS[name]), name, self._on_state, GRAPH_QOS)
+        _, _, initial = read_initial(self)
+        self.pid = PidHover(read_section(self, PidGains, 'pid'), initial.u1, initial.u2,
+                            z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]))
 
     def _on_state(self, state) -> None:
         thrust = self.pid.update(state.base_pose, state.base_twist, self.dt)

@@ -29,7 +29,8 @@ from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, run_node
-from uam_sim.nodes.stamps import dt_nanoseconds, stamp, step_of
+from uam_sim.nodes.stamps import dt_nanoseconds, stamp
+from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError, WindParams
 from uam_sim.simulation import PlantSample, PlantSimulation
 
@@ -78,7 +79,7 @@ class PlantNode(Node):
         self.state_publisher = self.create_publisher(message_class(contract.STATE), contract.STATE.name, GRAPH_QOS)
         self.disturbance_publisher = self.create_publisher(message_class(contract.DISTURBANCE),
                                                            contract.DISTURBANCE.name, GRAPH_QOS)
-        self._pending: dict[contract.Topic, dict[int, object]] = {topic: {} for topic in contract.PLANT_COMMANDS}
+        self.commands = StepInputs(contract.PLANT_COMMANDS, self.dt_ns)
         self._command_names = {topic: self.create_subscription(
             message_class(topic), topic.name, lambda message, topic=topic: self._on_command(topic, message),
             GRAPH_QOS).topic_name for topic in contract.PLANT_COMMANDS}
@@ -131,7 +132,7 @@ class PlantNode(Node):
         self._waiting_since = time.monotonic()
 
     def _on_command(self, topic: contract.Topic, message) -> None:
-        self._pending[topic][step_of(message.header.stamp, self.dt_ns)] = message
+        self.commands.add(topic, message)
         self._advance_if_ready()
 
     def _on_impulse(self, message) -> None:
@@ -145,10 +146,12 @@ class PlantNode(Node):
         self.get_logger().info(f'impulse added: {impulse}')
 
     def _advance_if_ready(self) -> None:
-        k = self.simulation.step
-        if not self.started or self.finished or any(k not in pending for pending in self._pending.values()):
+        if not self.started or self.finished:
             return
-        thrust, joint = (self._pending[topic].pop(k) for topic in contract.PLANT_COMMANDS)
+        commands = self.commands.take(self.simulation.step)
+        if commands is None:
+            return
+        thrust, joint = commands
         self.simulation.advance(thrust.u1, thrust.u2, np.asarray(joint.ddq))
         sample = self.simulation.sample()
         self._publish(sample)
@@ -178,7 +181,7 @@ class PlantNode(Node):
                                 f'subscribers, {publishers}')
         elif waited > self.command_timeout:
             k = self.simulation.step
-            missing = [self._command_names[topic] for topic, pending in self._pending.items() if k not in pending]
+            missing = [self._command_names[topic] for topic in self.commands.missing(k)]
             self.failure = (f'no {" and no ".join(missing)} for step {k} (t = {k * self.dt:.3f} s) '
                             f'within {self.command_timeout:g} s')
         return bool(self.finished or self.failure)
