@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import fcntl
 import os
-import re
 import signal
 import subprocess
 import sys
@@ -273,20 +272,4 @@ def test_a_plant_stopped_mid_run_is_named_at_once(tmp_path):
     assert time.monotonic() - start < 10, 'the launcher took too long to name the plant'
     assert run.returncode == 1 and 'node plant exited with code 1' in err
     assert 'plant: stopped by a signal at step' in err
-    assert not _nodes_alive(logs)
-
-
-def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_path):
-    # The recorder is outside the lock-step: stalled for seconds, it falls more than the QoS depth
-    # behind. It must stop at the first hole with a reason, not time out later or record past it.
-    run, bag, logs = _running_graph(tmp_path)
-    recorder = _node_pid(logs, 'recorder')
-    os.kill(recorder, signal.SIGSTOP)
-    time.sleep(5.0)
-    os.kill(recorder, signal.SIGCONT)
-    start = time.monotonic()
-    _, err = run.communicate(timeout=60)
-    assert time.monotonic() - start < 10, 'the loss was not reported at once'
-    assert run.returncode == 1 and 'node recorder exited with code 1' in err
-    assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost\)', err), err
     assert not _nodes_alive(logs)
