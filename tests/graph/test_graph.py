@@ -122,10 +122,11 @@ def test_clik_node_rejects_an_unknown_algorithm(ros_env):
 
 def test_plant_alone_says_what_is_missing(ros_env):
     result = subprocess.run([str(find_executable('uam_sim', 'plant')), '--ros-args', '-p', 'startup_timeout_s:=2.0',
-                             '-p', 'state_subscribers:=1'], env=ros_env, capture_output=True, text=True, timeout=60)
+                             '-p', 'subscribers.state:=1'], env=ros_env, capture_output=True, text=True, timeout=60)
     assert result.returncode == 1
     assert 'graph not connected after 2 s: /uam/state has 0 of 1 subscribers' in result.stderr
-    assert '/uam/thrust 0 publishers' in result.stderr
+    assert '/clock has 0 of 1 subscribers' in result.stderr
+    assert '/uam/thrust has no publisher' in result.stderr
 
 
 def _running_graph(tmp_path: Path) -> tuple[subprocess.Popen, Path, Path]:
@@ -252,7 +253,7 @@ def test_nodes_started_by_hand_with_their_defaults(start_node, tmp_path):
     recorder = start_node('uam_sim', 'recorder', *sim, '-p', f'bag_path:={bag}', '-p', 'steps:=200')
     for package, name in (('uam_sim', 'sensor'), ('uam_sim', 'pid_hover'), ('uam_clik', 'clik')):
         start_node(package, name, *sim)
-    plant = start_node('uam_sim', 'plant', *sim, '-p', 'steps:=200', '-p', 'state_subscribers:=3')
+    plant = start_node('uam_sim', 'plant', *sim, '-p', 'steps:=200')
     assert plant.wait(timeout=120) == 0, plant.stderr.read()
     assert recorder.wait(timeout=60) == 0, recorder.stderr.read()
     recording = read_recording(bag)

@@ -73,9 +73,28 @@ ROBOT_DESCRIPTION = Topic('robot_description', 'std_msgs/msg/String')
 # One message per step on each, every step including the last: a run of N steps has N + 1.
 STEPPED = (STATE, DISTURBANCE, MEASURED, THRUST, JOINT_COMMAND, EE_REFERENCE, CLIK_STATUS)
 RECORDED = (CLOCK, *STEPPED)
-# Who waits for whom (docs/architecture.md): the plant waits for these subscribers of STATE
-# (sensor, PID hover, recorder) and for publishers of its commands.
-STATE_SUBSCRIBERS = 3
+# Who talks to whom: each stepped topic's publishing node and its subscribing nodes (the
+# launcher's node names). Before a node publishes a topic for the first time, it waits until
+# that many subscribers are matched (docs/architecture.md, "Start-up"): a reader that matches
+# after the first messages depends on transient-local history, which Fast DDS does not always
+# deliver to a late joiner.
+ENDPOINTS: dict[Topic, tuple[str, tuple[str, ...]]] = {
+    CLOCK: ('plant', ('recorder',)),
+    STATE: ('plant', ('sensor', 'pid_hover', 'recorder')),
+    DISTURBANCE: ('plant', ('recorder',)),
+    MEASURED: ('sensor', ('clik', 'recorder')),
+    THRUST: ('pid_hover', ('plant', 'clik', 'recorder')),
+    JOINT_COMMAND: ('clik', ('plant', 'recorder')),
+    EE_REFERENCE: ('clik', ('recorder',)),
+    CLIK_STATUS: ('clik', ('recorder',)),
+}
+
+
+def subscribers_parameter(topic: Topic) -> str:
+    """The publishing node's parameter that holds how many subscribers of `topic` to wait for."""
+    return f'subscribers.{topic.name.rsplit("/", 1)[-1]}'
+
+
 PLANT_COMMANDS = (THRUST, JOINT_COMMAND)
 
 # QoS of every graph topic: reliable, transient local, keep-last of this depth (one

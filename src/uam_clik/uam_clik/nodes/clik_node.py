@@ -22,13 +22,14 @@ from uam_sim.model.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, run_node
+from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, stamp
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ModelErrorParams
 from uam_sim.sensors.noise import BaseState
 
 INPUTS = (contract.MEASURED, contract.THRUST)
+OUTPUTS = (contract.JOINT_COMMAND, contract.EE_REFERENCE, contract.CLIK_STATUS)
 
 
 class ClikNode(Node):
@@ -45,14 +46,12 @@ class ClikNode(Node):
         declare_section(self, TrajectoryParams, 'trajectory')
 
         self.dt_ns = dt_nanoseconds(self.dt)
-        # Endpoints before the slow set-up (as in the PID node): matched with the recorder sooner.
+        # The publishers before the slow set-up (the model, the compiled kernels): discovery runs meanwhile.
         self.step = 0
         self.inputs = StepInputs(INPUTS, self.dt_ns)
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
-                            for topic in (contract.JOINT_COMMAND, contract.EE_REFERENCE, contract.CLIK_STATUS)}
-        for topic in INPUTS:
-            self.create_subscription(message_class(topic), topic.name,
-                                     lambda message, topic=topic: self._on_input(topic, message), GRAPH_QOS)
+                            for topic in OUTPUTS}
+        subscribe_when_matched(self, self.publishers_, declare_subscriber_counts(self, OUTPUTS), self._subscribe)
         plant, start, initial = read_initial(self)
         params = read_section(self, ClikParams, 'clik')
         model = controller_model(plant, read_section(self, ModelErrorParams, 'model_error'),
@@ -61,6 +60,11 @@ class ClikNode(Node):
         self.controller = make_clik(params, model, plant if params.gravity_masses == 'true' else model,
                                     initial.q, self.dt)
         self.get_logger().info(f'{params.algorithm}-level CLIK, start q = {initial.q.round(4).tolist()}')
+
+    def _subscribe(self) -> None:
+        for topic in INPUTS:
+            self.create_subscription(message_class(topic), topic.name,
+                                     lambda message, topic=topic: self._on_input(topic, message), GRAPH_QOS)
 
     def _on_input(self, topic: contract.Topic, message) -> None:
         self.inputs.add(topic, message)

@@ -18,7 +18,7 @@ from uam_sim.control.pid_hover import PidGains, PidHover
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, run_node
+from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
 from uam_sim.params import ParameterError
 
 INPUTS = {topic.name: topic for topic in (contract.STATE, contract.MEASURED)}
@@ -33,18 +33,20 @@ class PidHoverNode(Node):
         self.dt = declare_dt(self, 'step of the integrals [s]')
         declare_initial(self)
         declare_section(self, PidGains, 'pid')
-        name = self.get_parameter('input_topic').value
-        if name not in INPUTS:
-            raise ParameterError(f"input_topic: {name!r} is not one of {', '.join(INPUTS)}")
-        # Endpoints before the slow set-up (the posture, the compiled kernels): the longer they exist
-        # before the plant steps, the surer their matching with the recorder is done by then; no
-        # callback runs before the node spins.
+        self.input = self.get_parameter('input_topic').value
+        if self.input not in INPUTS:
+            raise ParameterError(f"input_topic: {self.input!r} is not one of {', '.join(INPUTS)}")
+        # The publisher before the slow set-up (the posture): discovery runs meanwhile.
         self.message = message_class(contract.THRUST)
         self.publisher = self.create_publisher(self.message, contract.THRUST.name, GRAPH_QOS)
-        self.create_subscription(message_class(INPUTS[name]), name, self._on_state, GRAPH_QOS)
+        subscribe_when_matched(self, {contract.THRUST: self.publisher},
+                               declare_subscriber_counts(self, (contract.THRUST,)), self._subscribe)
         _, _, initial = read_initial(self)
         self.pid = PidHover(read_section(self, PidGains, 'pid'), initial.u1, initial.u2,
                             z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]))
+
+    def _subscribe(self) -> None:
+        self.create_subscription(message_class(INPUTS[self.input]), self.input, self._on_state, GRAPH_QOS)
 
     def _on_state(self, state) -> None:
         thrust = self.pid.update(state.base_pose, state.base_twist, self.dt)

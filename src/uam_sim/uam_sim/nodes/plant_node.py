@@ -28,7 +28,7 @@ from uam_sim.model.urdf import urdf
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, run_node
+from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, declare_subscriber_counts, run_node, unmatched
 from uam_sim.nodes.stamps import dt_nanoseconds, stamp
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError, WindParams
@@ -36,6 +36,7 @@ from uam_sim.simulation import PlantSample, PlantSimulation
 
 IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction')
 PROGRESS_EVERY = 250   # steps between progress events on stdout
+OUTPUTS = (contract.STATE, contract.CLOCK, contract.DISTURBANCE)
 
 
 class PlantNode(Node):
@@ -58,9 +59,6 @@ class PlantNode(Node):
         self.declare_parameter('startup_timeout_s', 60.0, ParameterDescriptor(
             description='wall time to wait for the graph to connect [s]',
             floating_point_range=[FloatingPointRange(from_value=0.1, to_value=3600.0)]))
-        self.declare_parameter('state_subscribers', 0, ParameterDescriptor(
-            description=f'subscribers of {contract.STATE.name} to wait for before step 0 (0: do not wait)',
-            integer_range=[IntegerRange(from_value=0, to_value=100, step=1)]))
         declare_initial(self)
         declare_section(self, WindParams, 'wind')
 
@@ -70,19 +68,17 @@ class PlantNode(Node):
         self.steps = self.get_parameter('steps').value
         self.command_timeout = self.get_parameter('command_timeout_s').value
         self.startup_timeout = self.get_parameter('startup_timeout_s').value
-        self.state_subscribers = self.get_parameter('state_subscribers').value
+        self.subscribers = declare_subscriber_counts(self, OUTPUTS)
         self.simulation = PlantSimulation(params, wind, self.get_parameter('wind_seed').value, self._impulses(),
                                           PlantState.at_rest(initial.base_pose, initial.q),
                                           (initial.u1, initial.u2), self.dt)
 
-        self.clock_publisher = self.create_publisher(message_class(contract.CLOCK), contract.CLOCK.name, GRAPH_QOS)
-        self.state_publisher = self.create_publisher(message_class(contract.STATE), contract.STATE.name, GRAPH_QOS)
-        self.disturbance_publisher = self.create_publisher(message_class(contract.DISTURBANCE),
-                                                           contract.DISTURBANCE.name, GRAPH_QOS)
+        self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
+                            for topic in OUTPUTS}
         self.commands = StepInputs(contract.PLANT_COMMANDS, self.dt_ns)
-        self._command_names = {topic: self.create_subscription(
+        self._command_subscriptions = {topic: self.create_subscription(
             message_class(topic), topic.name, lambda message, topic=topic: self._on_command(topic, message),
-            GRAPH_QOS).topic_name for topic in contract.PLANT_COMMANDS}
+            GRAPH_QOS) for topic in contract.PLANT_COMMANDS}
         self.create_subscription(message_class(contract.IMPULSE), contract.IMPULSE.name, self._on_impulse, GRAPH_QOS)
         self.description_publisher = self.create_publisher(
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
@@ -105,12 +101,12 @@ class PlantNode(Node):
         return tuple(Impulse(*(columns[name][i] for name in IMPULSE_FIELDS), profile=profiles[i])
                      for i in range(count))
 
-    def _command_publishers(self) -> dict[str, int]:
-        return {name: self.count_publishers(name) for name in self._command_names.values()}
-
-    def graph_ready(self) -> bool:
-        return (self.state_publisher.get_subscription_count() >= self.state_subscribers
-                and all(count > 0 for count in self._command_publishers().values()))
+    def unconnected(self) -> list[str]:
+        """What the graph still lacks before step 0, in words: subscribers of the plant's topics,
+        and a matched publisher of each command (docs/architecture.md, "Start-up")."""
+        return unmatched(self.publishers_, self.subscribers) + [
+            f'{subscription.topic_name} has no publisher' for subscription in self._command_subscriptions.values()
+            if subscription.get_publisher_count() == 0]
 
     def start(self) -> None:
         self.started = True
@@ -123,12 +119,12 @@ class PlantNode(Node):
         state = fill(message_class(contract.STATE)(),
                      contract.values(contract.STATE, sample.state, sample.inputs, sample.observation))
         state.header.stamp, state.header.frame_id, state.step = t, 'world', sample.step
-        self.state_publisher.publish(state)
-        self.clock_publisher.publish(message_class(contract.CLOCK)(clock=t))
+        self.publishers_[contract.STATE].publish(state)
+        self.publishers_[contract.CLOCK].publish(message_class(contract.CLOCK)(clock=t))
         disturbance = fill(message_class(contract.DISTURBANCE)(),
                            contract.values(contract.DISTURBANCE, sample.disturbance))
         disturbance.header.stamp, disturbance.header.frame_id = t, 'world'
-        self.disturbance_publisher.publish(disturbance)
+        self.publishers_[contract.DISTURBANCE].publish(disturbance)
         self._waiting_since = time.monotonic()
 
     def _on_command(self, topic: contract.Topic, message) -> None:
@@ -169,19 +165,16 @@ class PlantNode(Node):
             return True
         waited = time.monotonic() - self._waiting_since
         if not self.started:
-            if self.graph_ready():
+            unconnected = self.unconnected()
+            if not unconnected:
                 print(progress.format_event(progress.Connected()), flush=True)
                 self.started_at = time.monotonic()
                 self.start()
             elif waited > self.startup_timeout:
-                publishers = ', '.join(f'{name} {n} publishers' for name, n in self._command_publishers().items())
-                self.failure = (f'graph not connected after {self.startup_timeout:g} s: '
-                                f'{self.state_publisher.topic_name} has '
-                                f'{self.state_publisher.get_subscription_count()} of {self.state_subscribers} '
-                                f'subscribers, {publishers}')
+                self.failure = f'graph not connected after {self.startup_timeout:g} s: {"; ".join(unconnected)}'
         elif waited > self.command_timeout:
             k = self.simulation.step
-            missing = [self._command_names[topic] for topic in self.commands.missing(k)]
+            missing = [self._command_subscriptions[topic].topic_name for topic in self.commands.missing(k)]
             self.failure = (f'no {" and no ".join(missing)} for step {k} (t = {k * self.dt:.3f} s) '
                             f'within {self.command_timeout:g} s')
         return bool(self.finished or self.failure)
@@ -197,7 +190,7 @@ def _finish(node: PlantNode, interrupted: bool) -> int:
         print(f'plant: stopped by a signal at step {node.simulation.step} of {node.steps}', file=sys.stderr)
         return 1
     if not interrupted:
-        for publisher in (node.clock_publisher, node.state_publisher, node.disturbance_publisher):
+        for publisher in node.publishers_.values():
             publisher.wait_for_all_acked(Duration(seconds=5.0))
         node.get_logger().info(f'finished {node.steps} steps ({node.steps * node.dt:g} s simulated)')
     return 0

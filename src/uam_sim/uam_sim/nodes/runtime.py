@@ -3,17 +3,21 @@
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable
+import time
+from collections.abc import Callable, Mapping
 
 import rclpy
+from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
+from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from uam_sim.params import ParameterError
-from uam_sim.topics import QOS_DEPTH
+from uam_sim.topics import ENDPOINTS, QOS_DEPTH, Topic, subscribers_parameter
 
 # Reliable, keep-last with room for a full second at 1 kHz: a subscriber that
 # falls behind by less than that loses nothing. Transient local: a node that
@@ -34,6 +38,53 @@ DESCRIPTION_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliabili
 # EventsExecutor dispatches without rebuilding a wait set per callback, which the
 # SingleThreadedExecutor does at ~0.4 ms a call (bench/round_trip.py, docs/architecture.md).
 SPIN_TIMEOUT_S = 0.1
+
+
+MATCH_POLL_S = 0.01     # [s] steady time between checks of the matched subscribers
+MATCH_LOG_S = 5.0       # [s] between log lines naming what a node still waits for
+
+
+def declare_subscriber_counts(node: Node, topics: tuple[Topic, ...]) -> dict[Topic, int]:
+    """For each topic `node` publishes, the parameter of how many subscribers to wait for: by
+    default the graph's (uam_sim.topics.ENDPOINTS); fewer for a graph without some of its nodes."""
+    counts = {}
+    for topic in topics:
+        name = subscribers_parameter(topic)
+        listeners = ENDPOINTS[topic][1]
+        node.declare_parameter(name, len(listeners), ParameterDescriptor(
+            description=f'subscribers of {topic.name} matched before its first message ({", ".join(listeners)})',
+            integer_range=[IntegerRange(from_value=0, to_value=100, step=1)]))
+        counts[topic] = node.get_parameter(name).value
+    return counts
+
+
+def unmatched(publishers: Mapping[Topic, Publisher], counts: Mapping[Topic, int]) -> list[str]:
+    """The publishers with fewer matched subscribers than `counts` asks, in words."""
+    return [f'{publishers[topic].topic_name} has {publishers[topic].get_subscription_count()} of {count} subscribers'
+            for topic, count in counts.items() if publishers[topic].get_subscription_count() < count]
+
+
+def subscribe_when_matched(node: Node, publishers: Mapping[Topic, Publisher], counts: Mapping[Topic, int],
+                           subscribe: Callable[[], None]) -> None:
+    """Call `subscribe()` once every publisher has its subscribers matched.
+
+    A node creates the subscriptions that trigger its messages only then, so each of its
+    messages goes out to readers already matched. On a steady-clock timer: simulated time
+    does not run before the plant starts.
+    """
+    started = last_log = time.monotonic()
+
+    def check() -> None:
+        nonlocal last_log
+        missing = unmatched(publishers, counts)
+        if not missing:
+            node.destroy_timer(timer)
+            subscribe()
+        elif time.monotonic() - last_log > MATCH_LOG_S:
+            last_log = time.monotonic()
+            node.get_logger().warning(f'waiting {last_log - started:.0f} s: {"; ".join(missing)}')
+
+    timer = node.create_timer(MATCH_POLL_S, check, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
 
 def spin_until_shutdown(node: Node, done=lambda: False) -> bool:

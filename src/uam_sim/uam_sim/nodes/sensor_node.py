@@ -14,7 +14,7 @@ from rclpy.node import Node
 from uam_sim import topics as contract
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, run_node
+from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
 from uam_sim.params import NoiseParams
 from uam_sim.sensors.noise import BaseSensor
 
@@ -28,6 +28,10 @@ class SensorNode(Node):
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value)
         self.message = message_class(contract.MEASURED)
         self.publisher = self.create_publisher(self.message, contract.MEASURED.name, GRAPH_QOS)
+        subscribe_when_matched(self, {contract.MEASURED: self.publisher},
+                               declare_subscriber_counts(self, (contract.MEASURED,)), self._subscribe)
+
+    def _subscribe(self) -> None:
         self.create_subscription(message_class(contract.STATE), contract.STATE.name, self._on_state, GRAPH_QOS)
 
     def _on_state(self, state) -> None:
