@@ -8,8 +8,9 @@ setup:
 run: setup
 	@tools/in-env uam run fig12_acc
 
-# mypy on the ROS-free modules, the unit tests (no ROS importable), then the graph tests.
+# Lint, mypy on the ROS-free modules, the unit tests (no ROS importable), then the graph tests.
 test: setup
+	@tools/in-env ruff check src tests bench
 	@tools/in-env mypy
 	@tools/in-env python -m pytest tests/unit
 	@tools/in-env python -m pytest tests/graph

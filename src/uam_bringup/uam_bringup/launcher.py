@@ -60,7 +60,8 @@ def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path,
     start = dataclasses.replace(scenario.initial, base_pose=tuple(initial.base_pose), q=tuple(initial.q))
     common = {'use_sim_time': True, 'dt': scenario.dt}
     posture = {**flat_parameters(scenario.plant, 'plant'), **flat_parameters(start, 'initial')}
-    plant = {**common, 'steps': scenario.steps, 'wind_seed': seeds.wind, 'command_timeout_s': command_timeout_s, **posture, **flat_parameters(scenario.wind, 'wind')}
+    plant = {**common, 'steps': scenario.steps, 'wind_seed': seeds.wind, 'command_timeout_s': command_timeout_s,
+             **posture, **flat_parameters(scenario.wind, 'wind')}
     if scenario.impulses:  # an empty list has no type in a parameter file, so none is written
         for name in ('start', 'duration', 'peak', 'direction', 'profile'):
             plant[f'impulses.{name}'] = [getattr(impulse, name) for impulse in scenario.impulses]
