@@ -290,6 +290,21 @@ def reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def campaign(args: argparse.Namespace) -> int:
+    """Run a campaign spec on Dask (`uam campaign SPEC.yaml`), or report on its results
+    (`uam campaign report DIR`); docs/campaigns.md."""
+    from uam_bringup.campaign.command import report_campaign, run_campaign
+    if args.target == 'report':
+        if not args.folder:
+            raise ParameterError('uam campaign report DIR: name the results folder')
+        return report_campaign(Path(args.folder), Path(args.markdown) if args.markdown else None,
+                               Path(args.figures) if args.figures else None, scenario_path)
+    if args.folder:
+        raise ParameterError(f'uam campaign {args.target}: one spec, then options (--out DIR for the results)')
+    return run_campaign(Path(args.target), Path(args.out) if args.out else None, args.workers, args.scheduler,
+                        args.graph_sample, scenario_path, repository_root())
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog='uam', description=__doc__)
     commands = parser.add_subparsers(dest='command', required=True)
@@ -336,6 +351,19 @@ def main(argv: list[str] | None = None) -> int:
     compare_parser.add_argument('--phase', default='path', help='phase to compare (default path)')
     compare_parser.add_argument('--csv', metavar='FILE', help="also write them as CSV ('-': stdout)")
     compare_parser.set_defaults(func=compare)
+    campaign_parser = commands.add_parser('campaign', help=campaign.__doc__)
+    campaign_parser.add_argument('target', metavar='SPEC|report', help="a campaign spec (.yaml), or 'report'")
+    campaign_parser.add_argument('folder', nargs='?', metavar='DIR', help='with report: the results folder')
+    campaign_parser.add_argument('--out', help='results folder (default: bags/campaigns/<name>); the same folder '
+                                 'resumes an interrupted campaign')
+    campaign_parser.add_argument('--workers', type=int, help='worker processes of the local cluster '
+                                 '(default: one per core)')
+    campaign_parser.add_argument('--scheduler', metavar='ADDRESS', help='an existing Dask scheduler, tcp://HOST:PORT')
+    campaign_parser.add_argument('--graph-sample', type=int, default=0, metavar='K',
+                                 help='also run K of the runs through the node graph and check their scores')
+    campaign_parser.add_argument('--markdown', metavar='FILE', help='with report: write the report there')
+    campaign_parser.add_argument('--figures', metavar='DIR', help='with report: figures folder (default DIR/figures)')
+    campaign_parser.set_defaults(func=campaign)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

@@ -50,6 +50,19 @@ class Score:
         data['schema_version'] = SCHEMA_VERSION
         return data
 
+    def figures(self) -> dict[str, float | None]:
+        """Every number of the score, flat, SI units: `path.max`, `impulse_0.settling_time`,
+        `base.max_abs_x`, `effort.u1.peak`, ... (one row of a campaign's results)."""
+        flat: dict[str, float | None] = {}
+        for phase, stats in self.phases.items():
+            flat.update({f'{phase}.{name}': value for name, value in dataclasses.asdict(stats).items()})
+        for i, impulse in enumerate(self.impulses):
+            flat.update({f'impulse_{i}.{name}': value for name, value in dataclasses.asdict(impulse).items()})
+        flat.update({f'base.{name}': value for name, value in self.base.items()})
+        for quantity, values in self.effort.items():
+            flat.update({f'effort.{quantity}.{name}': value for name, value in values.items()})
+        return flat
+
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Score:
         """A score saved by `uam score --json` (docs/scoring.md)."""

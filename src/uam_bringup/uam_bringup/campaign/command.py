@@ -1,0 +1,113 @@
+"""`uam campaign SPEC` and `uam campaign report DIR`: what the command line calls."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+from distributed import Client
+
+from uam_bringup.campaign import report
+from uam_bringup.campaign.engine import connect, execute
+from uam_bringup.campaign.results import SPEC, Journal, check_folder, load_rows, write_tables
+from uam_bringup.campaign.spec import CampaignSpec, PlannedRun, load_spec, plan, spec_from_mapping
+from uam_bringup.campaign.task import Row
+from uam_bringup.scenario import load_scenario, load_scenario_data
+from uam_sim.params import ParameterError
+
+
+def run_campaign(spec_path: Path, out: Path | None, workers: int | None, scheduler: str | None, graph_sample: int,
+                 scenario_path: Callable[[str], Path], root: Path) -> int:
+    spec = load_spec(spec_path)
+    runs = plan(spec, {name: scenario_path(name) for name in spec.scenarios})
+    if not 0 <= graph_sample <= len(runs):
+        raise ParameterError(f'--graph-sample: expected 0 to {len(runs)} runs (the campaign has {len(runs)}), '
+                             f'got {graph_sample}')
+    folder = out or root / 'bags' / 'campaigns' / spec.name
+    check_folder(folder, spec)
+    start = time.monotonic()
+    client = connect(workers, scheduler)
+    try:
+        journal = Journal(folder, spec)
+    except ParameterError:
+        _close(client)
+        raise
+    print(f'uam campaign: {spec.name}, {len(runs)} runs ({len(journal.done)} done already) into {folder}', flush=True)
+    try:
+        info = client.scheduler_info()
+        print(f'uam campaign: {len(info["workers"])} workers at {info["address"]}', flush=True)
+        ran = execute(runs, journal, client)
+    finally:
+        _close(client)
+        journal.close()
+    errors = sum(row['status'] == 'error' for row in journal.rows)
+    print(f'uam campaign: {ran} runs in {time.monotonic() - start:.1f} s '
+          f'({60 * ran / max(time.monotonic() - start, 1e-9):.0f} runs/min); {len(journal.rows)} of {len(runs)} '
+          f'done, {errors} errors; results in {folder}', flush=True)
+    if graph_sample:
+        return check_graph_sample(runs, journal.rows, graph_sample, folder, root)
+    return 0
+
+
+def _close(client: Client) -> None:
+    client.close()
+    if client.cluster is not None:
+        client.cluster.close()
+
+
+def sample(runs: list[PlannedRun], count: int) -> list[PlannedRun]:
+    """`count` runs spread evenly over the campaign."""
+    return [runs[i] for i in sorted({int(round(i)) for i in np.linspace(0, len(runs) - 1, count)})]
+
+
+def check_graph_sample(runs: list[PlannedRun], rows: list[Row], count: int, folder: Path, root: Path) -> int:
+    """Run `count` of the runs through the node graph with recording; their scores must equal
+    the in-process rows figure for figure."""
+    from uam_bringup.campaign.task import judged
+    from uam_bringup.launcher import run_graph
+    from uam_bringup.scoring.bag_reader import read_recording
+    from uam_bringup.scoring.score import score_recording
+    by_id = {row['run_id']: row for row in rows}
+    failed = 0
+    for run in sample(runs, count):
+        bag = folder / 'graph' / run.run_id.replace('/', '_')
+        if bag.exists():
+            raise ParameterError(f'--graph-sample: {bag} exists; remove {bag.parent} to check the sample again')
+        result = run_graph(run.build(), bag, bag.with_name(bag.name + '.logs'), root)
+        if not result.completed:
+            print(f'uam campaign: graph run {run.run_id} failed: {result.reason}', file=sys.stderr)
+            failed += 1
+            continue
+        graph = judged(run, score_recording(read_recording(bag)))
+        differ = [key for key, value in graph.items() if not _same(value, by_id[run.run_id].get(key))]
+        print(f'uam campaign: graph run {run.run_id}: ' + (f'DIFFERS in {", ".join(differ)}' if differ else
+                                                         'equals the in-process run'), flush=True)
+        failed += bool(differ)
+    return 1 if failed else 0
+
+
+def _same(a: object, b: object) -> bool:
+    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+        return True
+    return a == b
+
+
+def report_campaign(folder: Path, markdown_out: Path | None, figures: Path | None,
+                    scenario_path: Callable[[str], Path]) -> int:
+    rows = load_rows(folder)
+    if not (folder / SPEC).exists():
+        raise ParameterError(f'{folder}: no {SPEC}; not a campaign results folder')
+    spec: CampaignSpec = spec_from_mapping(load_scenario_data(folder / SPEC))
+    write_tables(folder, rows)
+    claims = {name: load_scenario(scenario_path(name)).claim.text for name in spec.scenarios}
+    written = report.write_figures(spec, report.groups_of(spec, rows), figures or folder / 'figures') if rows else []
+    text = report.markdown(spec, rows, claims, written, markdown_out.parent if markdown_out else None)
+    if markdown_out:
+        markdown_out.write_text(text + '\n')
+        print(f'wrote {markdown_out}')
+    print(text)
+    return 0

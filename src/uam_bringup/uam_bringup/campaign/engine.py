@@ -1,0 +1,115 @@
+"""Running a campaign on Dask.distributed: a LocalCluster of one single-threaded worker
+process per core, or the workers of an existing scheduler (`dask scheduler`,
+`dask worker ADDRESS` on this or other machines).
+
+Each run is one task (`task.run_one` on a `PlannedRun`, which carries the whole scenario
+mapping, so a worker reads no file). Rows go to the journal as runs finish. A run that
+raises is retried once (`RETRIES`); a worker that dies under a run makes the scheduler run it
+again on another worker, up to `ALLOWED_FAILURES` deaths, after which the run is recorded as
+an error with the reason. Ctrl-C stops the campaign: the finished rows are kept and the
+same command resumes with the missing runs only.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import sys
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import dask
+from distributed import Client, Future, LocalCluster, as_completed
+from tqdm import tqdm
+
+from uam_bringup.campaign.results import Journal
+from uam_bringup.campaign.spec import PlannedRun
+from uam_bringup.campaign.task import Row, error_row, run_one
+from uam_sim.params import ParameterError
+
+RETRIES = 1              # re-runs of a run that raised
+ALLOWED_FAILURES = 1     # worker deaths under one run before it is given up
+CONNECT_TIMEOUT_S = 10.0
+# The scheduler's side of it. A worker's death is blamed on every task assigned to it, so each
+# single-threaded worker is given exactly one task at a time (saturation 1.0, not Dask's 1.1):
+# only the run that was running is blamed. A scheduler started by hand takes the same settings
+# from the environment: DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES=1
+# DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION=1.0 (docs/campaigns.md).
+SCHEDULER_CONFIG = {'distributed.scheduler.allowed-failures': ALLOWED_FAILURES,
+                    'distributed.scheduler.worker-saturation': 1.0}
+
+
+def default_workers() -> int:
+    return len(os.sched_getaffinity(0))
+
+
+def connect(workers: int | None, scheduler: str | None) -> Client:
+    """A client of a new LocalCluster, or of the scheduler at `scheduler` (tcp://HOST:PORT)."""
+    if scheduler:
+        try:
+            return Client(scheduler, timeout=CONNECT_TIMEOUT_S)
+        except (OSError, TimeoutError) as error:
+            raise ParameterError(f'--scheduler: cannot reach {scheduler} within {CONNECT_TIMEOUT_S:g} s '
+                                 f'({type(error).__name__})') from None
+    count = workers or default_workers()
+    if not 1 <= count <= 1024:
+        raise ParameterError(f'--workers: expected 1 to 1024 worker processes, got {count}')
+    with dask.config.set(SCHEDULER_CONFIG):
+        cluster = LocalCluster(n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=logging.ERROR)
+    return Client(cluster)
+
+
+class Progress:
+    """Runs done, failures and the time left: a bar on a terminal, a line per tenth otherwise."""
+
+    def __init__(self, total: int, done: int) -> None:
+        self.total, self.failures = total, 0
+        self.bar = tqdm(total=total, initial=done, unit='run', file=sys.stderr, disable=None, smoothing=0.1)
+        self._next_line = done + max(1, total // 10)
+        self._done, self._start, self._first = done, time.monotonic(), done
+
+    def update(self, row: Row) -> None:
+        self._done += 1
+        self.failures += row['status'] == 'error'
+        self.bar.update(1)
+        self.bar.set_postfix(errors=self.failures, refresh=False)
+        if self.bar.disable and (self._done >= self._next_line or self._done == self.total):
+            self._next_line += max(1, self.total // 10)
+            rate = (self._done - self._first) / max(time.monotonic() - self._start, 1e-9)
+            left = (self.total - self._done) / rate if rate > 0 else float('nan')
+            print(f'campaign: {self._done}/{self.total} runs, {self.failures} errors, ~{left:.0f} s left',
+                  file=sys.stderr, flush=True)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def execute(runs: Sequence[PlannedRun], journal: Journal, client: Client,
+            task: Callable[[PlannedRun], Row] = run_one) -> int:
+    """Run every run of `runs` not in the journal yet; returns how many ran now."""
+    todo = [run for run in runs if run.run_id not in journal.done]
+    progress = Progress(len(runs), len(runs) - len(todo))
+    futures: dict[Future, PlannedRun] = {}
+    try:
+        for run in todo:
+            futures[client.submit(task, run, key=f'uam-run-{run.run_id}', pure=False, retries=RETRIES)] = run
+        for future in as_completed(futures):
+            run = futures.pop(future)
+            row = _row(future, run)
+            journal.append(row)
+            progress.update(row)
+    finally:
+        progress.close()
+        for future in futures:
+            future.cancel()
+    return len(todo)
+
+
+def _row(future: Future, run: PlannedRun) -> Row:
+    try:
+        result: Any = future.result()
+        return result
+    except Exception as error:   # a run's own failure is its row; nothing stops the campaign
+        return error_row(run, f'{type(error).__name__}: {error}')

@@ -1,0 +1,202 @@
+"""`uam campaign report`: a campaign's rows as statistics (Markdown) and figures.
+
+Per group (a base scenario at one point): how often the scenario's claim holds, with its
+Wilson interval; the median and the 5 % / 95 % quantiles of the figures that judge the
+paper's claims, each with a bootstrap interval; the spec's pairs compared run by run on the
+same realizations; and figures: the max error per group, the error envelope over time (median
+and 5-95 % band of e(t) across realizations), and the claim-holding share against each
+numeric grid key.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from uam_bringup.campaign import stats
+from uam_bringup.campaign.spec import CampaignSpec, override
+from uam_bringup.campaign.task import Row
+
+FIGURES = (('max_error', 'max error', 'mm', 1e3), ('path.rmse', 'rms error on the path', 'mm', 1e3),
+           ('impulse_0.peak', 'impulse peak error', 'mm', 1e3),
+           ('impulse_0.settling_time', 'settling time after the impulse', 's', 1.0))
+
+
+@dataclasses.dataclass(frozen=True)
+class Group:
+    scenario: str
+    point: tuple[tuple[str, Any], ...]
+    rows: tuple[Row, ...]
+    varied: frozenset[str]          # the keys whose value differs between the campaign's points
+
+    @property
+    def label(self) -> str:
+        where = ', '.join(override(key, value) for key, value in self.point if key in self.varied)
+        return f'{self.scenario} ({where})' if where else self.scenario
+
+    @property
+    def results(self) -> list[Row]:
+        """The rows of runs that ran (not those recorded as an error of the engine)."""
+        return [row for row in self.rows if row['status'] != 'error']
+
+    def column(self, name: str) -> np.ndarray:
+        return np.array([np.nan if row.get(name) is None else row[name] for row in self.results], dtype=float)
+
+    def by_realization(self, name: str) -> dict[int, float]:
+        return {row['realization']: np.nan if row.get(name) is None else row[name] for row in self.results}
+
+
+def groups_of(spec: CampaignSpec, rows: Sequence[Row]) -> list[Group]:
+    """The rows by scenario and point, in spec order."""
+    by_key: dict[tuple[str, int], list[Row]] = {}
+    for row in rows:
+        scenario, index, _ = row['run_id'].rsplit('/', 2)
+        by_key.setdefault((scenario, int(index)), []).append(row)
+    points = spec.grid_points
+    varied = frozenset(key for key in spec.keys if len({json.dumps(dict(p).get(key)) for p in points}) > 1)
+    return [Group(scenario, points[index], tuple(sorted(by_key[(scenario, index)], key=lambda r: r['realization'])),
+                  varied)
+            for scenario in spec.scenarios for index in range(len(points)) if (scenario, index) in by_key]
+
+
+def _share(interval: stats.Interval) -> str:
+    return f'{interval.value:.1%} [{interval.low:.1%}, {interval.high:.1%}]'
+
+
+def _quantity(interval: stats.Interval, scale: float) -> str:
+    if math.isnan(interval.value):
+        return '-'
+    return f'{interval.value * scale:.3g} [{interval.low * scale:.3g}, {interval.high * scale:.3g}]'
+
+
+def claims_table(groups: Sequence[Group], claims: dict[str, str]) -> list[str]:
+    lines = ['| group | claim | runs | errors | claim holds (95 % CI) |', '|---|---|---|---|---|']
+    for group in groups:
+        results = group.results
+        held = sum(bool(row['claim_holds']) for row in results)
+        lines.append(f'| {group.label} | {claims.get(group.scenario, "")} | {len(results)} | '
+                     f'{len(group.rows) - len(results)} | {_share(stats.wilson(held, len(results)))} |')
+    return lines
+
+
+def figures_table(groups: Sequence[Group]) -> list[str]:
+    lines = ['| group | figure | median | 5 % | 95 % |', '|---|---|---|---|---|']
+    for group in groups:
+        for column, name, unit, scale in FIGURES:
+            values = group.column(column)
+            if not np.any(np.isfinite(values)):
+                continue
+            never = int(np.sum(~np.isfinite(values)))
+            label = f'{name} [{unit}]' + (f' ({never} never)' if never and column.endswith('settling_time') else '')
+            cells = ' | '.join(_quantity(stats.quantile(values, q), scale) for q in (0.5, 0.05, 0.95))
+            lines.append(f'| {group.label} | {label} | {cells} |')
+    return lines
+
+
+def comparisons_table(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
+    lines = ['| pair (A vs B) | point | figure | pairs | median A - B [mm] | A larger in | p (Wilcoxon) |',
+             '|---|---|---|---|---|---|---|']
+    by_key = {(group.scenario, group.point): group for group in groups}
+    for a, b in spec.compare:
+        for point in spec.grid_points:
+            if (a, point) not in by_key or (b, point) not in by_key:
+                continue
+            where = ', '.join(override(key, value) for key, value in point) or '-'
+            for column in ('max_error', 'path.rmse'):
+                first, second = by_key[(a, point)].by_realization(column), by_key[(b, point)].by_realization(column)
+                common = sorted(set(first) & set(second))
+                result = stats.paired(np.array([first[r] for r in common]), np.array([second[r] for r in common]))
+                lines.append(f'| {a} vs {b} | {where} | {column} | {result.pairs} | '
+                             f'{result.median_difference * 1e3:.3g} | {result.first_larger:.1%} | '
+                             f'{result.p_value:.2g} |')
+    return lines
+
+
+def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> list[Path]:
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+
+    fig, ax = plt.subplots(figsize=(8, 0.45 * len(groups) + 1.5))
+    ax.boxplot([group.column('max_error')[np.isfinite(group.column('max_error'))] * 1e3 for group in groups],
+               orientation='horizontal', tick_labels=[group.label for group in groups], whis=(5, 95))
+    ax.set_xscale('log')
+    ax.set_xlabel('max end-effector error [mm]; box: quartiles, whiskers: 5-95 %')
+    ax.set_title(f'{spec.name}: {spec.realizations} realizations per group')
+    fig.tight_layout()
+    written.append(folder / f'{spec.name}_max_error.png')
+    fig.savefig(written[-1], dpi=110)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(len(spec.scenarios), 1, figsize=(8, 2.4 * len(spec.scenarios)), squeeze=False)
+    for ax, scenario in zip(axes[:, 0], spec.scenarios):
+        for group in (g for g in groups if g.scenario == scenario):
+            traces = [row['trace'] for row in group.results]
+            length = min(len(trace) for trace in traces)
+            e = np.array([trace[:length] for trace in traces]) * 1e3
+            t = np.arange(length) * group.results[0]['trace_dt']
+            line, = ax.plot(t, np.median(e, axis=0), lw=1.2, label=group.label)
+            ax.fill_between(t, np.quantile(e, 0.05, axis=0), np.quantile(e, 0.95, axis=0), alpha=0.25,
+                            color=line.get_color())
+        ax.set_ylabel('‖e‖ [mm]')
+        ax.set_title(f'{scenario}: median and 5-95 % band', fontsize=9)
+        ax.legend(fontsize=7)
+    axes[-1, 0].set_xlabel('t [s]')
+    fig.tight_layout()
+    written.append(folder / f'{spec.name}_envelope.png')
+    fig.savefig(written[-1], dpi=110)
+    plt.close(fig)
+
+    for key, values in spec.grid:
+        if len(values) < 2 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
+            continue
+        fig, ax = plt.subplots(figsize=(7, 3.5))
+        for scenario in spec.scenarios:
+            points = [(dict(g.point)[key], g) for g in groups if g.scenario == scenario]
+            shares = [stats.wilson(sum(bool(r['claim_holds']) for r in g.results), len(g.results)) for _, g in points]
+            x = [value for value, _ in points]
+            ax.errorbar(x, [s.value for s in shares], yerr=[[s.value - s.low for s in shares],
+                                                            [s.high - s.value for s in shares]],
+                        marker='o', capsize=3, label=scenario)
+        ax.set_xlabel(key)
+        ax.set_ylabel('claim holds (95 % CI)')
+        ax.set_ylim(-0.02, 1.02)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        written.append(folder / f'{spec.name}_{key.replace(".", "_")}.png')
+        fig.savefig(written[-1], dpi=110)
+        plt.close(fig)
+    return written
+
+
+def markdown(spec: CampaignSpec, rows: Sequence[Row], claims: dict[str, str], figures: Sequence[Path] = (),
+             relative_to: Path | None = None) -> str:
+    groups = groups_of(spec, rows)
+    errors = sum(row['status'] == 'error' for row in rows)
+    wall = sum(row.get('wall_time') or 0.0 for row in rows)
+    varied = ', '.join(f'{key} in {json.dumps(list(values))}' for key, values in spec.grid) or 'nothing'
+    lines = [f'### {spec.name}', '', spec.description, '',
+             f'{len(rows)} of {spec.size} runs done ({errors} errors of the engine); {len(spec.scenarios)} scenarios, '
+             f'{spec.realizations} realizations each (campaign seed {spec.seed}), varied: {varied}; '
+             f'{wall / 60:.1f} min of run time in all.', '',
+             '**Claims.** The share of realizations in which the scenario\'s claim holds by its own thresholds '
+             '(the claim line of `uam score`), with its 95 % Wilson interval.', '',
+             *claims_table(groups, claims), '',
+             '**Figures.** Median and 5 % / 95 % quantiles over realizations, each with its 95 % bootstrap interval.',
+             '', *figures_table(groups), '']
+    if spec.compare:
+        lines += ['**Paired comparisons** on the same realizations (wind, noise and model error), Wilcoxon '
+                  'signed-rank test, two-sided.', '', *comparisons_table(spec, groups), '']
+    for path in figures:
+        shown = os.path.relpath(path, relative_to) if relative_to else path
+        lines += [f'![{path.stem}]({shown})', '']
+    return '\n'.join(lines)

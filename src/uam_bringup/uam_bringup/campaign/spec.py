@@ -1,0 +1,204 @@
+"""Campaign specs: a set of runs, each a base scenario at one point of a grid and one
+realization (docs/campaigns.md).
+
+A spec is a YAML file (config/campaigns/):
+
+    name            text; names the results folder
+    description     text
+    scenarios       the base scenarios: names in config/scenarios or paths to .yaml files
+    seed            the campaign seed (integer >= 0)
+    realizations    how many realizations of wind, noise and model error per point, >= 1
+    grid            {scenario key: [values]}: the cross product of the lists
+    points          [{scenario key: value}]: listed points, each combined with every grid point
+    compare         [[scenario A, scenario B]]: pairs compared run by run on the same seeds
+    trace_every     [s] period of the error trace kept per run, for the envelope figures
+
+Realization r has the seed SeedSequence([seed, r]) gives, the same at every point and in
+every scenario: the runs of one realization see the same wind, noise and model-error
+streams, so two algorithms or two gains are compared on the same draws (paired), and
+`uam run SCENARIO --seed S --set ...` reproduces any run alone.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import json
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from uam_bringup.scenario import (
+    NAME,
+    Scenario,
+    Yaml12Loader,
+    apply_overrides,
+    load_scenario_data,
+    scenario_from_mapping,
+)
+from uam_sim.params import ParameterError, check_number
+
+MAX_REALIZATIONS = 100_000
+MAX_RUNS = 1_000_000
+KEYS = ('name', 'description', 'scenarios', 'seed', 'realizations', 'grid', 'points', 'compare', 'trace_every')
+
+
+def realization_seed(campaign_seed: int, realization: int) -> int:
+    """The scenario seed of realization `realization` of a campaign seeded `campaign_seed`."""
+    return int(np.random.SeedSequence([campaign_seed, realization]).generate_state(1)[0])
+
+
+def override(key: str, value: Any) -> str:
+    """`key=value` in `--set` syntax, read back by the scenario loader as `value`."""
+    text = value if isinstance(value, str) and yaml.load(value, Loader=Yaml12Loader) == value else json.dumps(value)
+    return f'{key}={text}'
+
+
+@dataclasses.dataclass(frozen=True)
+class PlannedRun:
+    """One run of a campaign: everything a worker needs, with no file to read."""
+
+    run_id: str                     # '<scenario>/<point index>/<realization>'
+    scenario: str
+    point: tuple[tuple[str, Any], ...]   # (key, value) overrides of the base scenario
+    realization: int
+    seed: int
+    data: Mapping[str, Any]         # the scenario mapping, overrides and seed applied
+    trace_every: float
+
+    @property
+    def command(self) -> str:
+        """The command that runs this run alone."""
+        sets = ''.join(f" --set '{override(key, value)}'" for key, value in self.point)
+        return f'uam run {self.scenario} --seed {self.seed}{sets}'
+
+    def build(self) -> Scenario:
+        return scenario_from_mapping(self.data)
+
+
+@dataclasses.dataclass(frozen=True)
+class CampaignSpec:
+    name: str
+    scenarios: tuple[str, ...]
+    realizations: int
+    seed: int = 0
+    description: str = ''
+    grid: tuple[tuple[str, tuple[Any, ...]], ...] = ()
+    points: tuple[tuple[tuple[str, Any], ...], ...] = ((),)
+    compare: tuple[tuple[str, str], ...] = ()
+    trace_every: float = 0.01
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not NAME.fullmatch(self.name) or self.name.strip('.') == '':
+            raise ParameterError(f'name: {self.name!r} must be letters, digits, _ - . (it names the results folder)')
+        if not self.scenarios:
+            raise ParameterError('scenarios: name at least one scenario')
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
+            raise ParameterError(f'seed: expected an integer >= 0, got {self.seed!r}')
+        if (isinstance(self.realizations, bool) or not isinstance(self.realizations, int)
+                or not 1 <= self.realizations <= MAX_REALIZATIONS):
+            raise ParameterError(f'realizations: expected an integer in [1, {MAX_REALIZATIONS}], '
+                                 f'got {self.realizations!r}')
+        check_number('trace_every', self.trace_every, 1e-4, 10.0)
+        for key, values in self.grid:
+            if not values:
+                raise ParameterError(f'grid.{key}: an empty list gives no runs; list at least one value')
+        for a, b in self.compare:
+            for name in (a, b):
+                if name not in self.scenarios:
+                    raise ParameterError(f'compare: {name!r} is not one of the scenarios ({", ".join(self.scenarios)})')
+        if self.size > MAX_RUNS:
+            raise ParameterError(f'the spec has {self.size} runs, more than {MAX_RUNS}')
+
+    @property
+    def size(self) -> int:
+        return len(self.scenarios) * len(self.grid_points) * self.realizations
+
+    @property
+    def grid_points(self) -> list[tuple[tuple[str, Any], ...]]:
+        """Every point: each listed point with each point of the grid's cross product."""
+        keys = [key for key, _ in self.grid]
+        product = [tuple(zip(keys, values)) for values in itertools.product(*(v for _, v in self.grid))]
+        return [point + grid for point in self.points for grid in product]
+
+    @property
+    def keys(self) -> list[str]:
+        """The scenario keys the campaign varies, in spec order."""
+        return list(dict.fromkeys(key for point in self.grid_points for key, _ in point))
+
+    def to_mapping(self) -> dict[str, Any]:
+        return {'name': self.name, 'description': self.description, 'scenarios': list(self.scenarios),
+                'seed': self.seed, 'realizations': self.realizations,
+                'grid': {key: list(values) for key, values in self.grid},
+                'points': [dict(point) for point in self.points if point] or [],
+                'compare': [list(pair) for pair in self.compare], 'trace_every': self.trace_every}
+
+
+def spec_from_mapping(data: Any) -> CampaignSpec:
+    """A spec from its YAML mapping; every error names the key and what is allowed."""
+    if not isinstance(data, Mapping):
+        raise ParameterError('a campaign spec holds a mapping')
+    unknown = sorted(set(data) - set(KEYS))
+    if unknown:
+        raise ParameterError(f'{unknown[0]}: not a campaign key; allowed: {", ".join(KEYS)}')
+    for key in ('name', 'scenarios', 'realizations'):
+        if key not in data:
+            raise ParameterError(f'{key}: required')
+    scenarios = data['scenarios']
+    if isinstance(scenarios, str):
+        scenarios = [scenarios]
+    if not isinstance(scenarios, list) or not all(isinstance(s, str) for s in scenarios):
+        raise ParameterError('scenarios: expected a list of scenario names')
+    grid = data.get('grid') or {}
+    if not isinstance(grid, Mapping):
+        raise ParameterError('grid: expected a mapping of scenario key to a list of values')
+    for key, values in grid.items():
+        if not isinstance(values, list):
+            raise ParameterError(f'grid.{key}: expected a list of values, got {values!r}')
+    points = data.get('points') or [{}]
+    if not isinstance(points, list) or not all(isinstance(p, Mapping) for p in points):
+        raise ParameterError('points: expected a list of mappings of scenario key to value')
+    for i, point in enumerate(points):
+        both = sorted(set(point) & set(grid))
+        if both:
+            raise ParameterError(f'points[{i}].{both[0]}: also a grid key; a key varies in one place')
+    compare = data.get('compare') or []
+    if not isinstance(compare, list) or not all(isinstance(p, list) and len(p) == 2 for p in compare):
+        raise ParameterError('compare: expected a list of [scenario, scenario] pairs')
+    optional = {key: data[key] for key in ('seed', 'description', 'trace_every') if key in data}
+    return CampaignSpec(name=data['name'], scenarios=tuple(scenarios), realizations=data['realizations'],
+                        grid=tuple((str(key), tuple(values)) for key, values in grid.items()),
+                        points=tuple(tuple((str(k), v) for k, v in point.items()) for point in points),
+                        compare=tuple((str(a), str(b)) for a, b in compare), **optional)
+
+
+def load_spec(path: str | Path) -> CampaignSpec:
+    return spec_from_mapping(load_scenario_data(path))
+
+
+def plan(spec: CampaignSpec, scenario_files: Mapping[str, Path]) -> list[PlannedRun]:
+    """Every run of `spec`, in a fixed order. Each (scenario, point) is built once here, so a
+    bad key or value fails before anything starts, naming the key."""
+    runs = []
+    for name in spec.scenarios:
+        base = load_scenario_data(scenario_files[name])
+        for index, point in enumerate(spec.grid_points):
+            try:
+                data = apply_overrides(base, [override(key, value) for key, value in point])
+                scenario_from_mapping(data)
+            except ParameterError as error:
+                where = ', '.join(override(key, value) for key, value in point) or 'the base scenario'
+                raise ParameterError(f'{name} at {where}: {error}') from None
+            for r in range(spec.realizations):
+                seed = realization_seed(spec.seed, r)
+                runs.append(PlannedRun(f'{name}/{index}/{r}', name, point, r, seed, {**data, 'seed': seed},
+                                       spec.trace_every))
+    return runs
+
+
+def grid_value_columns(keys: Sequence[str]) -> list[str]:
+    """The result columns holding the varied keys' values."""
+    return [f'set.{key}' for key in keys]

@@ -1,0 +1,262 @@
+"""Campaigns: specs and seeds, the journal and resume, the Dask engine (a killed worker, an
+external scheduler), and the statistics on rows with known answers."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import cloudpickle
+import dask
+import numpy as np
+import psutil
+import pytest
+from distributed import Client, LocalCluster
+
+from uam_bringup.campaign import report, stats
+from uam_bringup.campaign.engine import SCHEDULER_CONFIG, execute
+from uam_bringup.campaign.results import JOURNAL, PARQUET, Journal, read_rows
+from uam_bringup.campaign.spec import PlannedRun, plan, realization_seed, spec_from_mapping
+from uam_bringup.campaign.task import error_row, identity, run_one
+from uam_bringup.runner import run_scenario
+from uam_bringup.scenario import load_scenario
+from uam_bringup.scoring.score import score_recording
+from uam_sim.params import ParameterError
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENARIOS = ROOT / 'config' / 'scenarios'
+SHORT = {'trajectory.t_path': 0.15, 'trajectory.t_post': 0.05}
+
+
+def files(*names: str) -> dict[str, Path]:
+    return {name: SCENARIOS / f'{name}.yaml' for name in names}
+
+
+def small_spec(**changes) -> dict:
+    spec = {'name': 'test', 'scenarios': ['fig08_vel', 'fig12_acc'], 'seed': 3, 'realizations': 3,
+            'points': [SHORT], 'compare': [['fig08_vel', 'fig12_acc']]}
+    spec.update(changes)
+    return spec
+
+
+def uam(*args: str, **kwargs) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, '-m', 'uam_bringup.cli', *args], capture_output=True, text=True,
+                          cwd=ROOT, env=dict(os.environ, UAM_ROOT=str(ROOT)), **kwargs)
+
+
+def write_spec(tmp_path: Path, spec: dict) -> Path:
+    path = tmp_path / 'spec.yaml'
+    path.write_text(json.dumps(spec))   # JSON is YAML
+    return path
+
+
+# --- specs and seeds ---------------------------------------------------------------------------
+
+def test_seeds_depend_on_the_campaign_seed_and_the_realization_only():
+    spec = spec_from_mapping(small_spec(grid={'clik.kp': [50.0, 100.0]}))
+    runs = plan(spec, files('fig08_vel', 'fig12_acc'))
+    assert len(runs) == spec.size == 2 * 2 * 3
+    assert [r.seed for r in runs] == [r.seed for r in plan(spec, files('fig08_vel', 'fig12_acc'))]
+    by_realization: dict[int, set[int]] = {}
+    for run in runs:
+        by_realization.setdefault(run.realization, set()).add(run.seed)
+    # Every point and scenario of one realization shares its seed (paired draws); realizations differ.
+    assert all(len(seeds) == 1 for seeds in by_realization.values())
+    assert len({seeds.pop() for seeds in by_realization.values()}) == 3
+    assert runs[0].seed == realization_seed(3, 0) != realization_seed(4, 0)
+
+
+def test_a_run_is_reproduced_alone_by_its_command():
+    spec = spec_from_mapping(small_spec(grid={'clik.kp': [80.0]}))
+    run = plan(spec, files('fig08_vel', 'fig12_acc'))[4]
+    row = run_one(run)
+    command = run.command.split()
+    assert command[:3] == ['uam', 'run', run.scenario]
+    seed = int(command[command.index('--seed') + 1])
+    sets = [command[i + 1].strip("'") for i, word in enumerate(command) if word == '--set']
+    alone = load_scenario(SCENARIOS / f'{run.scenario}.yaml', sets, seed)
+    figures = score_recording(run_scenario(alone).recording()).figures()
+    assert {key: row[key] for key in figures} == figures
+    assert row['realization'] == 1 and row['set.clik.kp'] == 80.0
+
+
+@pytest.mark.parametrize('change, message', [
+    ({'colour': 'red'}, 'colour: not a campaign key; allowed: name, description, scenarios'),
+    ({'realizations': 0}, 'realizations: expected an integer in [1, 100000], got 0'),
+    ({'grid': {'clik.kp': []}}, 'grid.clik.kp: an empty list gives no runs'),
+    ({'grid': {'clik.kp': 5}}, 'grid.clik.kp: expected a list of values, got 5'),
+    ({'scenarios': []}, 'scenarios: name at least one scenario'),
+    ({'compare': [['fig08_vel', 'fig09_vel_3dof']]}, "compare: 'fig09_vel_3dof' is not one of the scenarios"),
+    ({'grid': {'trajectory.t_path': [1.0]}}, 'points[0].trajectory.t_path: also a grid key'),
+])
+def test_bad_specs_name_the_key(change, message):
+    with pytest.raises(ParameterError) as error:
+        spec_from_mapping(small_spec(**change))
+    assert message in str(error.value)
+
+
+def test_a_bad_scenario_key_fails_before_anything_runs():
+    spec = spec_from_mapping(small_spec(grid={'clik.kq': [1.0]}))
+    with pytest.raises(ParameterError, match=r'fig08_vel at .*clik.kq=1.0: unknown key clik.kq; allowed: algorithm'):
+        plan(spec, files('fig08_vel', 'fig12_acc'))
+
+
+def test_bad_command_lines_give_one_line_and_start_nothing(tmp_path):
+    spec = write_spec(tmp_path, small_spec(grid={'clik.kp': []}))
+    result = uam('campaign', str(spec), '--out', str(tmp_path / 'out'))
+    assert result.returncode == 2 and result.stderr.strip().count('\n') == 0, result.stderr
+    assert 'grid.clik.kp: an empty list' in result.stderr
+    good = write_spec(tmp_path, small_spec())
+    start = time.monotonic()
+    result = uam('campaign', str(good), '--out', str(tmp_path / 'out'), '--scheduler', 'tcp://127.0.0.1:9',
+                 timeout=120)
+    assert result.returncode == 2, result.stderr
+    assert 'uam: --scheduler: cannot reach tcp://127.0.0.1:9 within 10 s' in result.stderr
+    assert time.monotonic() - start < 60
+    assert not (tmp_path / 'out').exists()
+
+
+# --- the journal and resume --------------------------------------------------------------------
+
+def test_a_torn_last_line_is_a_run_not_done(tmp_path):
+    spec = spec_from_mapping(small_spec())
+    runs = plan(spec, files('fig08_vel', 'fig12_acc'))
+    journal = Journal(tmp_path, spec)
+    journal.append(error_row(runs[0], 'first'))
+    journal.append(error_row(runs[1], 'second'))
+    journal.close()
+    with open(tmp_path / JOURNAL, 'a') as handle:
+        handle.write('{"run_id": "fig08_vel/0/2", "sta')
+    assert [row['run_id'] for row in read_rows(tmp_path)] == [runs[0].run_id, runs[1].run_id]
+    with pytest.raises(ParameterError, match='holds the results of another spec'):
+        Journal(tmp_path, spec_from_mapping(small_spec(realizations=4)))
+
+
+def test_a_killed_campaign_resumes_with_the_missing_runs_only(tmp_path):
+    spec = write_spec(tmp_path, small_spec(realizations=8))
+    out = tmp_path / 'out'
+    command = [sys.executable, '-m', 'uam_bringup.cli', 'campaign', str(spec), '--out', str(out), '--workers', '1']
+    process = subprocess.Popen(command, cwd=ROOT, env=dict(os.environ, UAM_ROOT=str(ROOT)), start_new_session=True,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and len(read_rows(out)) < 3:
+        time.sleep(0.05)
+    os.killpg(process.pid, signal.SIGKILL)   # the campaign and its workers, without warning
+    process.wait(timeout=30)
+    kept = {row['run_id'] for row in read_rows(out)}
+    assert 3 <= len(kept) < 16
+    result = uam('campaign', str(spec), '--out', str(out), '--workers', '1', timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert f'({len(kept)} done already)' in result.stdout
+    lines = [json.loads(line) for line in (out / JOURNAL).read_text().splitlines() if line.endswith('}')]
+    ids = [row['run_id'] for row in lines]
+    assert sorted(ids) == sorted(run.run_id for run in plan(spec_from_mapping(small_spec(realizations=8)),
+                                                            files('fig08_vel', 'fig12_acc')))
+    assert len(ids) == len(set(ids)) == 16       # none lost, none done twice
+    assert (out / PARQUET).exists()
+
+
+# --- the Dask engine ---------------------------------------------------------------------------
+
+def dies_once(run: PlannedRun, marker: Path, always: str):
+    """A task that kills its worker process: every time for run `always`, the first time for the others."""
+    if run.run_id == always or not marker.exists():
+        marker.touch()
+        os._exit(1)
+    return {**identity(run), 'status': 'completed'}
+
+
+@pytest.fixture
+def local_client():
+    with dask.config.set(SCHEDULER_CONFIG):
+        cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    client = Client(cluster)
+    yield client
+    client.close()
+    cluster.close()
+
+
+def test_a_worker_that_dies_costs_that_run_only(tmp_path, local_client):
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    spec = spec_from_mapping(small_spec(realizations=2))
+    runs = plan(spec, files('fig08_vel', 'fig12_acc'))
+    journal = Journal(tmp_path / 'out', spec)
+    marker = tmp_path / 'died'
+    always = runs[3].run_id
+    ran = execute(runs, journal, local_client, task=lambda run: dies_once(run, marker, always))
+    journal.close()
+    rows = {row['run_id']: row for row in read_rows(tmp_path / 'out')}
+    assert ran == len(rows) == 4
+    assert rows[always]['status'] == 'error' and 'KilledWorker' in rows[always]['error']
+    # The run whose worker died the first time was retried and finished.
+    assert [rows[r.run_id]['status'] for r in runs if r.run_id != always] == ['completed'] * 3
+
+
+def test_a_campaign_on_an_external_scheduler_and_worker(tmp_path):
+    scheduler_file = tmp_path / 'scheduler.json'
+    dask = Path(sys.executable).with_name('dask')
+    env = dict(os.environ, UAM_ROOT=str(ROOT))
+    scheduler = subprocess.Popen([str(dask), 'scheduler', '--host', '127.0.0.1', '--port', '0', '--no-dashboard',
+                                  '--scheduler-file', str(scheduler_file)], env=env, stderr=subprocess.DEVNULL)
+    worker = None
+    try:
+        deadline = time.monotonic() + 60
+        while not scheduler_file.exists() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        address = json.loads(scheduler_file.read_text())['address']
+        worker = subprocess.Popen([str(dask), 'worker', address, '--nworkers', '1', '--nthreads', '1',
+                                   '--no-dashboard'], env=env, stderr=subprocess.DEVNULL)
+        with Client(address, timeout=30) as client:
+            client.wait_for_workers(1, timeout=60)
+        spec = write_spec(tmp_path, small_spec(realizations=2))
+        result = uam('campaign', str(spec), '--out', str(tmp_path / 'out'), '--scheduler', address, timeout=300)
+        assert result.returncode == 0, result.stderr
+        assert f'1 workers at {address}' in result.stdout
+        pids = {child.pid for child in psutil.Process(worker.pid).children(recursive=True)}
+        rows = read_rows(tmp_path / 'out')
+        assert len(rows) == 4
+        assert {int(row['worker'].rsplit(':', 1)[1]) for row in rows} <= pids   # run by that worker
+    finally:
+        for process in (worker, scheduler):
+            if process is not None:
+                process.terminate()
+                process.wait(timeout=30)
+
+
+# --- statistics --------------------------------------------------------------------------------
+
+def test_wilson_interval_of_90_in_100():
+    interval = stats.wilson(90, 100)
+    assert interval.value == 0.9
+    # Wilson 95 %: (p + z²/2n ± z sqrt(p(1-p)/n + z²/4n²)) / (1 + z²/n), z = 1.959964
+    assert interval.low == pytest.approx(0.8256, abs=1e-4)
+    assert interval.high == pytest.approx(0.9448, abs=1e-4)
+    assert stats.wilson(0, 10).low == 0.0 and stats.wilson(10, 10).high == pytest.approx(1.0)
+
+
+def test_quantile_and_paired_on_known_data():
+    x = np.arange(1.0, 102.0)
+    median = stats.quantile(x, 0.5)
+    assert median.value == 51.0 and median.low < 51.0 < median.high
+    assert stats.quantile(x, 0.5) == median      # seeded: the same report every time
+    rng = np.random.default_rng(0)
+    b = rng.normal(size=50)
+    result = stats.paired(b + 1.0, b)
+    assert result.pairs == 50 and result.median_difference == pytest.approx(1.0)
+    assert result.first_larger == 1.0 and result.p_value < 1e-6
+
+
+def test_report_of_synthetic_rows_gives_the_known_share():
+    spec = spec_from_mapping(small_spec(scenarios=['fig12_acc'], compare=[], realizations=100))
+    runs = plan(spec, files('fig12_acc'))
+    rows = [{**identity(run), 'status': 'completed', 'claim_holds': run.realization < 90,
+             'max_error': 0.001 * (1 + run.realization), 'path.rmse': 0.0005, 'trace': [0.0, 0.001], 'trace_dt': 0.1}
+            for run in runs]
+    text = report.markdown(spec, rows, {'fig12_acc': 'max error always below 4 mm'})
+    assert '| fig12_acc | max error always below 4 mm | 100 | 0 | 90.0% [82.6%, 94.5%] |' in text
+    assert '| fig12_acc | max error [mm] | 50.5 [' in text
