@@ -17,9 +17,16 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-mcap-pip</exec_depend>
   <exec_depend>python3-rosbags-pip</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-dask</exec_depend>
+  <exec_depend>python3-distributed</exec_depend>
+  <exec_depend>python3-pyarrow-pip</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-mypy</test_depend>
+  <test_depend>python3-psutil</test_depend>
+  <test_depend>ruff-pip</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -274,3 +274,16 @@ def test_a_plant_stopped_mid_run_is_named_at_once(tmp_path):
     assert run.returncode == 1 and 'node plant exited with code 1' in err
     assert 'plant: stopped by a signal at step' in err
     assert not _nodes_alive(logs)
+
+
+def test_the_smoke_campaign_with_a_graph_sample(tmp_path):
+    # CI's campaign: the in-process runs on a local Dask cluster, then two of them through the
+    # node graph with recording, whose scores must equal the in-process rows figure for figure.
+    out = tmp_path / 'smoke'
+    result = uam('campaign', 'config/campaigns/smoke.yaml', '--out', str(out), '--graph-sample', '2', timeout=600)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert '8 of 8 done, 0 errors' in result.stdout
+    assert result.stdout.count('equals the in-process run') == 2, result.stdout
+    report = uam('campaign', 'report', str(out), '--markdown', str(tmp_path / 'smoke.md'))
+    assert report.returncode == 0, report.stderr
+    assert '| fig08_vel vs fig12_acc | - | max error [mm] | 4 |' in (tmp_path / 'smoke.md').read_text()

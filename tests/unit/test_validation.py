@@ -9,10 +9,12 @@ from pathlib import Path
 import pytest
 
 from uam_bringup.cli import main
-from uam_bringup.scenario import load_scenario
+from uam_bringup.scenario import apply_overrides, load_scenario, load_scenario_data
+from uam_sim.params import ParameterError
 
 ROOT = Path(__file__).resolve().parents[2]
 SHORT = ['--set', 'trajectory.t_path=0.05', '--set', 'trajectory.t_post=0.0']
+SCENARIOS = ROOT / 'config' / 'scenarios'
 
 
 @pytest.fixture(autouse=True)
@@ -37,12 +39,23 @@ def refused(capsys, *args: str) -> str:
     ('impulses=[{start: 9.0}]', 'impulses[0].start: 9 s is not before the end of the run (8 s)'),
     ('name=../../../x', "name: '../../../x' must be letters, digits"),
     ('dt=1e-9', 'dt: 1e-09 is outside the allowed range [1e-06, 0.1]'),
+    ('impulses.0.peak=3', 'impulses: expected a list of impulses'),
+    ('clik.kp.x=1', "override 'clik.kp.x=1': kp is not a section"),
 ])
 def test_bad_scenario_values_are_refused_before_the_run(capsys, tmp_path, override, message):
     extra = ['--set', 'dt=1e-6'] if 't_path=200' in override else []
     assert message in refused(capsys, 'run', 'fig12_acc', '--set', override, *extra, '--in-process',
                               '--out', str(tmp_path / 'bag'))
     assert not any(tmp_path.iterdir())
+
+
+def test_an_override_sets_a_list_element():
+    data = load_scenario_data(SCENARIOS / 'fig10_vel_impulse.yaml')
+    changed = apply_overrides(data, ['impulses.0.peak=14', 'impulses.0.direction=0.5'])
+    assert changed['impulses'][0] == {**data['impulses'][0], 'peak': 14, 'direction': 0.5}
+    assert data['impulses'][0]['peak'] == 12.0     # the original is left alone
+    with pytest.raises(ParameterError, match=r"'impulses.1.peak=3': 1 is not an index of a list of 1; allowed 0 to 0"):
+        apply_overrides(data, ['impulses.1.peak=3'])
 
 
 @pytest.mark.parametrize('content, message', [

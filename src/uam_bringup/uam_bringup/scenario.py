@@ -3,7 +3,8 @@
 A scenario is a YAML file in config/scenarios/ with the sections below; a missing
 key takes the paper's default (the dataclass defaults), an unknown key is an
 error. Any value can be overridden by a dotted key, e.g. `clik.kp=50` or
-`wind.enabled=false`; the value is read as YAML.
+`wind.enabled=false`, an element of a list by its index, e.g. `impulses.0.peak=14`;
+the value is read as YAML.
 
     name, description            text
     claim                        the paper's claim and the thresholds that judge it (claims.py)
@@ -116,23 +117,43 @@ def scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:
 
 
 def apply_overrides(data: Mapping[str, Any], overrides: Iterable[str]) -> dict[str, Any]:
-    """A copy of `data` with each `dotted.key=value` set (the value parsed as YAML)."""
+    """A copy of `data` with each `dotted.key=value` set (the value parsed as YAML); a part of
+    the key that is a number indexes a list that exists (`impulses.0.peak`)."""
     result = copy.deepcopy(dict(data))
     for item in overrides:
         key, sep, raw = item.partition('=')
         if not sep or not key:
             raise ParameterError(f"override {item!r}: expected key=value, e.g. clik.kp=50")
-        node = result
-        parts = key.split('.')
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-            if not isinstance(node, dict):
-                raise ParameterError(f'override {item!r}: {part} is not a section')
         try:
-            node[parts[-1]] = yaml.load(raw, Loader=Yaml12Loader)
+            value = yaml.load(raw, Loader=Yaml12Loader)
         except yaml.YAMLError as error:
             raise ParameterError(f"override {item!r}: the value is not YAML ({_first_line(error)})") from None
+        node: Any = result
+        parts = key.split('.')
+        for part in parts[:-1]:
+            node = _child(node, part, item)
+        if isinstance(node, list):
+            node[_index(node, parts[-1], item)] = value
+        else:
+            node[parts[-1]] = value
     return result
+
+
+def _index(node: list[Any], part: str, item: str) -> int:
+    if not node:
+        raise ParameterError(f'override {item!r}: the list is empty; set the whole list instead')
+    if not part.isdigit() or int(part) >= len(node):
+        raise ParameterError(f'override {item!r}: {part} is not an index of a list of {len(node)}; '
+                             f'allowed 0 to {len(node) - 1}')
+    return int(part)
+
+
+def _child(node: Any, part: str, item: str) -> Any:
+    """The section or list element `part` of `node`; a missing section is made."""
+    child = node[_index(node, part, item)] if isinstance(node, list) else node.setdefault(part, {})
+    if not isinstance(child, (dict, list)):
+        raise ParameterError(f'override {item!r}: {part} is not a section')
+    return child
 
 
 def load_scenario_data(path: str | Path) -> dict[str, Any]:

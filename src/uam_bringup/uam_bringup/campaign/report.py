@@ -37,9 +37,13 @@ class Group:
     varied: frozenset[str]          # the keys whose value differs between the campaign's points
 
     @property
+    def where(self) -> str:
+        """The group's point, by the keys that vary only."""
+        return ', '.join(override(key, value) for key, value in self.point if key in self.varied)
+
+    @property
     def label(self) -> str:
-        where = ', '.join(override(key, value) for key, value in self.point if key in self.varied)
-        return f'{self.scenario} ({where})' if where else self.scenario
+        return f'{self.scenario} ({self.where})' if self.where else self.scenario
 
     @property
     def results(self) -> list[Row]:
@@ -100,23 +104,86 @@ def figures_table(groups: Sequence[Group]) -> list[str]:
     return lines
 
 
-def comparisons_table(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
-    lines = ['| pair (A vs B) | point | figure | pairs | median A - B [mm] | A larger in | p (Wilcoxon) |',
+def comparisons_table(spec: CampaignSpec, groups: Sequence[Group],
+                      columns: Sequence[tuple[str, str, float]]) -> list[str]:
+    """Each pair of the spec at each point, on each (column, name, scale) of `columns`."""
+    lines = ['| pair (A vs B) | point | figure | pairs | median A - B | A larger in | p (Wilcoxon) |',
              '|---|---|---|---|---|---|---|']
     by_key = {(group.scenario, group.point): group for group in groups}
     for a, b in spec.compare:
         for point in spec.grid_points:
             if (a, point) not in by_key or (b, point) not in by_key:
                 continue
-            where = ', '.join(override(key, value) for key, value in point) or '-'
-            for column in ('max_error', 'path.rmse'):
+            where = by_key[(a, point)].where or '-'
+            for column, name, scale in columns:
                 first, second = by_key[(a, point)].by_realization(column), by_key[(b, point)].by_realization(column)
                 common = sorted(set(first) & set(second))
                 result = stats.paired(np.array([first[r] for r in common]), np.array([second[r] for r in common]))
-                lines.append(f'| {a} vs {b} | {where} | {column} | {result.pairs} | '
-                             f'{result.median_difference * 1e3:.3g} | {result.first_larger:.1%} | '
+                lines.append(f'| {a} vs {b} | {where} | {name} | {result.pairs} | '
+                             f'{result.median_difference * scale:.3g} | {result.first_larger:.1%} | '
                              f'{result.p_value:.2g} |')
     return lines
+
+
+def envelope_table(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
+    assert spec.bisect is not None
+    key, high = spec.bisect.key, spec.bisect.high
+    lines = [f'| group | searches | threshold of {key}: median | 5 % | 95 % | never failed up to {high:g} |',
+             '|---|---|---|---|---|---|']
+    for group in groups:
+        values = group.column('threshold')
+        cells = ' | '.join(_quantity(stats.quantile(values, q), 1.0) for q in (0.5, 0.05, 0.95))
+        lines.append(f'| {group.label} | {len(group.results)} | {cells} | {int(np.sum(np.isnan(values)))} |')
+    return lines
+
+
+def _save(fig: Any, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    return path
+
+
+def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> list[Path]:
+    """The threshold against each numeric varied key (polar for a direction), and the settling
+    time against the bisected value over every survived attempt."""
+    import matplotlib.pyplot as plt
+    assert spec.bisect is not None
+    written = []
+    for key in sorted(groups[0].varied) if groups else ():
+        polar = key.endswith('direction')
+        fig = plt.figure(figsize=(5.5, 5) if polar else (7, 3.5))
+        ax = fig.add_subplot(projection='polar' if polar else None)
+        for scenario in spec.scenarios:
+            rows = sorted(((dict(g.point)[key], g.column('threshold')) for g in groups if g.scenario == scenario),
+                          key=lambda item: item[0])
+            x = np.array([value for value, _ in rows], dtype=float)
+            median = np.array([np.nanmedian(v) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
+            low = np.array([np.nanquantile(v, 0.05) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
+            high = np.array([np.nanquantile(v, 0.95) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
+            if polar:
+                x, median, low, high = (np.append(a, a[0]) for a in (x, median, low, high))
+            line, = ax.plot(x, median, marker='o', label=f'{scenario}: median')
+            ax.fill_between(x, low, high, alpha=0.2, color=line.get_color())
+        ax.set_title(f'{spec.bisect.key} at which the run fails, against {key} (5-95 % band)', fontsize=9)
+        if not polar:
+            ax.set_xlabel(key)
+        ax.legend(fontsize=7, loc='lower left')
+        written.append(_save(fig, folder / f'{spec.name}_threshold_{key.replace(".", "_")}.png'))
+        plt.close(fig)
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for scenario in spec.scenarios:
+        attempts = [(value, settling) for g in groups if g.scenario == scenario for row in g.results
+                    for value, completed, settling in row['tested'] if completed and settling is not None]
+        if attempts:
+            values, settling = zip(*attempts)
+            ax.scatter(values, settling, s=8, alpha=0.5, label=scenario)
+    ax.set_xlabel(spec.bisect.key)
+    ax.set_ylabel('settling time [s]')
+    ax.set_title('settling time under the band after the impulse, runs that did not fail', fontsize=9)
+    ax.legend(fontsize=7)
+    written.append(_save(fig, folder / f'{spec.name}_settling.png'))
+    plt.close(fig)
+    return written
 
 
 def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> list[Path]:
@@ -124,6 +191,8 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> 
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     folder.mkdir(parents=True, exist_ok=True)
+    if spec.bisect:
+        return envelope_figures(spec, groups, folder)
     written = []
 
     fig, ax = plt.subplots(figsize=(8, 0.45 * len(groups) + 1.5))
@@ -132,9 +201,7 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> 
     ax.set_xscale('log')
     ax.set_xlabel('max end-effector error [mm]; box: quartiles, whiskers: 5-95 %')
     ax.set_title(f'{spec.name}: {spec.realizations} realizations per group')
-    fig.tight_layout()
-    written.append(folder / f'{spec.name}_max_error.png')
-    fig.savefig(written[-1], dpi=110)
+    written.append(_save(fig, folder / f'{spec.name}_max_error.png'))
     plt.close(fig)
 
     fig, axes = plt.subplots(len(spec.scenarios), 1, figsize=(8, 2.4 * len(spec.scenarios)), squeeze=False)
@@ -151,9 +218,7 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> 
         ax.set_title(f'{scenario}: median and 5-95 % band', fontsize=9)
         ax.legend(fontsize=7)
     axes[-1, 0].set_xlabel('t [s]')
-    fig.tight_layout()
-    written.append(folder / f'{spec.name}_envelope.png')
-    fig.savefig(written[-1], dpi=110)
+    written.append(_save(fig, folder / f'{spec.name}_error_band.png'))
     plt.close(fig)
 
     for key, values in spec.grid:
@@ -171,9 +236,7 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> 
         ax.set_ylabel('claim holds (95 % CI)')
         ax.set_ylim(-0.02, 1.02)
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        written.append(folder / f'{spec.name}_{key.replace(".", "_")}.png')
-        fig.savefig(written[-1], dpi=110)
+        written.append(_save(fig, folder / f'{spec.name}_{key.replace(".", "_")}.png'))
         plt.close(fig)
     return written
 
@@ -187,15 +250,23 @@ def markdown(spec: CampaignSpec, rows: Sequence[Row], claims: dict[str, str], fi
     lines = [f'### {spec.name}', '', spec.description, '',
              f'{len(rows)} of {spec.size} runs done ({errors} errors of the engine); {len(spec.scenarios)} scenarios, '
              f'{spec.realizations} realizations each (campaign seed {spec.seed}), varied: {varied}; '
-             f'{wall / 60:.1f} min of run time in all.', '',
-             '**Claims.** The share of realizations in which the scenario\'s claim holds by its own thresholds '
-             '(the claim line of `uam score`), with its 95 % Wilson interval.', '',
-             *claims_table(groups, claims), '',
-             '**Figures.** Median and 5 % / 95 % quantiles over realizations, each with its 95 % bootstrap interval.',
-             '', *figures_table(groups), '']
+             f'{wall / 60:.1f} min of run time in all.', '']
+    if spec.bisect:
+        lines += [f'**Envelope.** Per realization, the smallest {spec.bisect.key} in [{spec.bisect.low:g}, '
+                  f'{spec.bisect.high:g}] at which the run fails (arm singular or base diverged), by bisection to '
+                  f'{spec.bisect.tolerance:g}; median and 5 % / 95 % quantiles with 95 % bootstrap intervals.', '',
+                  *envelope_table(spec, groups), '']
+    else:
+        lines += ['**Claims.** The share of realizations in which the scenario\'s claim holds by its own '
+                  'thresholds (the claim line of `uam score`), with its 95 % Wilson interval.', '',
+                  *claims_table(groups, claims), '',
+                  '**Figures.** Median and 5 % / 95 % quantiles over realizations, each with its 95 % bootstrap '
+                  'interval.', '', *figures_table(groups), '']
     if spec.compare:
-        lines += ['**Paired comparisons** on the same realizations (wind, noise and model error), Wilcoxon '
-                  'signed-rank test, two-sided.', '', *comparisons_table(spec, groups), '']
+        compared = ((('threshold', spec.bisect.key, 1.0),) if spec.bisect else
+                    (('max_error', 'max error [mm]', 1e3), ('path.rmse', 'rms error on the path [mm]', 1e3)))
+        lines += ['**Paired comparisons**, run by run on the same realizations (the same seeds), Wilcoxon '
+                  'signed-rank test, two-sided.', '', *comparisons_table(spec, groups, compared), '']
     for path in figures:
         shown = os.path.relpath(path, relative_to) if relative_to else path
         lines += [f'![{path.stem}]({shown})', '']

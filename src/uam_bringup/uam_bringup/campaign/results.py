@@ -5,7 +5,7 @@ tables made from it.
     runs.jsonl      the journal: one JSON row per finished run, appended and flushed to disk
                     as each run finishes, so an interrupted campaign keeps every finished run
     runs.parquet    the rows as a table (pyarrow), rewritten from the journal whenever a
-    runs.csv        campaign stops, and by `uam campaign report`; the CSV has no traces
+    runs.csv        campaign stops, and by `uam campaign report`; the CSV has no list columns
 
 A torn last line (the process killed while writing it) is dropped on reading: that run is
 simply not done yet.
@@ -29,7 +29,7 @@ from uam_bringup.campaign.task import Row
 from uam_sim.params import ParameterError
 
 SPEC, JOURNAL, PARQUET, CSV = 'spec.yaml', 'runs.jsonl', 'runs.parquet', 'runs.csv'
-LIST_COLUMNS = ('trace',)
+LIST_COLUMNS = ('trace', 'tested')
 
 
 class Journal:

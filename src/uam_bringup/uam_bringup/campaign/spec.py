@@ -12,6 +12,8 @@ A spec is a YAML file (config/campaigns/):
     points          [{scenario key: value}]: listed points, each combined with every grid point
     compare         [[scenario A, scenario B]]: pairs compared run by run on the same seeds
     trace_every     [s] period of the error trace kept per run, for the envelope figures
+    bisect          {key, low, high, tolerance}: each run becomes a search for the smallest
+                    value of `key` at which the run fails (the disturbance-rejection envelope)
 
 Realization r has the seed SeedSequence([seed, r]) gives, the same at every point and in
 every scenario: the runs of one realization see the same wind, noise and model-error
@@ -24,6 +26,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import json
+import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -39,11 +42,12 @@ from uam_bringup.scenario import (
     load_scenario_data,
     scenario_from_mapping,
 )
-from uam_sim.params import ParameterError, check_number
+from uam_sim.params import ParameterError, check_number, from_mapping
 
 MAX_REALIZATIONS = 100_000
 MAX_RUNS = 1_000_000
-KEYS = ('name', 'description', 'scenarios', 'seed', 'realizations', 'grid', 'points', 'compare', 'trace_every')
+KEYS = ('name', 'description', 'scenarios', 'seed', 'realizations', 'grid', 'points', 'compare', 'trace_every',
+        'bisect')
 
 
 def realization_seed(campaign_seed: int, realization: int) -> int:
@@ -58,6 +62,30 @@ def override(key: str, value: Any) -> str:
 
 
 @dataclasses.dataclass(frozen=True)
+class Bisection:
+    """The smallest value of `key` in [low, high] at which a run fails (arm singular or base
+    diverged), to `tolerance`, assuming that larger values fail whenever smaller ones do (a
+    larger push is never easier to reject). E.g. the impulse peak `impulses.0.peak` [N]."""
+
+    key: str
+    low: float
+    high: float
+    tolerance: float
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.key, str) or not self.key:
+            raise ParameterError(f'bisect.key: expected a scenario key, e.g. impulses.0.peak, got {self.key!r}')
+        check_number('bisect.low', self.low)
+        check_number('bisect.high', self.high, low=float(self.low), low_open=True)
+        check_number('bisect.tolerance', self.tolerance, low=0.0, high=self.high - self.low, low_open=True)
+
+    @property
+    def steps(self) -> int:
+        """Runs of one search at most: both ends, then halving to the tolerance."""
+        return 2 + max(0, math.ceil(math.log2((self.high - self.low) / self.tolerance)))
+
+
+@dataclasses.dataclass(frozen=True)
 class PlannedRun:
     """One run of a campaign: everything a worker needs, with no file to read."""
 
@@ -68,6 +96,7 @@ class PlannedRun:
     seed: int
     data: Mapping[str, Any]         # the scenario mapping, overrides and seed applied
     trace_every: float
+    bisection: Bisection | None = None
 
     @property
     def command(self) -> str:
@@ -75,8 +104,8 @@ class PlannedRun:
         sets = ''.join(f" --set '{override(key, value)}'" for key, value in self.point)
         return f'uam run {self.scenario} --seed {self.seed}{sets}'
 
-    def build(self) -> Scenario:
-        return scenario_from_mapping(self.data)
+    def build(self, *overrides: str) -> Scenario:
+        return scenario_from_mapping(apply_overrides(self.data, overrides))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -90,6 +119,7 @@ class CampaignSpec:
     points: tuple[tuple[tuple[str, Any], ...], ...] = ((),)
     compare: tuple[tuple[str, str], ...] = ()
     trace_every: float = 0.01
+    bisect: Bisection | None = None
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not NAME.fullmatch(self.name) or self.name.strip('.') == '':
@@ -134,7 +164,8 @@ class CampaignSpec:
                 'seed': self.seed, 'realizations': self.realizations,
                 'grid': {key: list(values) for key, values in self.grid},
                 'points': [dict(point) for point in self.points if point] or [],
-                'compare': [list(pair) for pair in self.compare], 'trace_every': self.trace_every}
+                'compare': [list(pair) for pair in self.compare], 'trace_every': self.trace_every,
+                **({'bisect': dataclasses.asdict(self.bisect)} if self.bisect else {})}
 
 
 def spec_from_mapping(data: Any) -> CampaignSpec:
@@ -168,7 +199,9 @@ def spec_from_mapping(data: Any) -> CampaignSpec:
     compare = data.get('compare') or []
     if not isinstance(compare, list) or not all(isinstance(p, list) and len(p) == 2 for p in compare):
         raise ParameterError('compare: expected a list of [scenario, scenario] pairs')
-    optional = {key: data[key] for key in ('seed', 'description', 'trace_every') if key in data}
+    optional: dict[str, Any] = {key: data[key] for key in ('seed', 'description', 'trace_every') if key in data}
+    if data.get('bisect') is not None:
+        optional['bisect'] = from_mapping(Bisection, data['bisect'], 'bisect')
     return CampaignSpec(name=data['name'], scenarios=tuple(scenarios), realizations=data['realizations'],
                         grid=tuple((str(key), tuple(values)) for key, values in grid.items()),
                         points=tuple(tuple((str(k), v) for k, v in point.items()) for point in points),
@@ -189,13 +222,16 @@ def plan(spec: CampaignSpec, scenario_files: Mapping[str, Path]) -> list[Planned
             try:
                 data = apply_overrides(base, [override(key, value) for key, value in point])
                 scenario_from_mapping(data)
+                if spec.bisect:
+                    for end in (spec.bisect.low, spec.bisect.high):
+                        scenario_from_mapping(apply_overrides(data, [override(spec.bisect.key, end)]))
             except ParameterError as error:
                 where = ', '.join(override(key, value) for key, value in point) or 'the base scenario'
                 raise ParameterError(f'{name} at {where}: {error}') from None
             for r in range(spec.realizations):
                 seed = realization_seed(spec.seed, r)
                 runs.append(PlannedRun(f'{name}/{index}/{r}', name, point, r, seed, {**data, 'seed': seed},
-                                       spec.trace_every))
+                                       spec.trace_every, spec.bisect))
     return runs
 
 

@@ -11,9 +11,10 @@ from typing import Any
 
 import numpy as np
 
-from uam_bringup.campaign.spec import PlannedRun
+from uam_bringup.campaign.spec import Bisection, PlannedRun, override
 from uam_bringup.claims import holds, judge
-from uam_bringup.runner import run_scenario
+from uam_bringup.runner import RunRecord, run_scenario
+from uam_bringup.scenario import Scenario
 from uam_bringup.scoring.metrics import ee_error
 from uam_bringup.scoring.score import Score, score_recording
 from uam_sim.model.initial_condition import initial_condition
@@ -47,15 +48,58 @@ def error_row(run: PlannedRun, reason: str) -> Row:
     return {**identity(run), 'status': 'error', 'verdict': f'error: {reason}', 'error': reason}
 
 
-def run_one(run: PlannedRun) -> Row:
-    """Run, score and judge `run` in this process."""
-    start = time.perf_counter()
-    scenario = run.build()
+def _simulate(scenario: Scenario) -> tuple[RunRecord, Score]:
     record = run_scenario(scenario, _initial_condition(scenario.plant, scenario.initial))
-    score = score_recording(record.recording())
+    return record, score_recording(record.recording())
+
+
+def _where() -> str:
+    return f'{socket.gethostname()}:{os.getpid()}'
+
+
+def run_one(run: PlannedRun) -> Row:
+    """Run, score and judge `run` in this process (or search its threshold, with a bisection)."""
+    if run.bisection:
+        return search_one(run, run.bisection)
+    start = time.perf_counter()
+    record, score = _simulate(run.build())
     _, e = ee_error(record.topics)
     every = max(1, round(run.trace_every / record.scenario.dt))
     return {**identity(run), **judged(run, score), 'error': '',
             'first_singular_time': record.verdict.first_singular_time, 'singular_steps': record.verdict.singular_steps,
-            'wall_time': time.perf_counter() - start, 'worker': f'{socket.gethostname()}:{os.getpid()}',
+            'wall_time': time.perf_counter() - start, 'worker': _where(),
             'trace_dt': every * record.scenario.dt, 'trace': np.asarray(e[::every], dtype=float).tolist()}
+
+
+def search_one(run: PlannedRun, bisection: Bisection) -> Row:
+    """The smallest value of the bisection's key at which `run` fails, within its tolerance.
+
+    `threshold` is the smallest failing value found (None: even `high` is survived),
+    `survived` the largest value survived (None: even `low` fails); `tested` lists every
+    attempt as [value, completed, settling time after the first impulse or None].
+    """
+    start = time.perf_counter()
+    tested: list[list[Any]] = []
+
+    def fails(value: float) -> bool:
+        record, score = _simulate(run.build(override(bisection.key, value)))
+        settling = score.impulses[0].settling_time if score.impulses else None
+        tested.append([value, record.verdict.completed, settling])
+        return not record.verdict.completed
+
+    low, high = bisection.low, bisection.high
+    threshold: float | None
+    survived: float | None
+    if not fails(high):
+        threshold, survived = None, high
+    elif fails(low):
+        threshold, survived = low, None
+    else:
+        while high - low > bisection.tolerance:
+            middle = 0.5 * (low + high)
+            low, high = (low, middle) if fails(middle) else (middle, high)
+        threshold, survived = high, low
+    verdict = (f'fails from {bisection.key} = {threshold:g}' if threshold is not None
+               else f'survives {bisection.key} = {high:g}')
+    return {**identity(run), 'status': 'completed', 'verdict': verdict, 'error': '', 'threshold': threshold,
+            'survived': survived, 'tested': tested, 'wall_time': time.perf_counter() - start, 'worker': _where()}
