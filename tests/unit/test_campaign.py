@@ -197,35 +197,66 @@ def test_a_worker_that_dies_costs_that_run_only(tmp_path, local_client):
     assert [rows[r.run_id]['status'] for r in runs if r.run_id != always] == ['completed'] * 3
 
 
-def test_a_campaign_on_an_external_scheduler_and_worker(tmp_path):
+@pytest.fixture
+def external_cluster(tmp_path):
+    """A `dask scheduler` and one `dask worker` on 127.0.0.1, started as a user would."""
     scheduler_file = tmp_path / 'scheduler.json'
-    dask = Path(sys.executable).with_name('dask')
-    env = dict(os.environ, UAM_ROOT=str(ROOT))
-    scheduler = subprocess.Popen([str(dask), 'scheduler', '--host', '127.0.0.1', '--port', '0', '--no-dashboard',
+    dask_cli = str(Path(sys.executable).with_name('dask'))
+    env = dict(os.environ, UAM_ROOT=str(ROOT), DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES='1',
+               DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION='1.0')
+    scheduler = subprocess.Popen([dask_cli, 'scheduler', '--host', '127.0.0.1', '--port', '0', '--no-dashboard',
                                   '--scheduler-file', str(scheduler_file)], env=env, stderr=subprocess.DEVNULL)
-    worker = None
+    processes = [scheduler]
     try:
         deadline = time.monotonic() + 60
         while not scheduler_file.exists() and time.monotonic() < deadline:
             time.sleep(0.1)
         address = json.loads(scheduler_file.read_text())['address']
-        worker = subprocess.Popen([str(dask), 'worker', address, '--nworkers', '1', '--nthreads', '1',
+        worker = subprocess.Popen([dask_cli, 'worker', address, '--nworkers', '1', '--nthreads', '1',
                                    '--no-dashboard'], env=env, stderr=subprocess.DEVNULL)
+        processes.append(worker)
         with Client(address, timeout=30) as client:
             client.wait_for_workers(1, timeout=60)
-        spec = write_spec(tmp_path, small_spec(realizations=2))
-        result = uam('campaign', str(spec), '--out', str(tmp_path / 'out'), '--scheduler', address, timeout=300)
-        assert result.returncode == 0, result.stderr
-        assert f'1 workers at {address}' in result.stdout
-        pids = {child.pid for child in psutil.Process(worker.pid).children(recursive=True)}
-        rows = read_rows(tmp_path / 'out')
-        assert len(rows) == 4
-        assert {int(row['worker'].rsplit(':', 1)[1]) for row in rows} <= pids   # run by that worker
+        yield address, scheduler, worker
     finally:
-        for process in (worker, scheduler):
-            if process is not None:
+        for process in reversed(processes):
+            if process.poll() is None:
                 process.terminate()
                 process.wait(timeout=30)
+
+
+def test_a_campaign_on_an_external_scheduler_and_worker(tmp_path, external_cluster):
+    address, _, worker = external_cluster
+    spec = write_spec(tmp_path, small_spec(realizations=2))
+    result = uam('campaign', str(spec), '--out', str(tmp_path / 'out'), '--scheduler', address, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert f'1 workers at {address}' in result.stdout
+    pids = {child.pid for child in psutil.Process(worker.pid).children(recursive=True)}
+    rows = read_rows(tmp_path / 'out')
+    assert len(rows) == 4
+    assert {int(row['worker'].rsplit(':', 1)[1]) for row in rows} <= pids   # run by that worker
+
+
+def test_a_lost_scheduler_keeps_the_finished_runs(tmp_path, external_cluster):
+    address, scheduler, _ = external_cluster
+    spec = write_spec(tmp_path, small_spec(realizations=10))
+    out = tmp_path / 'out'
+    campaign = subprocess.Popen([sys.executable, '-m', 'uam_bringup.cli', 'campaign', str(spec), '--out', str(out),
+                                 '--scheduler', address], cwd=ROOT, env=dict(os.environ, UAM_ROOT=str(ROOT)),
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and len(read_rows(out)) < 2:
+        time.sleep(0.05)
+    scheduler.kill()
+    _, stderr = campaign.communicate(timeout=120)
+    kept = read_rows(out)
+    assert campaign.returncode == 1, stderr
+    assert 2 <= len(kept) < 20 and all(row["status"] == "completed" for row in kept), [r.get("error") for r in kept]
+    assert f'the scheduler is gone; {len(kept)} of 20 runs done, kept in {out}; the same command resumes' in stderr
+    assert 2 <= len(kept) < 20 and all(row["status"] == "completed" for row in kept), [r.get("error") for r in kept]
+    result = uam('campaign', str(spec), '--out', str(out), '--workers', '1', timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert len(read_rows(out)) == 20
 
 
 # --- statistics --------------------------------------------------------------------------------

@@ -243,7 +243,7 @@ def _write(target: str, text: str) -> None:
 def reproduce(args: argparse.Namespace) -> int:
     """Run the eight paper scenarios (through the node graph unless --in-process), score them,
     and write docs/results.md and docs/figures/."""
-    from uam_bringup.report import PAPER_SCENARIOS, results_markdown
+    from uam_bringup.report import PAPER_SCENARIOS, results_markdown, write_section
     from uam_bringup.scenario import load_scenario
     from uam_bringup.scoring.score import score_recording
     scored = []
@@ -278,13 +278,7 @@ def reproduce(args: argparse.Namespace) -> int:
               '[figures/](figures/)')
     table = results_markdown(scored, source)
     out = Path(args.out)
-    text = out.read_text() if out.exists() else ''
-    begin, end = '<!-- results:begin -->', '<!-- results:end -->'
-    if begin in text and end in text:
-        text = text[:text.index(begin) + len(begin)] + '\n' + table + text[text.index(end):]
-    else:
-        text = f'{text}{begin}\n{table}{end}\n'
-    out.write_text(text)
+    write_section(out, 'results', table)
     print(table)
     print(f'wrote {out}')
     return 0

@@ -4,6 +4,7 @@ with the verdict of its scenario file's claim (uam_bringup.claims)."""
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -14,6 +15,18 @@ from uam_bringup.scoring.score import Score
 # The paper's eight experiments (Figs 7-14), each a file in config/scenarios/.
 PAPER_SCENARIOS = ('fig07_vel_open', 'fig08_vel', 'fig09_vel_3dof', 'fig10_vel_impulse',
                    'fig11_acc_open', 'fig12_acc', 'fig13_acc_3dof', 'fig14_acc_impulse')
+
+
+def write_section(path: Path, name: str, text: str) -> None:
+    """Put `text` between the `<!-- name:begin -->` and `<!-- name:end -->` markers of the
+    Markdown file at `path` (the rest of the file is written by hand), or append both."""
+    old = path.read_text() if path.exists() else ''
+    begin, end = f'<!-- {name}:begin -->', f'<!-- {name}:end -->'
+    if begin in old and end in old:
+        new = old[:old.index(begin) + len(begin)] + '\n' + text + old[old.index(end):]
+    else:
+        new = f'{old}{begin}\n{text}{end}\n'
+    path.write_text(new)
 
 
 def _mm(x: float) -> str:

@@ -12,10 +12,11 @@ import numpy as np
 from distributed import Client
 
 from uam_bringup.campaign import report
-from uam_bringup.campaign.engine import connect, execute
+from uam_bringup.campaign.engine import ClusterLost, connect, execute
 from uam_bringup.campaign.results import SPEC, Journal, check_folder, load_rows, write_tables
 from uam_bringup.campaign.spec import CampaignSpec, PlannedRun, load_spec, plan, spec_from_mapping
 from uam_bringup.campaign.task import Row
+from uam_bringup.report import write_section
 from uam_bringup.scenario import load_scenario, load_scenario_data
 from uam_sim.params import ParameterError
 
@@ -41,6 +42,10 @@ def run_campaign(spec_path: Path, out: Path | None, workers: int | None, schedul
         info = client.scheduler_info()
         print(f'uam campaign: {len(info["workers"])} workers at {info["address"]}', flush=True)
         ran = execute(runs, journal, client)
+    except ClusterLost as lost:
+        print(f'uam campaign: stopped, {lost}; {len(journal.done)} of {len(runs)} runs done, kept in {folder}; '
+              'the same command resumes', file=sys.stderr)
+        return 1
     finally:
         _close(client)
         journal.close()
@@ -107,7 +112,7 @@ def report_campaign(folder: Path, markdown_out: Path | None, figures: Path | Non
     written = report.write_figures(spec, report.groups_of(spec, rows), figures or folder / 'figures') if rows else []
     text = report.markdown(spec, rows, claims, written, markdown_out.parent if markdown_out else None)
     if markdown_out:
-        markdown_out.write_text(text + '\n')
+        write_section(markdown_out, f'campaign:{spec.name}', text + '\n')
         print(f'wrote {markdown_out}')
     print(text)
     return 0

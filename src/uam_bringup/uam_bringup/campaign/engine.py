@@ -6,8 +6,8 @@ Each run is one task (`task.run_one` on a `PlannedRun`, which carries the whole 
 mapping, so a worker reads no file). Rows go to the journal as runs finish. A run that
 raises is retried once (`RETRIES`); a worker that dies under a run makes the scheduler run it
 again on another worker, up to `ALLOWED_FAILURES` deaths, after which the run is recorded as
-an error with the reason. Ctrl-C stops the campaign: the finished rows are kept and the
-same command resumes with the missing runs only.
+an error with the reason. Ctrl-C, or the loss of the scheduler (`ClusterLost`), stops the
+campaign: the finished rows are kept and the same command resumes with the missing runs only.
 """
 
 from __future__ import annotations
@@ -38,6 +38,11 @@ CONNECT_TIMEOUT_S = 10.0
 # DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION=1.0 (docs/campaigns.md).
 SCHEDULER_CONFIG = {'distributed.scheduler.allowed-failures': ALLOWED_FAILURES,
                     'distributed.scheduler.worker-saturation': 1.0}
+
+
+class ClusterLost(RuntimeError):
+    """The scheduler went away (its futures were cancelled): the campaign stops, and the runs
+    not finished stay missing, to be run by the next `uam campaign` on the folder."""
 
 
 def default_workers() -> int:
@@ -111,5 +116,9 @@ def _row(future: Future, run: PlannedRun) -> Row:
     try:
         result: Any = future.result()
         return result
-    except Exception as error:   # a run's own failure is its row; nothing stops the campaign
-        return error_row(run, f'{type(error).__name__}: {error}')
+    except Exception as error:
+        if future.status == 'error':   # the run raised, or killed its workers: its row; the campaign goes on
+            return error_row(run, f'{type(error).__name__}: {error}')
+        # Cancelled, or finished but its result could not be fetched: the scheduler is gone.
+        raise ClusterLost(f'the result of {run.run_id} is lost ({type(error).__name__}): the scheduler is gone') \
+            from None

@@ -8,7 +8,8 @@ tables made from it.
     runs.csv        campaign stops, and by `uam campaign report`; the CSV has no list columns
 
 A torn last line (the process killed while writing it) is dropped on reading: that run is
-simply not done yet.
+simply not done yet. A run recorded as an error of the engine (`status: error`) is run again
+by the next `uam campaign` on the folder; its new row replaces the old one.
 """
 
 from __future__ import annotations
@@ -49,13 +50,14 @@ class Journal:
 
     @property
     def done(self) -> set[str]:
-        return {row['run_id'] for row in self.rows}
+        """The runs with a result (an error of the engine is not one)."""
+        return {row['run_id'] for row in self.rows if row['status'] != 'error'}
 
     def append(self, row: Row) -> None:
         self._file.write(json.dumps(row, allow_nan=True) + '\n')
         self._file.flush()
         os.fsync(self._file.fileno())
-        self.rows.append(row)
+        self.rows = [old for old in self.rows if old['run_id'] != row['run_id']] + [row]
 
     def close(self) -> None:
         self._file.close()
@@ -75,7 +77,7 @@ def check_folder(folder: Path, spec: CampaignSpec) -> None:
 
 
 def read_rows(folder: Path) -> list[Row]:
-    """The journal's rows, one per run (the first of any repeated run id), a torn last line dropped."""
+    """The journal's rows, one per run (the last of a repeated run id), a torn last line dropped."""
     path = folder / JOURNAL
     if not path.exists():
         return []
@@ -88,7 +90,8 @@ def read_rows(folder: Path) -> list[Row]:
             if number == len(lines):
                 break
             raise ParameterError(f'{path}:{number}: not a JSON row; the journal is damaged') from None
-        rows.setdefault(row['run_id'], row)
+        rows.pop(row['run_id'], None)
+        rows[row['run_id']] = row
     return list(rows.values())
 
 
