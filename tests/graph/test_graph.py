@@ -287,3 +287,48 @@ def test_the_smoke_campaign_with_a_graph_sample(tmp_path):
     report = uam('campaign', 'report', str(out), '--markdown', str(tmp_path / 'smoke.md'))
     assert report.returncode == 0, report.stderr
     assert '| fig08_vel vs fig12_acc | - | max error [mm] | 4 |' in (tmp_path / 'smoke.md').read_text()
+
+
+STRAY = '''
+import sys, time, rclpy
+from rclpy.node import Node
+from uam_interfaces.msg import ThrustCommand
+from uam_sim.nodes.runtime import GRAPH_QOS
+rclpy.init()
+node = Node(sys.argv[1])
+publisher = node.create_publisher(ThrustCommand, 'uam/thrust', GRAPH_QOS)
+step = int(sys.argv[2])
+end = time.monotonic() + 20
+while time.monotonic() < end:
+    if step >= 0 and publisher.get_subscription_count():
+        message = ThrustCommand(u1=99.0)
+        message.header.stamp.sec, message.header.stamp.nanosec = divmod(step * 1_000_000, 1_000_000_000)
+        publisher.publish(message)
+        step = -1
+    time.sleep(0.01)
+'''
+
+
+def _domain_of(logs: Path) -> str:
+    environment = Path(f'/proc/{_node_pid(logs, "plant")}/environ').read_bytes().split(b'\0')
+    return next(v for v in environment if v.startswith(b'ROS_DOMAIN_ID=')).split(b'=')[1].decode()
+
+
+@pytest.mark.parametrize('name, step, reason', [
+    # A node the graph does not know, silent: named by the plant's look at the graph.
+    ('intruder', -1, "/uam/thrust has a publisher that is not the graph's: node /intruder"),
+    # Impersonating the PID, with a command for a future step: refused by the lock-step at once.
+    ('pid_hover', 100_000, 'uam/thrust: a message stamped for step 100000 arrived while step'),
+])
+def test_a_stray_publisher_fails_the_run_at_once(tmp_path, name, step, reason):
+    run, bag, logs = _running_graph(tmp_path)
+    env = dict(os.environ, ROS_DOMAIN_ID=_domain_of(logs), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    stray = subprocess.Popen([sys.executable, '-c', STRAY, name, str(step)], env=env)
+    try:
+        _, err = run.communicate(timeout=120)
+    finally:
+        stray.kill()
+        stray.wait()
+    assert run.returncode == 1, err
+    assert reason in err
+    assert not _nodes_alive(logs), 'processes left behind'

@@ -47,7 +47,6 @@ class ClikNode(Node):
 
         self.dt_ns = dt_nanoseconds(self.dt)
         # The publishers before the slow set-up (the model, the compiled kernels): discovery runs meanwhile.
-        self.step = 0
         self.inputs = StepInputs(INPUTS, self.dt_ns)
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in OUTPUTS}
@@ -67,16 +66,17 @@ class ClikNode(Node):
                                      lambda message, topic=topic: self._on_input(topic, message), GRAPH_QOS)
 
     def _on_input(self, topic: contract.Topic, message) -> None:
+        step = self.inputs.step
         self.inputs.add(topic, message)
-        while (inputs := self.inputs.take(self.step)) is not None:
+        inputs = self.inputs.take()
+        if inputs is not None:
             measured, thrust = inputs
-            self._compute(BaseState(measured.base_pose, measured.base_twist), Thrust(thrust.u1, thrust.u2))
-            self.step += 1
+            self._compute(step, BaseState(measured.base_pose, measured.base_twist), Thrust(thrust.u1, thrust.u2))
 
-    def _compute(self, measured: BaseState, thrust: Thrust) -> None:
-        reference = self.trajectory(self.step * self.dt)
+    def _compute(self, step: int, measured: BaseState, thrust: Thrust) -> None:
+        reference = self.trajectory(step * self.dt)
         out = self.controller.step(measured, thrust, reference)
-        t = stamp(self.step, self.dt_ns)
+        t = stamp(step, self.dt_ns)
         # The joint command first: the plant waits for it; the rest is for the recorder.
         for topic, source in ((contract.JOINT_COMMAND, out), (contract.EE_REFERENCE, reference),
                               (contract.CLIK_STATUS, out)):

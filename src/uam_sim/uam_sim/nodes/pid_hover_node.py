@@ -19,6 +19,8 @@ from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
+from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError
 
 INPUTS = {topic.name: topic for topic in (contract.STATE, contract.MEASURED)}
@@ -31,11 +33,14 @@ class PidHoverNode(Node):
         self.declare_parameter('input_topic', contract.STATE.name, ParameterDescriptor(
             description=f"base state to hold: {' or '.join(INPUTS)}"))
         self.dt = declare_dt(self, 'step of the integrals [s]')
+        dt_ns = dt_nanoseconds(self.dt)
         declare_initial(self)
         declare_section(self, PidGains, 'pid')
         self.input = self.get_parameter('input_topic').value
         if self.input not in INPUTS:
             raise ParameterError(f"input_topic: {self.input!r} is not one of {', '.join(INPUTS)}")
+        # A state out of step ends the node (nodes/step_inputs.py): it would corrupt the integrals.
+        self.states = StepInputs((INPUTS[self.input],), dt_ns)
         # The publisher before the slow set-up (the posture): discovery runs meanwhile.
         self.message = message_class(contract.THRUST)
         self.publisher = self.create_publisher(self.message, contract.THRUST.name, GRAPH_QOS)
@@ -46,9 +51,11 @@ class PidHoverNode(Node):
                             z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]))
 
     def _subscribe(self) -> None:
-        self.create_subscription(message_class(INPUTS[self.input]), self.input, self._on_state, GRAPH_QOS)
+        self.create_subscription(message_class(self.states.topics[0]), self.input, self._on_state, GRAPH_QOS)
 
     def _on_state(self, state) -> None:
+        self.states.add(self.states.topics[0], state)   # one input: the step is complete at once
+        self.states.take()
         thrust = self.pid.update(state.base_pose, state.base_twist, self.dt)
         message = fill(self.message(), contract.values(contract.THRUST, thrust))
         message.header = state.header

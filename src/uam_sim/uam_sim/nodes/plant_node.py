@@ -28,7 +28,14 @@ from uam_sim.model.urdf import urdf
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class
 from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, declare_subscriber_counts, run_node, unmatched
+from uam_sim.nodes.runtime import (
+    DESCRIPTION_QOS,
+    GRAPH_QOS,
+    declare_subscriber_counts,
+    foreign_publishers,
+    run_node,
+    unmatched,
+)
 from uam_sim.nodes.stamps import dt_nanoseconds, stamp
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError, WindParams
@@ -36,6 +43,7 @@ from uam_sim.simulation import PlantSample, PlantSimulation
 
 IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction')
 PROGRESS_EVERY = 250   # steps between progress events on stdout
+FOREIGN_CHECK_S = 0.5  # [s] wall time between looks for publishers that are not the graph's
 OUTPUTS = (contract.STATE, contract.CLOCK, contract.DISTURBANCE)
 
 
@@ -83,7 +91,7 @@ class PlantNode(Node):
         self.description_publisher = self.create_publisher(
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
         self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=urdf(params, wind)))
-        self._waiting_since = time.monotonic()
+        self._waiting_since = self._checked_at = time.monotonic()
         self.started = False
         self.started_at = 0.0
         self.finished = False
@@ -144,7 +152,7 @@ class PlantNode(Node):
     def _advance_if_ready(self) -> None:
         if not self.started or self.finished:
             return
-        commands = self.commands.take(self.simulation.step)
+        commands = self.commands.take()
         if commands is None:
             return
         thrust, joint = commands
@@ -163,6 +171,12 @@ class PlantNode(Node):
         """True once the run is over (finished, failed, or a watchdog fired)."""
         if self.finished or self.failure:
             return True
+        if time.monotonic() - self._checked_at > FOREIGN_CHECK_S:
+            self._checked_at = time.monotonic()
+            foreign = foreign_publishers(self, contract.STEPPED)
+            if foreign:
+                self.failure = '; '.join(foreign)
+                return True
         waited = time.monotonic() - self._waiting_since
         if not self.started:
             unconnected = self.unconnected()
@@ -174,7 +188,7 @@ class PlantNode(Node):
                 self.failure = f'graph not connected after {self.startup_timeout:g} s: {"; ".join(unconnected)}'
         elif waited > self.command_timeout:
             k = self.simulation.step
-            missing = [self._command_subscriptions[topic].topic_name for topic in self.commands.missing(k)]
+            missing = [self._command_subscriptions[topic].topic_name for topic in self.commands.missing()]
             self.failure = (f'no {" and no ".join(missing)} for step {k} (t = {k * self.dt:.3f} s) '
                             f'within {self.command_timeout:g} s')
         return bool(self.finished or self.failure)

@@ -16,6 +16,7 @@ from rclpy.node import Node
 from rclpy.publisher import Publisher
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+from uam_sim.nodes.step_inputs import LockStepError
 from uam_sim.params import ParameterError
 from uam_sim.topics import ENDPOINTS, QOS_DEPTH, Topic, subscribers_parameter
 
@@ -87,6 +88,21 @@ def subscribe_when_matched(node: Node, publishers: Mapping[Topic, Publisher], co
     timer = node.create_timer(MATCH_POLL_S, check, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
 
+def foreign_publishers(node: Node, topics: tuple[Topic, ...]) -> list[str]:
+    """Publishers of `topics` other than the graph's own (ENDPOINTS, in `node`'s namespace), in
+    words. The graph knows its nodes by name; a process that takes a node's name is not caught
+    here, only by the lock-step checks (docs/architecture.md, "Trust")."""
+    found = []
+    for topic in topics:
+        name = node.resolve_topic_name(topic.name)
+        for info in node.get_publishers_info_by_topic(name):
+            if info.node_name != ENDPOINTS[topic][0] or info.node_namespace != node.get_namespace():
+                gid = bytes(info.endpoint_gid).hex()
+                found.append(f'{name} has a publisher that is not the graph\'s: node '
+                             f'{info.node_namespace.rstrip("/")}/{info.node_name} (GID {gid})')
+    return found
+
+
 def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
     """Spin `node` until `done()` is true or the process is asked to stop.
 
@@ -116,7 +132,8 @@ def run_node(make_node: Callable[[], Node], name: str, done: Callable[[Node], bo
              finish: Callable[[Node, bool], int] | None = None) -> int:
     """main() of a node: build it, spin until `done(node)` or a shutdown signal, then
     `finish(node, interrupted)` gives the exit code (0 without one). A bad parameter
-    exits 2 with the message naming it. The node is destroyed whatever happens.
+    exits 2 with the message naming it, a message the lock-step does not allow exits 1
+    naming it. The node is destroyed whatever happens.
     """
     rclpy.init()
     try:
@@ -128,6 +145,10 @@ def run_node(make_node: Callable[[], Node], name: str, done: Callable[[Node], bo
     try:
         interrupted = spin_until_shutdown(node, done=(lambda: done(node)) if done else (lambda: False))
         return finish(node, interrupted) if finish else 0
+    except LockStepError as error:
+        node.get_logger().fatal(str(error))
+        print(f'{name}: {error}', file=sys.stderr)
+        return 1
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

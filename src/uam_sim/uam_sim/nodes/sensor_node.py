@@ -1,7 +1,8 @@
 """The sensor node: the state -> the measurement, the base state with Table 4 noise.
 
 Each state gets exactly one measurement with the same stamp; the noise streams
-are seeded, so the measurement of step k is the same in every run.
+are seeded, so the measurement of step k is the same in every run. A state out of
+step ends the node (nodes/step_inputs.py): it would shift every later draw.
 """
 
 from __future__ import annotations
@@ -13,8 +14,10 @@ from rclpy.node import Node
 
 from uam_sim import topics as contract
 from uam_sim.nodes.messages import fill, message_class
-from uam_sim.nodes.parameters import declare_section, read_section
+from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
+from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import NoiseParams
 from uam_sim.sensors.noise import BaseSensor
 
@@ -24,6 +27,7 @@ class SensorNode(Node):
     def __init__(self) -> None:
         super().__init__('sensor')
         self.declare_parameter('noise_seed', 0, ParameterDescriptor(description='seed of the noise streams'))
+        self.states = StepInputs((contract.STATE,), dt_nanoseconds(declare_dt(self, 'simulation step [s]')))
         declare_section(self, NoiseParams, 'noise')
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value)
         self.message = message_class(contract.MEASURED)
@@ -35,6 +39,8 @@ class SensorNode(Node):
         self.create_subscription(message_class(contract.STATE), contract.STATE.name, self._on_state, GRAPH_QOS)
 
     def _on_state(self, state) -> None:
+        self.states.add(contract.STATE, state)   # one input: the step is complete at once
+        self.states.take()
         measured = self.sensor.measure(state.base_pose, state.base_twist)
         message = fill(self.message(), contract.values(contract.MEASURED, measured))
         message.header = state.header

@@ -1,6 +1,12 @@
-"""The lock-step gate of a node: its input messages kept by step, a step released once every
-input topic has delivered it (docs/architecture.md, "The lock-step handshake"). Nothing
-depends on arrival order: each message is filed under the step of its own stamp."""
+"""The lock-step gate of a node (docs/architecture.md, "The lock-step handshake").
+
+A node computes step k from the messages of step k of each of its input topics. In the
+lock-step no input of step k + 1 can exist before the node has answered step k, so at any
+time exactly one step is due: a message stamped for another step, or a second message for
+the due step, cannot come from the graph's own nodes and ends the run at once
+(`LockStepError`, naming what arrived). Messages are keyed by their own stamps, never by
+arrival order.
+"""
 
 from __future__ import annotations
 
@@ -10,22 +16,36 @@ from uam_sim.nodes.stamps import step_of
 from uam_sim.topics import Topic
 
 
+class LockStepError(RuntimeError):
+    """A message the lock-step does not allow; the node exits 1 with this message."""
+
+
 class StepInputs:
 
     def __init__(self, topics: tuple[Topic, ...], dt_ns: int) -> None:
         self.topics = topics
         self.dt_ns = dt_ns
-        self._pending: dict[Topic, dict[int, Any]] = {topic: {} for topic in topics}
+        self.step = 0            # the step due
+        self._pending: dict[Topic, Any] = {}
 
     def add(self, topic: Topic, message: Any) -> None:
-        self._pending[topic][step_of(message.header.stamp, self.dt_ns)] = message
+        step = step_of(message.header.stamp, self.dt_ns)
+        if step != self.step:
+            raise LockStepError(f'{topic.name}: a message stamped for step {step} arrived while step {self.step} '
+                                f'is due (not from this graph\'s lock-step)')
+        if topic in self._pending:
+            raise LockStepError(f'{topic.name}: a second message for step {step} (one per step is allowed)')
+        self._pending[topic] = message
 
-    def take(self, step: int) -> tuple[Any, ...] | None:
-        """The messages of `step`, one per topic in the order of `topics`, once all are there."""
-        if any(step not in pending for pending in self._pending.values()):
+    def take(self) -> tuple[Any, ...] | None:
+        """The messages of the step due, one per topic in the order of `topics`, once all are
+        there; the next step is due then."""
+        if len(self._pending) < len(self.topics):
             return None
-        return tuple(self._pending[topic].pop(step) for topic in self.topics)
+        messages = tuple(self._pending.pop(topic) for topic in self.topics)
+        self.step += 1
+        return messages
 
-    def missing(self, step: int) -> list[Topic]:
-        """The topics that have not delivered `step` yet."""
-        return [topic for topic, pending in self._pending.items() if step not in pending]
+    def missing(self) -> list[Topic]:
+        """The topics that have not delivered the step due yet."""
+        return [topic for topic in self.topics if topic not in self._pending]
