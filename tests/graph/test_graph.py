@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import fcntl
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -152,6 +153,11 @@ def _node_pid(logs: Path, node: str) -> int:
                               check=True).stdout.split()[0])
 
 
+def _domain_of(logs: Path) -> int:
+    environment = Path(f'/proc/{_node_pid(logs, "plant")}/environ').read_bytes().split(b'\0')
+    return int(next(v for v in environment if v.startswith(b'ROS_DOMAIN_ID=')).split(b'=')[1])
+
+
 def _nodes_alive(logs: Path) -> bool:
     return subprocess.run(['pgrep', '-f', '--', str(logs)], capture_output=True, text=True).stdout.strip() != ''
 
@@ -186,8 +192,7 @@ def test_a_killed_launcher_takes_its_nodes_and_holds_their_domain(tmp_path):
     # SIGKILL cannot be handled: the nodes die with the launcher (PR_SET_PDEATHSIG), and since they
     # hold the domain's lock too, no other run can take the domain while any of them still runs.
     run, bag, logs = _running_graph(tmp_path)
-    environment = Path(f'/proc/{_node_pid(logs, "plant")}/environ').read_bytes().split(b'\0')
-    domain = int(next(v for v in environment if v.startswith(b'ROS_DOMAIN_ID=')).split(b'=')[1])
+    domain = _domain_of(logs)
     run.kill()
     run.wait()
     deadline = time.monotonic() + 30
@@ -309,20 +314,16 @@ while time.monotonic() < end:
 '''
 
 
-def _domain_of(logs: Path) -> str:
-    environment = Path(f'/proc/{_node_pid(logs, "plant")}/environ').read_bytes().split(b'\0')
-    return next(v for v in environment if v.startswith(b'ROS_DOMAIN_ID=')).split(b'=')[1].decode()
-
-
 @pytest.mark.parametrize('name, step, reason', [
     # A node the graph does not know, silent: named by the plant's look at the graph.
     ('intruder', -1, "/uam/thrust has a publisher that is not the graph's: node /intruder"),
-    # Impersonating the PID, with a command for a future step: refused by the lock-step at once.
-    ('pid_hover', 100_000, 'uam/thrust: a message stamped for step 100000 arrived while step'),
+    # Impersonating the PID, with a command for a future step: refused at once by the plant or the
+    # CLIK (lock-step) or the recorder (a hole), whichever takes it first.
+    ('pid_hover', 100_000, 'step 100000 arrived'),
 ])
 def test_a_stray_publisher_fails_the_run_at_once(tmp_path, name, step, reason):
     run, bag, logs = _running_graph(tmp_path)
-    env = dict(os.environ, ROS_DOMAIN_ID=_domain_of(logs), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    env = dict(os.environ, ROS_DOMAIN_ID=str(_domain_of(logs)), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
     stray = subprocess.Popen([sys.executable, '-c', STRAY, name, str(step)], env=env)
     try:
         _, err = run.communicate(timeout=120)
@@ -332,3 +333,19 @@ def test_a_stray_publisher_fails_the_run_at_once(tmp_path, name, step, reason):
     assert run.returncode == 1, err
     assert reason in err
     assert not _nodes_alive(logs), 'processes left behind'
+
+
+def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_path):
+    # The recorder is outside the lock-step: stalled for seconds, it falls more than the QoS depth
+    # behind. It must stop at the first hole with a reason, not time out later or record past it.
+    run, bag, logs = _running_graph(tmp_path)
+    recorder = _node_pid(logs, 'recorder')
+    os.kill(recorder, signal.SIGSTOP)
+    time.sleep(5.0)
+    os.kill(recorder, signal.SIGCONT)
+    start = time.monotonic()
+    _, err = run.communicate(timeout=60)
+    assert time.monotonic() - start < 10, 'the loss was not reported at once'
+    assert run.returncode == 1 and 'node recorder exited with code 1' in err
+    assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost', err), err
+    assert not _nodes_alive(logs)

@@ -2,8 +2,8 @@
 
 Raw subscriptions hand over the serialized bytes, which go to the bag as they
 are (no deserialization). The bag timestamp of a message is its own stamp. The
-recorder checks that every topic's stamps advance one step at a time; at its end it
-fails (exit 1) naming the first gap and what was lost: a hole is never silent. It stops by itself once it holds the
+recorder checks that every topic's stamps advance one step at a time and stops at
+the first gap, saying what was lost: it never goes on past a hole. It stops by itself once it holds the
 whole run (`steps` steps), or on SIGINT/SIGTERM, and always closes the bag.
 """
 
@@ -64,12 +64,12 @@ class RecorderNode(Node):
         step = stamp // self.dt_ns
         expected = self._next_step[topic]
         if step != expected:
-            # Outside the lock-step the recorder can fall behind. The first hole is the run's failure,
-            # reported when the recorder ends; it records on so the bag keeps what did arrive.
-            what = f'{step - expected} messages lost' if step > expected else 'a repeated or out-of-order message'
-            hole = f'{topic.name}: step {step} arrived where step {expected} was due ({what})'
-            self.failure = self.failure or hole
-            self.get_logger().error(hole)
+            # Outside the lock-step the recorder can fall behind; it never goes on with a hole.
+            what = (f'{step - expected} messages lost, or this one is not from the graph' if step > expected
+                    else 'a repeated or out-of-order message')
+            self.failure = f'{topic.name}: step {step} arrived where step {expected} was due ({what})'
+            self.get_logger().error(self.failure)
+            return
         self._next_step[topic] = step + 1
         self.bag.write(self.names[topic], stamp, data)
         self.counts[topic] += 1
@@ -88,13 +88,14 @@ class RecorderNode(Node):
 
 def _finish(node: RecorderNode, interrupted: bool) -> int:
     if node.failure:
-        print(f'recorder: {node.failure}', file=sys.stderr)
+        print(f'recorder: {node.failure}; the bag holds everything before', file=sys.stderr)
         return 1
     return 0
 
 
 def main() -> int:
-    return run_node(RecorderNode, 'recorder', done=lambda node: node.complete, finish=_finish)
+    return run_node(RecorderNode, 'recorder', done=lambda node: node.complete or node.failure is not None,
+                    finish=_finish)
 
 
 if __name__ == '__main__':

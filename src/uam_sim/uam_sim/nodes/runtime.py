@@ -41,6 +41,7 @@ DESCRIPTION_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliabili
 SPIN_TIMEOUT_S = 0.1
 
 
+UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'   # what the graph says of an endpoint whose node is not discovered yet
 MATCH_POLL_S = 0.01     # [s] steady time between checks of the matched subscribers
 MATCH_LOG_S = 5.0       # [s] between log lines naming what a node still waits for
 
@@ -96,6 +97,8 @@ def foreign_publishers(node: Node, topics: tuple[Topic, ...]) -> list[str]:
     for topic in topics:
         name = node.resolve_topic_name(topic.name)
         for info in node.get_publishers_info_by_topic(name):
+            if info.node_name == UNKNOWN_NODE:
+                continue   # an endpoint seen before its node's name: judged at the next look
             if info.node_name != ENDPOINTS[topic][0] or info.node_namespace != node.get_namespace():
                 gid = bytes(info.endpoint_gid).hex()
                 found.append(f'{name} has a publisher that is not the graph\'s: node '
