@@ -349,3 +349,42 @@ def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_pat
     assert run.returncode == 1 and 'node recorder exited with code 1' in err
     assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost', err), err
     assert not _nodes_alive(logs)
+
+
+IMPULSE = '''
+import sys, time, rclpy
+from rclpy.node import Node
+from uam_interfaces.msg import ImpulseRequest
+from uam_sim.nodes.runtime import GRAPH_QOS
+rclpy.init()
+node = Node('experimenter')
+publisher = node.create_publisher(ImpulseRequest, 'uam/impulse', GRAPH_QOS)
+while not publisher.get_subscription_count():
+    time.sleep(0.01)
+publisher.publish(ImpulseRequest(start=0.0, duration=0.2, peak=12.0, direction=3.14159, profile='triangular'))
+publisher.wait_for_all_acked(rclpy.duration.Duration(seconds=5.0))
+'''
+
+
+def test_a_live_impulse_is_recorded_and_replayed_bit_for_bit(tmp_path):
+    run, bag, logs = _running_graph(tmp_path)
+    env = dict(os.environ, ROS_DOMAIN_ID=str(_domain_of(logs)), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    subprocess.run([sys.executable, '-c', IMPULSE], env=env, check=True, timeout=60)
+    out, err = run.communicate(timeout=300)
+    assert run.returncode == 0, out + err
+    recording = read_recording(bag)
+    applied = recording.topics['uam/impulse_applied']
+    assert len(applied['step']) == 1 and applied['peak'][0] == 12.0
+    assert applied['start'][0] == pytest.approx((applied['step'][0] + 1) * 0.001)   # from the next step on
+    assert len(recording.impulses) == 1
+    assert 'impulse 0 at' in uam('score', str(bag)).stdout
+    replay = tmp_path / 'replay'
+    result = uam('run', '--replay', str(bag), '--in-process', '--out', str(replay))
+    assert result.returncode == 0, result.stderr
+    original, again = read_topics(bag), read_topics(replay)
+    for topic, fields in original.items():
+        if topic == 'uam/impulse_applied':
+            continue     # a replay has the impulse in its scenario: nothing is live
+        for name, values in fields.items():
+            np.testing.assert_array_equal(again[topic][name], values, err_msg=f'{topic}.{name}')
+    assert np.max(np.abs(again['uam/disturbance']['ee_force'])) > 1.0

@@ -78,11 +78,14 @@ def run(args: argparse.Namespace) -> int:
     """Run a scenario through the node graph (or in one process), record it to a bag, and print its score."""
     if args.list:
         return list_scenarios(args)
-    if not args.scenario:
+    if args.replay:
+        scenario = replayed(args)
+    elif not args.scenario:
         raise ParameterError('SCENARIO: name a scenario (uam run --list shows them)')
-    from uam_bringup.scenario import load_scenario
-    overrides = list(args.set) + ([f'clik.algorithm={args.algorithm}'] if args.algorithm else [])
-    scenario = load_scenario(scenario_path(args.scenario), overrides, args.seed)
+    else:
+        from uam_bringup.scenario import load_scenario
+        overrides = list(args.set) + ([f'clik.algorithm={args.algorithm}'] if args.algorithm else [])
+        scenario = load_scenario(scenario_path(args.scenario), overrides, args.seed)
     run_name = f'{scenario.name}_{time.strftime("%Y%m%d-%H%M%S")}_{scenario.clik.algorithm}_s{scenario.seed}'
     bag = Path(args.out) if args.out else repository_root() / 'bags' / run_name
     check_number('--command-timeout', args.command_timeout, 0.01, 3600.0)
@@ -100,6 +103,23 @@ def run(args: argparse.Namespace) -> int:
         return 1
     print(score_summary(result.bag))
     return 0
+
+
+def replayed(args: argparse.Namespace) -> Scenario:
+    """The scenario of a recorded run, with every impulse it had, live ones included: the bag alone
+    gives the run again, to the last bit."""
+    import dataclasses
+
+    from uam_bringup.scoring.bag_reader import BagError, read_recording
+    if args.scenario or args.set or args.seed is not None or args.algorithm:
+        raise ParameterError('--replay: the bag gives the whole run; no SCENARIO, --set, --seed or --algorithm')
+    try:
+        recording = read_recording(args.replay)
+    except BagError as error:
+        raise ParameterError(f'--replay: {error}') from None
+    if recording.run_info is None:
+        raise ParameterError(f'--replay: {args.replay} has no run info to replay')
+    return dataclasses.replace(recording.run_info.scenario, impulses=recording.impulses)
 
 
 def logs_of(bag: Path) -> Path:
@@ -314,6 +334,8 @@ def main(argv: list[str] | None = None) -> int:
     run_parser.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
                             help='override a scenario value, e.g. --set clik.kp=50 (repeatable)')
     run_parser.add_argument('--seed', type=int)
+    run_parser.add_argument('--replay', metavar='BAG', help='run again the run recorded in BAG (its scenario, seed '
+                            'and every impulse, live ones included)')
     run_parser.add_argument('--in-process', action='store_true',
                             help='run in this process, without the ROS graph; writes the same bag')
     run_parser.add_argument('--out', help='bag directory to create (default: bags/<run>)')

@@ -65,6 +65,11 @@ EE_REFERENCE = Topic('uam/ee_reference', 'uam_interfaces/msg/EndEffectorReferenc
 CLIK_STATUS = Topic('uam/clik_status', 'uam_interfaces/msg/ClikStatus',
                     ('error', 'error_norm', 'manipulability', 'singular'), extra=('algorithm',))
 IMPULSE = Topic('uam/impulse', 'uam_interfaces/msg/ImpulseRequest')
+# An impulse the plant took from IMPULSE while running, as it applies it: stamped with the step
+# at which it took it, `start` the time from which it acts. With the scenario's own impulses it
+# makes a run replayable from its bag (`uam run --replay`).
+IMPULSE_APPLIED = Topic('uam/impulse_applied', 'uam_interfaces/msg/ImpulseRequest',
+                        ('start', 'duration', 'peak', 'direction', 'profile'))
 RUN_INFO = Topic('uam/run_info', 'std_msgs/msg/String')
 # The URDF of the plant (uam_sim.model.urdf), published once by the plant, transient local,
 # where robot_state_publisher users look for it.
@@ -72,7 +77,10 @@ ROBOT_DESCRIPTION = Topic('robot_description', 'std_msgs/msg/String')
 
 # One message per step on each, every step including the last: a run of N steps has N + 1.
 STEPPED = (STATE, DISTURBANCE, MEASURED, THRUST, JOINT_COMMAND, EE_REFERENCE, CLIK_STATUS)
-RECORDED = (CLOCK, *STEPPED)
+LOCK_STEPPED = (CLOCK, *STEPPED)
+# A message when something happens, any number per run.
+EVENTS = (IMPULSE, IMPULSE_APPLIED)
+RECORDED = (*LOCK_STEPPED, *EVENTS)
 # Who talks to whom: each stepped topic's publishing node and its subscribing nodes (the
 # launcher's node names). Before a node publishes a topic for the first time, it waits until
 # that many subscribers are matched (docs/architecture.md, "Start-up"): a reader that matches

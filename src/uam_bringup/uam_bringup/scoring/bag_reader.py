@@ -27,9 +27,11 @@ from rosbags.typesys.store import Typestore
 from uam_bringup.run_info import RunInfo
 from uam_bringup.scoring.metrics import Topics
 from uam_sim import topics as contract
+from uam_sim.disturbances.impulse import Impulse
 from uam_sim.params import DT
 
 REQUIRED = (contract.STATE, contract.EE_REFERENCE)
+DECODED = (*contract.STEPPED, contract.IMPULSE_APPLIED)   # the topics read into arrays
 
 
 class BagError(Exception):
@@ -50,6 +52,17 @@ class Recording:
     def dt(self) -> float:
         return self.run_info.scenario.dt if self.run_info else DT
 
+    @property
+    def impulses(self) -> tuple[Impulse, ...]:
+        """Every impulse of the run: the scenario's, then those the plant took while running."""
+        scripted = self.run_info.scenario.impulses if self.run_info else ()
+        live = self.topics.get(contract.IMPULSE_APPLIED.name)
+        if not live:
+            return scripted
+        fields = contract.IMPULSE_APPLIED.fields
+        rows = zip(*(live[name].tolist() for name in fields))
+        return scripted + tuple(Impulse(**dict(zip(fields, values))) for values in rows)
+
 
 def _mcap_file(path: Path) -> Path:
     if not path.exists():
@@ -69,7 +82,7 @@ def read_recording(path: str | Path) -> Recording:
     store = get_typestore(Stores.ROS2_KILTED)
     schemas: dict[int, Schema] = {}
     channels: dict[int, tuple[contract.Topic | None, str]] = {}
-    raw: dict[contract.Topic, list[tuple[int, bytes]]] = {topic: [] for topic in contract.STEPPED}
+    raw: dict[contract.Topic, list[tuple[int, bytes]]] = {topic: [] for topic in DECODED}
     run_info_text, complete, problem = '', False, None
     mcap = _mcap_file(path)
     with open(mcap, 'rb') as handle:
@@ -80,7 +93,7 @@ def read_recording(path: str | Path) -> Recording:
                     if record.name.startswith('uam_interfaces/'):
                         store.register(get_types_from_msg(record.data.decode(), record.name))
                 elif isinstance(record, Channel):
-                    known = [t for t in (*contract.STEPPED, contract.RUN_INFO) if t.matches(record.topic)]
+                    known = [t for t in (*contract.RECORDED, contract.RUN_INFO) if t.matches(record.topic)]
                     channels[record.id] = (known[0] if known else None, schemas[record.schema_id].name)
                 elif isinstance(record, Message):
                     topic, msgtype = channels[record.channel_id]

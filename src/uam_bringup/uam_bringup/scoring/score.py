@@ -104,7 +104,7 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
         phases['path'] = ErrorStats.of(e[t < t_path], threshold)
         phases['hold'] = ErrorStats.of(e[t >= t_path], threshold)
     impulses = []
-    for i, impulse in enumerate(scenario.impulses if scenario else ()):
+    for i, impulse in enumerate(recording.impulses):
         if t[-1] >= impulse.start:
             impulses.append(impulse_response(t, e, impulse.start, band))
             phases[f'impulse_{i}'] = ErrorStats.of(e[t >= impulse.start], threshold)

@@ -6,7 +6,8 @@ integrate to k+1 and publish again. Nothing depends on arrival order or timing, 
 a run gives the same numbers however the processes are scheduled. A steady-clock
 watchdog ends the run, naming the missing topic, when the commands of a step do
 not come within `command_timeout_s`. Impulses come from the parameters, and a
-running simulation takes more on uam/impulse (uam_interfaces/ImpulseRequest).
+running simulation takes more on uam/impulse (uam_interfaces/ImpulseRequest); each one
+taken is published on uam/impulse_applied as it acts, so the bag holds it.
 Topics: uam_sim.topics; progress lines on stdout: uam_sim.progress.
 """
 
@@ -88,6 +89,8 @@ class PlantNode(Node):
             message_class(topic), topic.name, lambda message, topic=topic: self._on_command(topic, message),
             GRAPH_QOS) for topic in contract.PLANT_COMMANDS}
         self.create_subscription(message_class(contract.IMPULSE), contract.IMPULSE.name, self._on_impulse, GRAPH_QOS)
+        self.impulse_publisher = self.create_publisher(message_class(contract.IMPULSE_APPLIED),
+                                                       contract.IMPULSE_APPLIED.name, GRAPH_QOS)
         self.description_publisher = self.create_publisher(
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
         self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=urdf(params, wind)))
@@ -141,13 +144,19 @@ class PlantNode(Node):
 
     def _on_impulse(self, message) -> None:
         start = max(message.start, self.simulation.time + self.dt)
+        end = self.steps * self.dt
         try:
+            if start >= end:
+                raise ParameterError(f'start {start:g} s is not before the end of the run ({end:g} s)')
             impulse = Impulse(start, message.duration, message.peak, message.direction, message.profile or 'triangular')
         except ParameterError as error:
             self.get_logger().error(f'{contract.IMPULSE.name} rejected: {error}')
             return
         self.simulation.impulses = self.simulation.impulses + (impulse,)
-        self.get_logger().info(f'impulse added: {impulse}')
+        applied = fill(message_class(contract.IMPULSE_APPLIED)(), contract.values(contract.IMPULSE_APPLIED, impulse))
+        applied.header.stamp, applied.header.frame_id = stamp(self.simulation.step, self.dt_ns), 'world'
+        self.impulse_publisher.publish(applied)
+        self.get_logger().info(f'impulse added at step {self.simulation.step}: {impulse}')
 
     def _advance_if_ready(self) -> None:
         if not self.started or self.finished:

@@ -2,9 +2,10 @@
 
 Raw subscriptions hand over the serialized bytes, which go to the bag as they
 are (no deserialization). The bag timestamp of a message is its own stamp. The
-recorder checks that every topic's stamps advance one step at a time and stops at
-the first gap, saying what was lost: it never goes on past a hole. It stops by itself once it holds the
-whole run (`steps` steps), or on SIGINT/SIGTERM, and always closes the bag.
+recorder checks that the stamps of every lock-stepped topic advance one step at a time
+and stops at the first gap, saying what was lost: it never goes on past a hole. Events
+(impulse requests, impulses applied) are recorded as they come. It stops by itself once
+it holds the whole run (`steps` steps), or on SIGINT/SIGTERM, and always closes the bag.
 """
 
 from __future__ import annotations
@@ -50,7 +51,7 @@ class RecorderNode(Node):
             self.bag.write_run_info(run_info)
         self.counts = dict.fromkeys(contract.RECORDED, 0)
         self.failure: str | None = None
-        self._next_step = dict.fromkeys(contract.RECORDED, 0)
+        self._next_step = dict.fromkeys(contract.LOCK_STEPPED, 0)
         # Subscribed last, once the bag is open: the node goes straight on to spin, so the messages
         # waiting in transient-local history are taken at once. A run of N steps has N + 1
         # messages on every topic: every node answers every state.
@@ -61,6 +62,10 @@ class RecorderNode(Node):
 
     def _on_message(self, topic: contract.Topic, data: bytes) -> None:
         stamp = header_stamp_ns(data)
+        if topic in contract.EVENTS:
+            self.bag.write(self.names[topic], stamp, data)
+            self.counts[topic] += 1
+            return
         step = stamp // self.dt_ns
         expected = self._next_step[topic]
         if step != expected:
@@ -76,7 +81,7 @@ class RecorderNode(Node):
 
     @property
     def complete(self) -> bool:
-        return self.steps > 0 and all(count > self.steps for count in self.counts.values())
+        return self.steps > 0 and all(self.counts[topic] > self.steps for topic in contract.LOCK_STEPPED)
 
     def destroy_node(self) -> None:
         # However the node ends, the bag is closed: metadata.yaml and the MCAP summary written.
