@@ -138,3 +138,19 @@ def test_runs_never_take_the_readmes_example_domain():
     readme = (ROOT / 'README.md').read_text()
     assert all(f'ROS_DOMAIN_ID={i}' in readme for i in EXAMPLE_IDS)
     assert not set(EXAMPLE_IDS) & set(DOMAIN_IDS) and 0 not in DOMAIN_IDS
+
+
+def test_a_domain_another_participant_uses_is_skipped():
+    # A socket bound where RTPS puts a participant of domain d (metatraffic unicast, 7400 + 250 d + 10)
+    # is what a graph started by hand in that domain looks like from outside.
+    import socket
+
+    from uam_bringup.domain_id import PORT_BASE, domain_in_use, reserved_domain_id
+    with reserved_domain_id() as first:
+        taken = first.domain_id
+    assert not domain_in_use(taken)
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as participant:
+        participant.bind(('127.0.0.1', PORT_BASE + 250 * taken + 10))
+        assert domain_in_use(taken) and not domain_in_use(taken + 1 if taken < 100 else taken - 1)
+        with reserved_domain_id() as second:
+            assert second.domain_id != taken

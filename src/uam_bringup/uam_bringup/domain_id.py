@@ -5,6 +5,12 @@ each other's topics. The reservation is an exclusive lock on a file per id: the
 kernel drops it when the holder exits, however it exits, so a crashed run never
 leaks its id; a run's nodes inherit the lock, so a domain stays reserved until the last
 of them is gone, even when the launcher itself is killed.
+
+The locks only coordinate `uam` runs. A domain that any other DDS participant on this
+host uses (a graph started by hand, `ros2 topic echo`, another tool) is skipped too:
+RTPS maps domain d to the UDP ports 7400 + 250 d ... + 249 (the standard port mapping, which
+Fast DDS and Cyclone DDS follow), so a socket bound in that range means a participant of
+that domain lives here (`domain_in_use`).
 """
 
 from __future__ import annotations
@@ -23,6 +29,24 @@ from pathlib import Path
 EXAMPLE_IDS = (42,)
 DOMAIN_IDS = tuple(i for i in range(1, 101) if i not in EXAMPLE_IDS)
 LOCK_DIR = Path(tempfile.gettempdir()) / 'uam-ros-domain-ids'
+PORT_BASE, DOMAIN_GAIN = 7400, 250     # RTPS port mapping: domain d owns [7400 + 250 d, 7400 + 250 (d + 1))
+UDP_TABLES = (Path('/proc/net/udp'), Path('/proc/net/udp6'))
+
+
+def bound_udp_ports() -> set[int]:
+    """The local ports of every UDP socket on this host (Linux /proc/net tables)."""
+    ports = set()
+    for table in UDP_TABLES:
+        if table.exists():
+            for line in table.read_text().splitlines()[1:]:
+                ports.add(int(line.split()[1].rsplit(':', 1)[1], 16))
+    return ports
+
+
+def domain_in_use(domain_id: int, ports: set[int] | None = None) -> bool:
+    """Whether a DDS participant of `domain_id` runs on this host."""
+    base = PORT_BASE + DOMAIN_GAIN * domain_id
+    return any(base <= port < base + DOMAIN_GAIN for port in (bound_udp_ports() if ports is None else ports))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -51,6 +75,9 @@ def reserved_domain_id() -> Iterator[Reservation]:
         except BlockingIOError:
             handle.close()
             continue
+        if domain_in_use(domain_id):   # checked under the lock: no uam run can be starting in it
+            handle.close()
+            continue
         try:
             yield Reservation(domain_id, handle.fileno())
         finally:
@@ -59,5 +86,5 @@ def reserved_domain_id() -> Iterator[Reservation]:
             handle.close()
         return
     raise RuntimeError(
-        f'every ROS_DOMAIN_ID in {DOMAIN_IDS[0]}..{DOMAIN_IDS[-1]} is held by another run on this host '
-        f'(locks in {LOCK_DIR})')
+        f'every ROS_DOMAIN_ID in {DOMAIN_IDS[0]}..{DOMAIN_IDS[-1]} is held by another run or used by another '
+        f'DDS participant on this host (locks in {LOCK_DIR})')
