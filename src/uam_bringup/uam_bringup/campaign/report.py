@@ -119,6 +119,9 @@ def comparisons_table(spec: CampaignSpec, groups: Sequence[Group],
                 first, second = by_key[(a, point)].by_realization(column), by_key[(b, point)].by_realization(column)
                 common = sorted(set(first) & set(second))
                 result = stats.paired(np.array([first[r] for r in common]), np.array([second[r] for r in common]))
+                if result.pairs == 0:
+                    lines.append(f'| {a} vs {b} | {where} | {name} | 0 | - | - | - |')
+                    continue
                 lines.append(f'| {a} vs {b} | {where} | {name} | {result.pairs} | '
                              f'{result.median_difference * scale:.3g} | {result.first_larger:.1%} | '
                              f'{result.p_value:.2g} |')
@@ -160,10 +163,16 @@ def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) 
             median = np.array([np.nanmedian(v) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
             low = np.array([np.nanquantile(v, 0.05) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
             high = np.array([np.nanquantile(v, 0.95) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
+            # A point where no run failed is drawn at the search's upper end, hollow: "at least this".
+            never = np.isnan(median)
+            median, low, high = (np.where(never, spec.bisect.high, a) for a in (median, low, high))
             if polar:
-                x, median, low, high = (np.append(a, a[0]) for a in (x, median, low, high))
+                x, median, low, high, never = (np.append(a, a[0]) for a in (x, median, low, high, never))
             line, = ax.plot(x, median, marker='o', label=f'{scenario}: median')
             ax.fill_between(x, low, high, alpha=0.2, color=line.get_color())
+            if never.any():
+                ax.plot(x[never], median[never], 'o', mfc='white', color=line.get_color(),
+                        label=f'{scenario}: none failed up to {spec.bisect.high:g}')
         ax.set_title(f'{spec.bisect.key} at which the run fails, against {key} (5-95 % band)', fontsize=9)
         if not polar:
             ax.set_xlabel(key)
