@@ -291,3 +291,41 @@ def test_report_of_synthetic_rows_gives_the_known_share():
     text = report.markdown(spec, rows, {'fig12_acc': 'max error always below 4 mm'})
     assert '| fig12_acc | max error always below 4 mm | 100 | 0 | 90.0% [82.6%, 94.5%] |' in text
     assert '| fig12_acc | max error [mm] | 50.5 [' in text
+
+
+def test_report_figures_of_a_grid_and_of_an_envelope(tmp_path):
+    spec = spec_from_mapping(small_spec(scenarios=['fig12_acc'], compare=[], realizations=5,
+                                        grid={'clik.kp': [50.0, 100.0]}))
+    runs = plan(spec, files('fig12_acc'))
+    rows = [{**identity(run), 'status': 'completed', 'claim_holds': run.realization < 3, 'max_error': 0.001,
+             'path.rmse': 0.0005, 'trace': [0.0, 0.001, 0.002], 'trace_dt': 0.1} for run in runs]
+    written = report.write_figures(spec, report.groups_of(spec, rows), tmp_path / 'grid')
+    assert sorted(path.name for path in written) == ['test_clik_kp.png', 'test_error_band.png', 'test_max_error.png']
+    envelope = spec_from_mapping(small_spec(scenarios=['fig10_vel_impulse'], compare=[], realizations=3,
+                                            points=[{**SHORT, 'impulses.0.start': 0.1}],
+                                            grid={'impulses.0.direction': [0.0, 1.5, 3.0]},
+                                            bisect={'key': 'impulses.0.peak', 'low': 0.0, 'high': 64.0,
+                                                    'tolerance': 1.0}))
+    runs = plan(envelope, files('fig10_vel_impulse'))
+    rows = [{**identity(run), 'status': 'completed', 'threshold': None if run.run_id.split('/')[1] == '2' else 12.0,
+             'tested': [[64.0, False, None], [12.0, False, None], [11.0, True, 0.8]]} for run in runs]
+    written = report.write_figures(envelope, report.groups_of(envelope, rows), tmp_path / 'envelope')
+    assert sorted(path.name for path in written) == ['test_settling.png', 'test_threshold_impulses_0_direction.png']
+    text = report.markdown(envelope, rows, {})
+    assert '| fig10_vel_impulse (impulses.0.direction=3.0) | 3 | - | - | - | 3 |' in text
+    assert '| fig10_vel_impulse (impulses.0.direction=0.0) | 3 | 12 [12, 12] |' in text
+
+
+def test_a_search_finds_the_threshold_within_its_tolerance():
+    # fig10 without wind and noise at the maximum model error is deterministic: the bisection's
+    # threshold must fail and the value one tolerance below must not.
+    spec = spec_from_mapping({'name': 'search', 'scenarios': ['fig10_vel_impulse'], 'realizations': 1,
+                              'points': [{'trajectory.t_path': 0.5, 'trajectory.t_post': 1.5, 'impulses.0.start': 0.5}],
+                              'bisect': {'key': 'impulses.0.peak', 'low': 0.0, 'high': 40.0, 'tolerance': 1.0}})
+    run, = plan(spec, files('fig10_vel_impulse'))
+    row = run_one(run)
+    threshold, survived = row['threshold'], row['survived']
+    assert threshold is not None and survived is not None and 0 < threshold - survived <= 1.0
+    assert len(row['tested']) <= spec.bisect.steps
+    assert not run_scenario(run.build(f'impulses.0.peak={threshold}')).verdict.completed
+    assert run_scenario(run.build(f'impulses.0.peak={survived}')).verdict.completed
