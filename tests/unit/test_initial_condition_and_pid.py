@@ -68,6 +68,24 @@ def test_pid_equilibrium_and_signs():
     assert pid.integral_z == pytest.approx(0.2e-3)
 
 
+def test_the_base_position_loop_tilts_toward_the_reference():
+    # x beyond the reference (or moving away from it): a larger pitch reference, i.e. a more
+    # negative torque, which by m x_ddot = -U1 sin(pitch) pushes the base back toward -x.
+    plain = PidHover(PidGains(), 47.088, 0.0)
+    loop = PidHover(PidGains(control_x=True), 47.088, 0.0, x_ref=0.1)
+    assert plain.update([0.3, 0.0, 0.0], [0.2, 0.0, 0.0], 1e-3) == (47.088, 0.0)   # the paper: x ignored
+    _, u2 = loop.update([0.3, 0.0, 0.0], [0.2, 0.0, 0.0], 1e-3)
+    tilt = 0.2 * 0.2 + 0.3 * 0.2
+    assert u2 == pytest.approx(40 * tilt + 35 * tilt * 1e-3)
+    far = PidHover(PidGains(control_x=True), 47.088, 0.0)
+    _, u2 = far.update([-50.0, 0.0, 0.0], [0.0, 0.0, 0.0], 1e-3)
+    assert u2 == pytest.approx(-(40 + 35e-3) * 0.3)     # the tilt asked for is clipped at max_tilt
+    with pytest.raises(ParameterError, match=r'pid.max_tilt: 2 is outside the allowed range \[0, 1\]'):
+        PidGains(max_tilt=2.0)
+    with pytest.raises(ParameterError, match="pid.control_x: expected true or false, got 'yes'"):
+        PidGains(control_x='yes')
+
+
 def test_a_given_posture_is_the_solved_one_and_must_reach_the_start():
     params = UamParams()
     solved = solve_initial_condition(params, InitialParams().ee_start)

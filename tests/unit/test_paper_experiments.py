@@ -223,3 +223,20 @@ def test_scenario_round_trips_through_its_mapping():
         scenario = load_scenario(SCENARIOS / f'{name}.yaml', ['impulses=[{start: 1.0, peak: 3.0}]'])
         assert scenario_from_mapping(to_mapping(scenario)) == scenario
         assert scenario_from_mapping(yaml.safe_load(RunInfo(scenario).to_yaml())['scenario']) == scenario
+
+
+def test_the_base_position_loop_brings_the_base_back_after_a_push():
+    # The paper's impulse experiment on a short line: without the loop the base drifts off with
+    # the push and stays there; with it, the base returns, and the end-effector still holds.
+    def run(control_x: bool):
+        scenario = load_scenario(SCENARIOS / 'fig14_acc_impulse.yaml',
+                                 [f'pid.control_x={str(control_x).lower()}', 'trajectory.t_path=1.0',
+                                  'impulses.0.start=1.0', 'trajectory.t_post=7.0'])
+        record = run_scenario(scenario)
+        assert record.verdict.completed
+        return record.topics['uam/state']['base_pose'][:, 0], score_recording(record.recording())
+    drift, plain = run(False)
+    held, looped = run(True)
+    assert drift[-1] < -0.2 and abs(held[-1]) < 0.02 * abs(drift[-1]) + 0.005
+    assert np.abs(held).max() < 0.2 * np.abs(drift).max()
+    assert looped.phases['hold'].max < 1.2 * plain.phases['hold'].max

@@ -105,7 +105,7 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
                                  PlantState.at_rest(initial.base_pose, initial.q), (initial.u1, initial.u2), dt)
     sensor = BaseSensor(scenario.noise, seeds.noise)
     pid = PidHover(scenario.pid, initial.u1, initial.u2, z_ref=float(initial.base_pose[1]),
-                   pitch_ref=float(initial.base_pose[2]))
+                   pitch_ref=float(initial.base_pose[2]), x_ref=float(initial.base_pose[0]))
     model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
     gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model
     clik = make_clik(scenario.clik, model, gravity_model, initial.q, dt)

@@ -3,10 +3,20 @@
     U1 = U1_ff - k_Pz (z - z_ref) - k_Dz z_dot - k_Iz int (z - z_ref) dt
     U2 = U2_ff - k_Pphi (pitch - pitch_ref) - k_Dphi pitch_rate - k_Iphi int (pitch - pitch_ref) dt
 
-x is not controlled (the base is under-actuated). The feed-forward U1_ff (the
-total weight) and U2_ff (the gravity moment of the initial configuration) make
-t = 0 an equilibrium (docs/conventions.md); the references are the initial z and pitch.
-The integrals accumulate by the rectangle rule, the current error included.
+In the paper x is not controlled (the base is under-actuated). The feed-forward U1_ff (the
+total weight) and U2_ff (the gravity moment of the initial configuration) make t = 0 an
+equilibrium (docs/conventions.md); the references are the initial z and pitch. The integrals
+accumulate by the rectangle rule, the current error included.
+
+Base position control (`control_x`, not in the paper): x is driven through the pitch
+reference. From Eq 1, m x_ddot = -U1 sin(pitch), so with U1 near the weight a tilt
+pitch - pitch_0 gives x_ddot ~ -g (pitch - pitch_0); the outer loop
+
+    pitch_ref = pitch_0 + clip(k_Px (x - x_ref) + k_Dx x_dot, -max_tilt, +max_tilt)
+
+makes x_ddot ~ -g (k_Px e_x + k_Dx e_x_dot): natural frequency sqrt(g k_Px), damping ratio
+g k_Dx / (2 sqrt(g k_Px)), about 1.4 rad/s and 1.0 with the defaults, well below the pitch
+loop's bandwidth, so the two loops do not fight (docs/controllers.md).
 """
 
 from __future__ import annotations
@@ -14,7 +24,7 @@ from __future__ import annotations
 import dataclasses
 from typing import NamedTuple
 
-from uam_sim.params import check_number
+from uam_sim.params import ParameterError, check_number
 from uam_sim.vectors import Vector
 
 
@@ -35,22 +45,34 @@ class PidGains:
     kp_pitch: float = 40.0
     kd_pitch: float = 3.0
     ki_pitch: float = 35.0
+    control_x: bool = False   # the base position loop (not in the paper)
+    kp_x: float = 0.2         # [rad/m]
+    kd_x: float = 0.3         # [rad/(m/s)]
+    max_tilt: float = 0.3     # [rad] largest pitch offset the loop asks for
 
     def __post_init__(self) -> None:
+        if not isinstance(self.control_x, bool):
+            raise ParameterError(f'pid.control_x: expected true or false, got {self.control_x!r}')
         for field in dataclasses.fields(self):
-            check_number(f'pid.{field.name}', getattr(self, field.name), 0.0, 1e6)
+            if field.name != 'control_x':
+                check_number(f'pid.{field.name}', getattr(self, field.name), 0.0,
+                             MAX_TILT if field.name == 'max_tilt' else 1e6)
+
+
+MAX_TILT = 1.0   # [rad] the outer loop may ask for at most this much tilt
 
 
 class PidHover:
     """Stateful PID: one `update` per step, with the state of that step."""
 
     def __init__(self, gains: PidGains, u1_feedforward: float, u2_feedforward: float,
-                 z_ref: float = 0.0, pitch_ref: float = 0.0) -> None:
+                 z_ref: float = 0.0, pitch_ref: float = 0.0, x_ref: float = 0.0) -> None:
         self.gains = gains
         self.u1_feedforward = u1_feedforward
         self.u2_feedforward = u2_feedforward
         self.z_ref = z_ref
         self.pitch_ref = pitch_ref
+        self.x_ref = x_ref
         self.integral_z = 0.0
         self.integral_pitch = 0.0
 
@@ -59,6 +81,9 @@ class PidHover:
         g = self.gains
         ez = float(base_pose[1]) - self.z_ref
         ep = float(base_pose[2]) - self.pitch_ref
+        if g.control_x:
+            tilt = g.kp_x * (float(base_pose[0]) - self.x_ref) + g.kd_x * float(base_twist[0])
+            ep -= min(max(tilt, -g.max_tilt), g.max_tilt)
         self.integral_z += ez * dt
         self.integral_pitch += ep * dt
         vz, pitch_rate = float(base_twist[1]), float(base_twist[2])

@@ -48,7 +48,8 @@ class PidHoverNode(Node):
                                declare_subscriber_counts(self, (contract.THRUST,)), self._subscribe)
         _, _, initial = read_initial(self)
         self.pid = PidHover(read_section(self, PidGains, 'pid'), initial.u1, initial.u2,
-                            z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]))
+                            z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]),
+                            x_ref=float(initial.base_pose[0]))
 
     def _subscribe(self) -> None:
         self.create_subscription(message_class(self.states.topics[0]), self.input, self._on_state, GRAPH_QOS)
