@@ -25,7 +25,8 @@ from uam_bringup.scoring.bag_reader import read_recording, read_topics
 from uam_bringup.scoring.metrics import ee_error
 
 ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
-              '/uam/ee_reference', '/uam/clik_status', '/uam/run_info'}
+              '/uam/ee_reference', '/uam/clik_status', '/uam/run_info', '/uam/impulse', '/uam/impulse_applied'}
+STEPPED_TOPICS = ALL_TOPICS - {'/uam/run_info', '/uam/impulse', '/uam/impulse_applied'}   # one message per step
 SHORT = ['--set', 'trajectory.t_path=0.4', '--set', 'trajectory.t_post=0.1']
 
 
@@ -50,7 +51,8 @@ def assert_equal_to_in_process(bag: Path) -> None:
 
 @pytest.mark.parametrize('scenario, extra', [
     ('fig12_acc', ['--set', 'clik.kd=20']),         # acceleration CLIK, all disturbances; an integer for a double
-    ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]']),  # velocity CLIK, an impulse
+    # velocity CLIK, an impulse, the base position loop
+    ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]', '--set', 'pid.control_x=true']),
 ])
 def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
     bag = tmp_path / 'bag'
@@ -67,7 +69,8 @@ def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
         clock = [timestamp for _, timestamp, _ in reader.messages([c for c in reader.connections
                                                                      if c.topic == '/clock'])]
     assert counts['/uam/run_info'] == 1
-    assert set(counts[t] for t in ALL_TOPICS - {'/uam/run_info'}) == {501}
+    assert set(counts[t] for t in STEPPED_TOPICS) == {501}
+    assert counts['/uam/impulse'] == counts['/uam/impulse_applied'] == 0     # no live impulse
     assert np.all(np.diff(clock) == 1_000_000)            # 1 kHz, monotonic, no gaps
     topics = read_topics(bag)
     np.testing.assert_array_equal(topics['uam/state']['step'], np.arange(501))
@@ -88,7 +91,7 @@ def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
     assert result.returncode == 0, result.stdout + result.stderr
     assert 'in-process' in result.stdout and f'scenario {scenario}' in result.stdout
     graph_messages, process_messages = payloads(bag), payloads(in_process)
-    assert set(graph_messages) == set(process_messages) == ALL_TOPICS - {'/uam/run_info'}
+    assert set(graph_messages) == set(process_messages) == STEPPED_TOPICS
     for topic, messages in graph_messages.items():
         assert messages == process_messages[topic], topic
 
