@@ -121,7 +121,7 @@ def test_clik_node_rejects_an_unknown_algorithm(ros_env):
     result = subprocess.run([str(find_executable('uam_clik', 'clik')), '--ros-args', '-p', 'clik.algorithm:=jerk'],
                             env=ros_env, capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
-    assert "clik.algorithm: 'jerk' is not one of velocity, acceleration" in result.stderr
+    assert "clik.algorithm: 'jerk' is not one of velocity, acceleration, fixed_base, frozen" in result.stderr
 
 
 def test_plant_alone_says_what_is_missing(ros_env):

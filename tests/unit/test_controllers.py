@@ -156,12 +156,45 @@ def test_robust_solve():
     assert nan.singular
 
 
+@pytest.mark.parametrize('n', [2, 3])
+def test_the_fixed_base_baseline_inverts_the_arm_jacobian_alone(n):
+    # J dq = x_dot_des + K_P e with J the arm's own Jacobian (Eq 3's second block) and x_e from the
+    # measured base pose: the base's motion, H_b and the momentum play no part.
+    params = params_for(n)
+    rng = np.random.default_rng(60 + n)
+    for _ in range(5):
+        base_pose, q, _, _ = random_state(rng, n)
+        x_des, v_des = rng.normal(size=2) * 0.1, rng.normal(size=2)
+        clik = _controller('fixed_base', params, q, np.zeros(n), kp=50.0)
+        clik.h = rng.normal(size=3)
+        out = clik.step((base_pose, rng.normal(size=3)), (47.0, 0.0), (x_des, v_des, np.zeros(2)))
+        error = x_des - kin.configuration(params, base_pose, q).ee
+        np.testing.assert_allclose(out.error, error, atol=1e-14)
+        np.testing.assert_allclose(kin.ee_jacobians(params, base_pose, q)[1] @ out.dq, v_des + 50.0 * error,
+                                   atol=1e-11)
+
+
+def test_the_frozen_baseline_holds_the_start_posture():
+    params = params_for(2)
+    q0 = np.array([-1.3, -1.1])
+    clik = _controller('frozen', params, q0, np.zeros(2))
+    pose = np.array([0.05, -0.02, 0.1])
+    reference = (np.array([-0.1, -0.5]), np.array([0.3, 0.0]), np.zeros(2))
+    for _ in range(3):
+        out = clik.step((pose, np.array([0.2, 0.0, 0.1])), (47.0, 0.0), reference)
+        np.testing.assert_array_equal(out.q, q0)
+        assert not out.dq.any() and not out.ddq.any() and not out.singular
+    np.testing.assert_allclose(out.error, reference[0] - kin.configuration(params, pose, q0).ee, atol=1e-14)
+    assert out.manipulability == pytest.approx(manipulability(kin.ee_jacobians(params, pose, q0)[1]))
+
+
 def test_one_registry_names_the_algorithms():
-    assert ALGORITHMS == tuple(CONTROLLERS) == ('velocity', 'acceleration')
+    assert ALGORITHMS == tuple(CONTROLLERS) == ('velocity', 'acceleration', 'fixed_base', 'frozen')
     for name, cls in CONTROLLERS.items():
-        assert issubclass(cls, ClikController) and cls.algorithm == name and cls.default_threshold > 0
+        assert issubclass(cls, ClikController) and cls.algorithm == name and cls.default_threshold >= 0
         assert ClikParams(algorithm=name).threshold == cls.default_threshold
-    with pytest.raises(ParameterError, match="clik.algorithm: 'jerk' is not one of velocity, acceleration"):
+    with pytest.raises(ParameterError, match="clik.algorithm: 'jerk' is not one of velocity, acceleration, "
+                                             "fixed_base, frozen"):
         ClikParams(algorithm='jerk')
     with pytest.raises(TypeError, match='abstract'):
         ClikController(ClikParams(), UamParams(), UamParams(), np.zeros(2), 1e-3)  # type: ignore[abstract]

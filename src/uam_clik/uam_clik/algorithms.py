@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from uam_clik.acceleration_clik import AccelerationClik
+from uam_clik.baselines import FixedBaseClik, FrozenArm
 from uam_clik.controller import ClikController
 from uam_clik.velocity_clik import VelocityClik
 from uam_sim.params import UamParams
@@ -17,7 +18,8 @@ from uam_sim.vectors import Vector
 if TYPE_CHECKING:
     from uam_clik.params import ClikParams
 
-CONTROLLERS: dict[str, type[ClikController]] = {cls.algorithm: cls for cls in (VelocityClik, AccelerationClik)}
+CONTROLLERS: dict[str, type[ClikController]] = {
+    cls.algorithm: cls for cls in (VelocityClik, AccelerationClik, FixedBaseClik, FrozenArm)}
 ALGORITHMS = tuple(CONTROLLERS)
 
 

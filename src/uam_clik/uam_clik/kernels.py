@@ -61,6 +61,13 @@ def _solve(a, b):
 
 
 @jit
+def _manipulability(gram):
+    """w = sqrt(det(A A^T)) from the Gram matrix A A^T (0 where rounding makes det negative)."""
+    d = np.linalg.det(gram)
+    return math.sqrt(d) if d > 0.0 else 0.0
+
+
+@jit
 def robust_solve(a, b, threshold, damping):
     """Minimum-norm solution A^T (A A^T)^-1 b of A x = b, with the manipulability
     w = sqrt(det(A A^T)); damped least squares A^T (A A^T + lambda^2 I)^-1 b when w is
@@ -68,8 +75,7 @@ def robust_solve(a, b, threshold, damping):
     gram = a @ a.T
     if not np.isfinite(gram).all():
         return np.full(a.shape[1], np.nan), np.nan, True
-    d = np.linalg.det(gram)
-    w = math.sqrt(d) if d > 0.0 else 0.0
+    w = _manipulability(gram)
     singular = not w >= threshold
     if singular:
         gram = gram + damping ** 2 * np.eye(gram.shape[0])
@@ -139,3 +145,31 @@ def acceleration_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_d
     ddq = solution[3:].copy()
     q_new = q + dt * dq + 0.5 * dt ** 2 * ddq
     return q_new, dq + dt * ddq, ddq, error, _norm(error), w, singular, h, force, moment, velocity[:2].copy()
+
+
+@jit
+def fixed_base_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, v_des, a_des, q, dq, h,
+                    have_last, last_force, last_moment, last_velocity, gains, from_momentum, dt):
+    """Baseline, not in the paper: the CLIK of an arm on a fixed base, q_dot = J^+ (x_dot_e,des + K_P e),
+    J the arm's own Jacobian. It sees where the base is (x_e from the measured pose) but not that it
+    moves, nor that the arm moves it: no J_b, no H_b, no momentum. Integrated as the velocity level."""
+    h, ee, jb, jm, hb, hbm, cogs = _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force,
+                                          last_moment, last_velocity, gains[2], dt)
+    error = x_des - ee
+    dq_new, w, singular = robust_solve(jm, v_des + gains[0] * error, gains[3], gains[4])
+    force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
+    q_new = q + 0.5 * dt * (dq + dq_new)
+    return q_new, dq_new, (dq_new - dq) / dt, error, _norm(error), w, singular, h, force, moment, twist[:2].copy()
+
+
+@jit
+def frozen_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, v_des, a_des, q, dq, h,
+                have_last, last_force, last_moment, last_velocity, gains, from_momentum, dt):
+    """Baseline, not in the paper: the arm held at its start posture (q_dot = 0); only the hover
+    controller acts. The error and the arm's manipulability are reported as for the others."""
+    h, ee, jb, jm, hb, hbm, cogs = _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force,
+                                          last_moment, last_velocity, gains[2], dt)
+    error = x_des - ee
+    force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
+    return (q.copy(), np.zeros_like(dq), -dq / dt, error, _norm(error), _manipulability(jm @ jm.T), False, h, force,
+            moment, twist[:2].copy())

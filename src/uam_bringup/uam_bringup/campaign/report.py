@@ -146,19 +146,30 @@ def _save(fig: Any, path: Path) -> Path:
     return path
 
 
+def _numeric_keys(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
+    """The varied grid keys whose values are all numbers (not flags, not names)."""
+    varied = groups[0].varied if groups else frozenset()
+    return [key for key, values in spec.grid if key in varied and len(values) > 1
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)]
+
+
 def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> list[Path]:
-    """The threshold against each numeric varied key (polar for a direction), and the settling
-    time against the bisected value over every survived attempt."""
+    """The threshold against each numeric varied key (polar for a direction), one line per scenario
+    and value of the other varied keys, and the settling time against the bisected value over
+    every survived attempt."""
     import matplotlib.pyplot as plt
     assert spec.bisect is not None
     written = []
-    for key in sorted(groups[0].varied) if groups else ():
+    for key in _numeric_keys(spec, groups):
         polar = key.endswith('direction')
         fig = plt.figure(figsize=(5.5, 5) if polar else (7, 3.5))
         ax = fig.add_subplot(projection='polar' if polar else None)
-        for scenario in spec.scenarios:
-            rows = sorted(((dict(g.point)[key], g.column('threshold')) for g in groups if g.scenario == scenario),
-                          key=lambda item: item[0])
+        series: dict[str, list[Group]] = {}
+        for group in groups:
+            others = ', '.join(override(k, v) for k, v in group.point if k in group.varied and k != key)
+            series.setdefault(f'{group.scenario} ({others})' if others else group.scenario, []).append(group)
+        for label, members in series.items():
+            rows = sorted(((dict(g.point)[key], g.column('threshold')) for g in members), key=lambda item: item[0])
             x = np.array([value for value, _ in rows], dtype=float)
             median = np.array([np.nanmedian(v) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
             low = np.array([np.nanquantile(v, 0.05) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
@@ -168,11 +179,11 @@ def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) 
             median, low, high = (np.where(never, spec.bisect.high, a) for a in (median, low, high))
             if polar:
                 x, median, low, high, never = (np.append(a, a[0]) for a in (x, median, low, high, never))
-            line, = ax.plot(x, median, marker='o', label=f'{scenario}: median')
+            line, = ax.plot(x, median, marker='o', label=f'{label}: median')
             ax.fill_between(x, low, high, alpha=0.2, color=line.get_color())
             if never.any():
                 ax.plot(x[never], median[never], 'o', mfc='white', color=line.get_color(),
-                        label=f'{scenario}: none failed up to {spec.bisect.high:g}')
+                        label=f'{label}: none failed up to {spec.bisect.high:g}')
         ax.set_title(f'{spec.bisect.key} at which the run fails, against {key} (5-95 % band)', fontsize=9)
         if not polar:
             ax.set_xlabel(key)
@@ -230,9 +241,7 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> 
     written.append(_save(fig, folder / f'{spec.name}_error_band.png'))
     plt.close(fig)
 
-    for key, values in spec.grid:
-        if len(values) < 2 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
-            continue
+    for key in _numeric_keys(spec, groups):
         fig, ax = plt.subplots(figsize=(7, 3.5))
         for scenario in spec.scenarios:
             points = [(dict(g.point)[key], g) for g in groups if g.scenario == scenario]
