@@ -52,9 +52,9 @@ class RecorderNode(Node):
         self.counts = dict.fromkeys(contract.RECORDED, 0)
         self.failure: str | None = None
         self._next_step = dict.fromkeys(contract.LOCK_STEPPED, 0)
-        # Subscribed last, once the bag is open: the node goes straight on to spin, so the messages
-        # waiting in transient-local history are taken at once. A run of N steps has N + 1
-        # messages on every topic: every node answers every state.
+        # Subscribed last, once the bag is open. No publisher sends before these readers are matched
+        # (docs/architecture.md, "Start-up"). A run of N steps has N + 1 messages on every
+        # lock-stepped topic: every node answers every state.
         for topic in contract.RECORDED:
             self.create_subscription(message_class(topic), topic.name,
                                      lambda data, topic=topic: self._on_message(topic, data), GRAPH_QOS, raw=True)
