@@ -66,6 +66,6 @@ def test_public_fields_present():
                  'ee_velocity', 'cog_position', 'momentum']:
         assert name in fields
     assert set(uam_msg.ClikStatus.get_fields_and_field_types()) >= {
-        'header', 'algorithm', 'error', 'error_norm', 'manipulability', 'singular'}
+        'header', 'algorithm', 'error', 'error_norm', 'manipulability', 'arm_manipulability', 'singular'}
     assert set(uam_msg.Disturbance.get_fields_and_field_types()) >= {
         'header', 'wind_velocity', 'wind_force', 'ee_force'}

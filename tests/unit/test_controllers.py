@@ -8,7 +8,7 @@ import pytest
 from scipy.optimize import brentq
 
 from uam_clik.algorithms import ALGORITHMS, CONTROLLERS, make_clik
-from uam_clik.controller import ClikController
+from uam_clik.controller import ClikController, arm_threshold
 from uam_clik.momentum import known_wrench
 from uam_clik.params import ClikParams
 from uam_clik.singularity import manipulability, robust_solve
@@ -53,7 +53,8 @@ def test_acceleration_solution_satisfies_eqs_21_and_22(n):
         base_pose, q, twist, dq = random_state(rng, n)
         reference = (rng.normal(size=2), rng.normal(size=2), rng.normal(size=2))
         u1, u2 = 47.0 + rng.normal(), rng.normal()
-        clik = _controller('acceleration', params, q, dq, kp=100.0, kd=20.0)
+        # Random postures include near-singular ones: the exact solve is what is tested here.
+        clik = _controller('acceleration', params, q, dq, kp=100.0, kd=20.0, singular_threshold=0.0)
         out = clik.step((base_pose, twist), (u1, u2), reference)
 
         xi_dot = np.concatenate([twist, dq])
@@ -86,7 +87,7 @@ def test_velocity_solution_reproduces_the_commanded_ee_velocity(n):
         base_pose, q, _, _ = random_state(rng, n)
         momentum = rng.normal(size=3)
         v_des = rng.normal(size=2)
-        clik = _controller('velocity', params, q, np.zeros(n), kp=0.0)
+        clik = _controller('velocity', params, q, np.zeros(n), kp=0.0, singular_threshold=0.0)
         clik.h = momentum.copy()
         out = clik.step((base_pose, np.zeros(3)), (47.0, 0.0), (np.zeros(2), v_des, np.zeros(2)))
         h = dyn.mass_matrix(params, base_pose, q)
@@ -123,37 +124,41 @@ def _singular_configuration(params):
     return np.array([-1.3, brentq(det_jgen, -0.6, 0.6, xtol=1e-15)])
 
 
-@pytest.mark.parametrize('algorithm', ['velocity', 'acceleration'])
-def test_singular_configuration_switches_to_damped_least_squares(algorithm):
+@pytest.mark.parametrize('algorithm', ALGORITHMS)
+def test_one_singularity_measure_for_every_algorithm(algorithm):
+    # The arm's own manipulability sqrt(det(J J^T)) = l1 l2 |sin q2| for two links, against one
+    # threshold, 0.05 (L/2)^2: |sin q2| < 0.05. At the configuration where J_gen loses rank (the
+    # velocity level's inverse would blow up), every algorithm flags the step and stays finite.
     params = params_for(2)
+    lengths = params.arm.lengths
     q = _singular_configuration(params)
     clik = _controller(algorithm, params, q, np.zeros(2), kp=100.0, kd=20.0)
     reference = (snapshot(params, np.zeros(3), q).ee + np.array([0.01, 0.0]), np.array([0.1, 0.0]), np.zeros(2))
     out = clik.step((np.zeros(3), np.zeros(3)), (47.088, 0.0), reference)
-    # sqrt(det(A A^T)) of the 5x5 stacked matrix bottoms out at rounding (~1e-7), far below
-    # the thresholds (1e-3, 1e-2).
-    assert out.singular and out.manipulability < 1e-3 * ClikParams(algorithm=algorithm).threshold
-    assert np.all(np.isfinite(out.dq)) and np.all(np.isfinite(out.ddq))
+    assert out.arm_manipulability == pytest.approx(lengths[0] * lengths[1] * abs(np.sin(q[1])), rel=1e-12)
+    assert out.arm_manipulability < arm_threshold(ClikParams(), params) == 0.05 * (sum(lengths) / 2) ** 2
+    assert out.singular and np.all(np.isfinite(out.dq)) and np.all(np.isfinite(out.ddq))
     # Away from the singularity the same controller uses the plain inverse.
     regular = _controller(algorithm, params, np.array([-1.3, -1.1]), np.zeros(2)).step(
         (np.zeros(3), np.zeros(3)), (47.088, 0.0), reference)
-    assert not regular.singular
+    assert not regular.singular and regular.arm_manipulability == pytest.approx(
+        lengths[0] * lengths[1] * abs(np.sin(-1.1)), rel=1e-12)
 
 
 def test_robust_solve():
     a = np.array([[1.0, 2.0], [2.0, 4.0]])
     b = np.array([1.0, 0.0])
-    solution = robust_solve(a, b, threshold=1e-6, damping=0.1)
-    assert solution.singular and solution.manipulability == 0.0 and np.all(np.isfinite(solution.x))
+    solution = robust_solve(a, b, damped=True, damping=0.1)
+    assert solution.manipulability == 0.0 and np.all(np.isfinite(solution.x))
     np.testing.assert_allclose(solution.x, a.T @ np.linalg.solve(a @ a.T + 0.01 * np.eye(2), b))
     square = np.array([[2.0, 1.0], [0.5, 3.0]])
-    regular = robust_solve(square, b, threshold=1e-6, damping=0.1)
+    regular = robust_solve(square, b, damped=False, damping=0.1)
     np.testing.assert_allclose(regular.x, np.linalg.solve(square, b), atol=1e-14)
     assert manipulability(square) == pytest.approx(abs(np.linalg.det(square)))
     wide = np.array([[1.0, 0.0, 1.0], [0.0, 1.0, 1.0]])
-    np.testing.assert_allclose(robust_solve(wide, b, 1e-6, 0.1).x, np.linalg.pinv(wide) @ b, atol=1e-14)
-    nan = robust_solve(np.full((2, 2), np.nan), b, 1e-6, 0.1)
-    assert nan.singular
+    np.testing.assert_allclose(robust_solve(wide, b, False, 0.1).x, np.linalg.pinv(wide) @ b, atol=1e-14)
+    nan = robust_solve(np.full((2, 2), np.nan), b, False, 0.1)
+    assert np.all(np.isnan(nan.x)) and np.isnan(nan.manipulability)
 
 
 @pytest.mark.parametrize('n', [2, 3])
@@ -165,7 +170,7 @@ def test_the_fixed_base_baseline_inverts_the_arm_jacobian_alone(n):
     for _ in range(5):
         base_pose, q, _, _ = random_state(rng, n)
         x_des, v_des = rng.normal(size=2) * 0.1, rng.normal(size=2)
-        clik = _controller('fixed_base', params, q, np.zeros(n), kp=50.0)
+        clik = _controller('fixed_base', params, q, np.zeros(n), kp=50.0, singular_threshold=0.0)
         clik.h = rng.normal(size=3)
         out = clik.step((base_pose, rng.normal(size=3)), (47.0, 0.0), (x_des, v_des, np.zeros(2)))
         error = x_des - kin.configuration(params, base_pose, q).ee
@@ -191,8 +196,7 @@ def test_the_frozen_baseline_holds_the_start_posture():
 def test_one_registry_names_the_algorithms():
     assert ALGORITHMS == tuple(CONTROLLERS) == ('velocity', 'acceleration', 'fixed_base', 'frozen')
     for name, cls in CONTROLLERS.items():
-        assert issubclass(cls, ClikController) and cls.algorithm == name and cls.default_threshold >= 0
-        assert ClikParams(algorithm=name).threshold == cls.default_threshold
+        assert issubclass(cls, ClikController) and cls.algorithm == name
     with pytest.raises(ParameterError, match="clik.algorithm: 'jerk' is not one of velocity, acceleration, "
                                              "fixed_base, frozen"):
         ClikParams(algorithm='jerk')

@@ -56,7 +56,7 @@ def synthetic_topics(error: np.ndarray, singular_from: int | None = None):
         'uam/joint_command': {'step': steps, 'q': np.zeros((n, 2)), 'dq': np.zeros((n, 2)), 'ddq': np.zeros((n, 2))},
         'uam/ee_reference': {'step': steps, 'position': zeros2, 'velocity': zeros2, 'acceleration': zeros2},
         'uam/clik_status': {'step': steps, 'error': ee, 'error_norm': error, 'manipulability': np.ones(n),
-                             'singular': singular},
+                             'arm_manipulability': np.full(n, 0.05), 'singular': singular},
     }
 
 

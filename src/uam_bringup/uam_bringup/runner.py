@@ -27,6 +27,7 @@ from uam_bringup.scenario import Scenario
 from uam_bringup.scoring.bag_reader import Recording
 from uam_bringup.scoring.metrics import Topics
 from uam_clik.algorithms import make_clik
+from uam_clik.controller import arm_threshold
 from uam_clik.trajectory import Trajectory
 from uam_sim import topics as contract
 from uam_sim.control.pid_hover import PidHover
@@ -139,8 +140,9 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
     end = simulation.time
     reasons = []
     if first_singular is not None:
-        reasons.append(f'arm singular from t = {first_singular:.3f} s ({singular_steps} steps with manipulability '
-                       f'below {scenario.clik.threshold:g}; damped least squares used)')
+        threshold = arm_threshold(scenario.clik, scenario.plant)
+        reasons.append(f'arm singular from t = {first_singular:.3f} s ({singular_steps} steps with the arm\'s '
+                       f'manipulability below {threshold:.3g} m^2; damped least squares used)')
     if failure:
         reasons.append(f'{failure} at t = {end:.3f} s')
     verdict = Verdict(not reasons, '; '.join(reasons) or 'completed', end, first_singular, singular_steps)

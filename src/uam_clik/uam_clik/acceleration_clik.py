@@ -27,7 +27,6 @@ from uam_sim.sensors.noise import BaseState
 
 class AccelerationClik(ClikController):
     algorithm = 'acceleration'
-    default_threshold = 1e-2     # about 2 % of w(Eq 23's matrix) = 0.72 at the paper's start posture
 
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
         return self._run(kernels.acceleration_step, measured, thrust, reference)

@@ -18,7 +18,6 @@ from uam_sim.sensors.noise import BaseState
 
 class FixedBaseClik(ClikController):
     algorithm = 'fixed_base'
-    default_threshold = 1e-3     # about 2 % of w(J) = sqrt(det(J J^T)) at the paper's start posture
 
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
         return self._run(kernels.fixed_base_step, measured, thrust, reference)
@@ -26,7 +25,6 @@ class FixedBaseClik(ClikController):
 
 class FrozenArm(ClikController):
     algorithm = 'frozen'
-    default_threshold = 0.0      # it inverts nothing, so it is never singular
 
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
         return self._run(kernels.frozen_step, measured, thrust, reference)

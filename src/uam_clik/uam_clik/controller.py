@@ -35,15 +35,22 @@ class ClikOutput:
     ddq: np.ndarray               # joint accelerations over the step [rad/s^2]
     error: np.ndarray             # x_e,des - x_e as the controller sees it [m]
     error_norm: float             # ||error|| [m]
-    manipulability: float         # of the matrix it inverts
-    singular: bool                # damped least squares was used
+    manipulability: float         # sqrt(det(A A^T)) of the matrix A it inverts
+    arm_manipulability: float     # sqrt(det(J J^T)) of the arm's own Jacobian [m^2]: the singularity measure
+    singular: bool                # arm_manipulability below the threshold: damped least squares used
+
+
+def arm_threshold(params: ClikParams, model: UamParams) -> float:
+    """The arm's manipulability [m^2] below which it is singular: clik.singular_threshold of
+    (L/2)^2, L the arm's reach. For two links of L/2, w = (L/2)^2 |sin q2|, so the default 0.05
+    flags the elbow within 2.9 degrees of straight or folded (docs/controllers.md)."""
+    return params.singular_threshold * (sum(model.arm.lengths) / 2) ** 2
 
 
 class ClikController(abc.ABC):
     """A CLIK algorithm: `step` once per control step, in step order."""
 
     algorithm: ClassVar[str]              # its name in clik.algorithm
-    default_threshold: ClassVar[float]    # manipulability of its inverted matrix below which it is singular
 
     def __init__(self, params: ClikParams, model: UamParams, gravity_model: UamParams, q0: np.ndarray,
                  dt: float) -> None:
@@ -53,7 +60,8 @@ class ClikController(abc.ABC):
         self.dq = np.zeros_like(self.q)
         self.h = np.zeros(3)                  # the momentum of Eq 14: (p_x, p_z, K about the base CoG)
         self._model, self._gravity = chain(model), chain(gravity_model)
-        self._gains = np.array([params.kp, params.kd, params.momentum_gain, params.threshold, params.damping])
+        self._gains = np.array([params.kp, params.kd, params.momentum_gain, arm_threshold(params, model),
+                                params.damping])
         # The known wrench and base velocity of the last step, for this step's Eq 14.
         self._last: tuple[np.ndarray, float, np.ndarray] | None = None
 
@@ -67,11 +75,11 @@ class ClikController(abc.ABC):
         """One step of the algorithm's compiled `kernel` (uam_clik.kernels); keeps its state."""
         floats = np.float64
         force, moment, velocity = self._last or (np.zeros(2), 0.0, np.zeros(2))
-        q, dq, ddq, error, error_norm, w, singular, h, force, moment, velocity = kernel(
+        q, dq, ddq, error, error_norm, w, w_arm, singular, h, force, moment, velocity = kernel(
             self._model.base, self._model.links, self._gravity.base, self._gravity.links,
             np.asarray(measured[0], floats), np.asarray(measured[1], floats), float(thrust[0]), float(thrust[1]),
             np.asarray(reference[0], floats), np.asarray(reference[1], floats), np.asarray(reference[2], floats),
             self.q, self.dq, self.h, self._last is not None, force, moment, velocity, self._gains,
             self.params.base_velocity == 'momentum', self.dt)
         self.q, self.dq, self.h, self._last = q, dq, h, (force, float(moment), velocity)
-        return ClikOutput(q, dq, ddq, error, error_norm, float(w), bool(singular))
+        return ClikOutput(q, dq, ddq, error, error_norm, float(w), float(w_arm), bool(singular))

@@ -5,7 +5,9 @@ Every equation is here once; the controller classes (velocity_clik.py,
 acceleration_clik.py, controller.py) hold the state between steps and document the
 algorithms, momentum.py and singularity.py are the typed entry points of the pieces.
 Model parameters are the (base, links) arrays of uam_sim.model.newton_euler.chain;
-`gains` = (K_P, K_D, momentum gain, singular threshold, damping).
+`gains` = (K_P, K_D, momentum gain, singular threshold [m^2] on the arm's manipulability, damping).
+Every algorithm returns (q, q_dot, q_ddot, error, |error|, w of the matrix it inverts, w_arm,
+singular, h, known force, known moment, base velocity).
 """
 
 from __future__ import annotations
@@ -68,18 +70,28 @@ def _manipulability(gram):
 
 
 @jit
-def robust_solve(a, b, threshold, damping):
+def arm_singular(jm, threshold):
+    """(w_arm, singular): the manipulability sqrt(det(J J^T)) of the arm's own Jacobian, and whether
+    it is below the threshold (or not a number): the one singularity measure of every algorithm."""
+    gram = jm @ jm.T
+    if not np.isfinite(gram).all():
+        return np.nan, True
+    w = _manipulability(gram)
+    return w, not w >= threshold
+
+
+@jit
+def robust_solve(a, b, damped, damping):
     """Minimum-norm solution A^T (A A^T)^-1 b of A x = b, with the manipulability
-    w = sqrt(det(A A^T)); damped least squares A^T (A A^T + lambda^2 I)^-1 b when w is
-    below the threshold (or not a number). Returns (x, w, singular)."""
+    w = sqrt(det(A A^T)); damped least squares A^T (A A^T + lambda^2 I)^-1 b when `damped`
+    (the arm singular). Returns (x, w)."""
     gram = a @ a.T
     if not np.isfinite(gram).all():
-        return np.full(a.shape[1], np.nan), np.nan, True
+        return np.full(a.shape[1], np.nan), np.nan
     w = _manipulability(gram)
-    singular = not w >= threshold
-    if singular:
+    if damped:
         gram = gram + damping ** 2 * np.eye(gram.shape[0])
-    return a.T @ np.linalg.solve(gram, b), w, singular
+    return a.T @ np.linalg.solve(gram, b), w
 
 
 @jit
@@ -111,11 +123,12 @@ def velocity_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, 
     j_gen = jm - jb @ np.ascontiguousarray(hb_inv[:, :n])
     error = x_des - ee
     rhs = v_des - jb @ np.ascontiguousarray(hb_inv[:, n]) + gains[0] * error
-    dq_new, w, singular = robust_solve(j_gen, rhs, gains[3], gains[4])
+    w_arm, singular = arm_singular(jm, gains[3])
+    dq_new, w = robust_solve(j_gen, rhs, singular, gains[4])
     ddq = (dq_new - dq) / dt
     force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
     q_new = q + 0.5 * dt * (dq + dq_new)
-    return q_new, dq_new, ddq, error, _norm(error), w, singular, h, force, moment, twist[:2].copy()
+    return q_new, dq_new, ddq, error, _norm(error), w, w_arm, singular, h, force, moment, twist[:2].copy()
 
 
 @jit
@@ -141,10 +154,12 @@ def acceleration_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_d
     z2 = a_des - ee_acc0 + gains[0] * error + gains[1] * error_rate
     stacked = np.empty((5, 3 + n))
     stacked[:3, :3], stacked[:3, 3:], stacked[3:, :3], stacked[3:, 3:] = hb, hbm, jb, jm
-    solution, w, singular = robust_solve(stacked, np.concatenate((h_dot - h_dot0, z2)), gains[3], gains[4])
+    w_arm, singular = arm_singular(jm, gains[3])
+    solution, w = robust_solve(stacked, np.concatenate((h_dot - h_dot0, z2)), singular, gains[4])
     ddq = solution[3:].copy()
     q_new = q + dt * dq + 0.5 * dt ** 2 * ddq
-    return q_new, dq + dt * ddq, ddq, error, _norm(error), w, singular, h, force, moment, velocity[:2].copy()
+    return (q_new, dq + dt * ddq, ddq, error, _norm(error), w, w_arm, singular, h, force, moment,
+            velocity[:2].copy())
 
 
 @jit
@@ -156,10 +171,12 @@ def fixed_base_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des
     h, ee, jb, jm, hb, hbm, cogs = _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force,
                                           last_moment, last_velocity, gains[2], dt)
     error = x_des - ee
-    dq_new, w, singular = robust_solve(jm, v_des + gains[0] * error, gains[3], gains[4])
+    w_arm, singular = arm_singular(jm, gains[3])
+    dq_new, w = robust_solve(jm, v_des + gains[0] * error, singular, gains[4])
     force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
     q_new = q + 0.5 * dt * (dq + dq_new)
-    return q_new, dq_new, (dq_new - dq) / dt, error, _norm(error), w, singular, h, force, moment, twist[:2].copy()
+    return (q_new, dq_new, (dq_new - dq) / dt, error, _norm(error), w, w_arm, singular, h, force, moment,
+            twist[:2].copy())
 
 
 @jit
@@ -170,6 +187,7 @@ def frozen_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, v_
     h, ee, jb, jm, hb, hbm, cogs = _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force,
                                           last_moment, last_velocity, gains[2], dt)
     error = x_des - ee
+    w_arm, singular = arm_singular(jm, gains[3])
     force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
-    return (q.copy(), np.zeros_like(dq), -dq / dt, error, _norm(error), _manipulability(jm @ jm.T), False, h, force,
-            moment, twist[:2].copy())
+    return (q.copy(), np.zeros_like(dq), -dq / dt, error, _norm(error), w_arm, w_arm, singular, h, force, moment,
+            twist[:2].copy())

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from uam_clik.algorithms import ALGORITHMS, CONTROLLERS
+from uam_clik.algorithms import ALGORITHMS
 from uam_sim.params import ParameterError, check_number
 
 GRAVITY_MASSES = ('true', 'model')
@@ -26,8 +26,8 @@ class ClikParams:
     base_velocity: str = 'measured'      # acceleration level: measured, or Eq 26 from the momentum
     momentum_gain: float = 0.0           # [1/s] pull of the propagated momentum toward Eq 6 with the
                                          # measured base velocity; 0 is the paper's pure propagation
-    singular_threshold: float = 0.0      # manipulability below which damped least squares takes over;
-                                         # 0: the algorithm's own default
+    singular_threshold: float = 0.05     # the arm is singular below this share of (L/2)^2 in its own
+                                         # manipulability sqrt(det(J J^T)) (controller.arm_threshold)
     damping: float = 0.01                # lambda of damped least squares
 
     def __post_init__(self) -> None:
@@ -37,10 +37,5 @@ class ClikParams:
         check_number('clik.kp', self.kp, 0.0, 1e6)
         check_number('clik.kd', self.kd, 0.0, 1e6)
         check_number('clik.momentum_gain', self.momentum_gain, 0.0, 1e3)
-        check_number('clik.singular_threshold', self.singular_threshold, 0.0, 1e3)
+        check_number('clik.singular_threshold', self.singular_threshold, 0.0, 1.0)
         check_number('clik.damping', self.damping, 0.0, 1e3, low_open=True)
-
-    @property
-    def threshold(self) -> float:
-        """The singularity threshold in force."""
-        return self.singular_threshold or CONTROLLERS[self.algorithm].default_threshold

@@ -3,9 +3,10 @@
 The paper inverts (or pseudo-inverts, for a redundant arm) J_gen or the stacked
 matrix of Eq 23. For a full-row-rank A (m x k, m <= k) the minimum-norm solution is
 A^T (A A^T)^-1 b, which for a square A is A^-1 b. Its manipulability
-w = sqrt(det(A A^T)) measures how far A is from losing rank. Below a threshold
-the solve switches to damped least squares, A^T (A A^T + lambda^2 I)^-1 b, which
-stays finite at the singularity itself, and the step is flagged singular.
+w = sqrt(det(A A^T)) measures how far A is from losing rank. Every algorithm judges the
+arm by one measure, the manipulability of the arm's own Jacobian J: below the threshold
+(controller.arm_threshold) the step is flagged singular and the solve switches to damped
+least squares, A^T (A A^T + lambda^2 I)^-1 b, which stays finite at the singularity itself.
 """
 
 from __future__ import annotations
@@ -26,11 +27,11 @@ class Solution:
 
 def manipulability(a: np.ndarray) -> float:
     """sqrt(det(A A^T)), zero for a rank-deficient A."""
-    return robust_solve(a, np.zeros(len(a)), 0.0, 1.0).manipulability
+    return robust_solve(a, np.zeros(len(a)), False, 1.0).manipulability
 
 
-def robust_solve(a: np.ndarray, b: np.ndarray, threshold: float, damping: float) -> Solution:
-    """Minimum-norm solution of A x = b; damped least squares when w(A) < threshold (kernels.robust_solve)."""
-    x, w, singular = kernels.robust_solve(np.ascontiguousarray(a, dtype=np.float64),
-                                          np.asarray(b, dtype=np.float64), float(threshold), float(damping))
-    return Solution(x, float(w), bool(singular))
+def robust_solve(a: np.ndarray, b: np.ndarray, damped: bool, damping: float) -> Solution:
+    """Minimum-norm solution of A x = b, damped least squares when `damped` (kernels.robust_solve)."""
+    x, w = kernels.robust_solve(np.ascontiguousarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64),
+                                bool(damped), float(damping))
+    return Solution(x, float(w), bool(damped))

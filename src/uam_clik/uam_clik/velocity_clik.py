@@ -27,7 +27,6 @@ from uam_sim.sensors.noise import BaseState
 
 class VelocityClik(ClikController):
     algorithm = 'velocity'
-    default_threshold = 1e-3     # about 2 % of w(J_gen) = 0.045 at the paper's start posture
 
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
         return self._run(kernels.velocity_step, measured, thrust, reference)

@@ -63,7 +63,7 @@ JOINT_COMMAND = Topic('uam/joint_command', 'uam_interfaces/msg/JointCommand', ('
 EE_REFERENCE = Topic('uam/ee_reference', 'uam_interfaces/msg/EndEffectorReference',
                      ('position', 'velocity', 'acceleration'))
 CLIK_STATUS = Topic('uam/clik_status', 'uam_interfaces/msg/ClikStatus',
-                    ('error', 'error_norm', 'manipulability', 'singular'), extra=('algorithm',))
+                    ('error', 'error_norm', 'manipulability', 'arm_manipulability', 'singular'), extra=('algorithm',))
 IMPULSE = Topic('uam/impulse', 'uam_interfaces/msg/ImpulseRequest')
 # An impulse the plant took from IMPULSE while running, as it applies it: stamped with the step
 # at which it took it, `start` the time from which it acts. With the scenario's own impulses it

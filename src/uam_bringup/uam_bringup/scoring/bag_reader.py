@@ -185,7 +185,8 @@ def _decode(store: Typestore, raw: dict[contract.Topic, list[tuple[int, bytes]]]
             message = store.deserialize_cdr(data, types[topic])
             steps.append(int(round(timestamp / dt_ns)))
             for name in topic.fields:
-                columns[name].append(getattr(message, name))
+                # A bag of an older message definition lacks the fields added since: NaN.
+                columns[name].append(getattr(message, name, np.nan))
         topics[topic.name] = {'step': np.array(steps, dtype=int),
                               **{name: np.array(values) for name, values in columns.items()}}
     return topics
