@@ -36,11 +36,12 @@ class PidHoverNode(Node):
         dt_ns = dt_nanoseconds(self.dt)
         declare_initial(self)
         declare_section(self, PidGains, 'pid')
-        self.input = self.get_parameter('input_topic').value
-        if self.input not in INPUTS:
-            raise ParameterError(f"input_topic: {self.input!r} is not one of {', '.join(INPUTS)}")
+        name = self.get_parameter('input_topic').value
+        if name not in INPUTS:
+            raise ParameterError(f"input_topic: {name!r} is not one of {', '.join(INPUTS)}")
+        self.input = INPUTS[name]
         # A state out of step ends the node (nodes/step_inputs.py): it would corrupt the integrals.
-        self.states = StepInputs((INPUTS[self.input],), dt_ns)
+        self.states = StepInputs((self.input,), dt_ns)
         # The publisher before the slow set-up (the posture): discovery runs meanwhile.
         self.message = message_class(contract.THRUST)
         self.publisher = self.create_publisher(self.message, contract.THRUST.name, GRAPH_QOS)
@@ -52,10 +53,10 @@ class PidHoverNode(Node):
                             x_ref=float(initial.base_pose[0]))
 
     def _subscribe(self) -> None:
-        self.create_subscription(message_class(self.states.topics[0]), self.input, self._on_state, GRAPH_QOS)
+        self.create_subscription(message_class(self.input), self.input.name, self._on_state, GRAPH_QOS)
 
     def _on_state(self, state) -> None:
-        self.states.add(self.states.topics[0], state)   # one input: the step is complete at once
+        self.states.add(self.input, state)   # one input: the step is complete at once
         self.states.take()
         thrust = self.pid.update(state.base_pose, state.base_twist, self.dt)
         message = fill(self.message(), contract.values(contract.THRUST, thrust))
