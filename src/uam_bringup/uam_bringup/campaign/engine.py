@@ -51,6 +51,8 @@ def default_workers() -> int:
 
 def connect(workers: int | None, scheduler: str | None) -> Client:
     """A client of a new LocalCluster, or of the scheduler at `scheduler` (tcp://HOST:PORT)."""
+    if scheduler and workers:
+        raise ParameterError('--workers: a scheduler has the workers started for it; give --workers or --scheduler')
     if scheduler:
         try:
             return Client(scheduler, timeout=CONNECT_TIMEOUT_S)
