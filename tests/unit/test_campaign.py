@@ -119,6 +119,9 @@ def test_bad_command_lines_give_one_line_and_start_nothing(tmp_path):
     assert 'uam: --scheduler: cannot reach tcp://127.0.0.1:9 within 10 s' in result.stderr
     assert time.monotonic() - start < 60
     assert not (tmp_path / 'out').exists()
+    result = uam('campaign', str(good), '--out', str(tmp_path / 'out'), '--scheduler', 'tcp://127.0.0.1:9',
+                 '--workers', '2')
+    assert result.returncode == 2 and 'uam: --workers: a scheduler has the workers started for it' in result.stderr
 
 
 # --- the journal and resume --------------------------------------------------------------------
