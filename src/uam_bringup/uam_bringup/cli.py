@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import signal
 import subprocess
@@ -108,8 +109,6 @@ def run(args: argparse.Namespace) -> int:
 def replayed(args: argparse.Namespace) -> Scenario:
     """The scenario of a recorded run, with every impulse it had, live ones included: the bag alone
     gives the run again, to the last bit."""
-    import dataclasses
-
     from uam_bringup.scoring.bag_reader import BagError, read_recording
     if args.scenario or args.set or args.seed is not None or args.algorithm:
         raise ParameterError('--replay: the bag gives the whole run; no SCENARIO, --set, --seed or --algorithm')
