@@ -27,7 +27,7 @@ import dataclasses
 import itertools
 import json
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -233,8 +233,3 @@ def plan(spec: CampaignSpec, scenario_files: Mapping[str, Path]) -> list[Planned
                 runs.append(PlannedRun(f'{name}/{index}/{r}', name, point, r, seed, {**data, 'seed': seed},
                                        spec.trace_every, spec.bisect))
     return runs
-
-
-def grid_value_columns(keys: Sequence[str]) -> list[str]:
-    """The result columns holding the varied keys' values."""
-    return [f'set.{key}' for key in keys]
