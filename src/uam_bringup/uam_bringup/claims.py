@@ -63,7 +63,8 @@ def _mm(x: float) -> str:
     return f'{x * 1e3:.2f} mm'
 
 
-def _worst(score: Score) -> float:
+def worst_error(score: Score) -> float:
+    """[m] the larger of the path's and the hold's maximum error: the figure the claims speak of."""
     return max(score.phases['path'].max, score.phases['hold'].max)
 
 
@@ -73,15 +74,15 @@ def judge(claim: Claim, score: Score, others: Mapping[str, Score] | None = None)
     path, hold = score.phases['path'], score.phases['hold']
     failed, partly, evidence = False, False, []
     if claim.min_error is not None:
-        failed |= not (_worst(score) > claim.min_error and hold.max > path.max)
+        failed |= not (worst_error(score) > claim.min_error and hold.max > path.max)
         evidence.append(f'max {_mm(path.max)} on the path, {_mm(hold.max)} in the hold: the error grows')
     if claim.min_fraction_under is not None:
         failed |= not path.fraction_under > claim.min_fraction_under
         evidence.append(f'{path.fraction_under:.1%} of the path under {score.threshold * 1e3:g} mm, '
                         f'max {_mm(path.max)}, rms {_mm(path.rmse)}')
     if claim.max_error is not None:
-        failed |= not _worst(score) < claim.max_error
-        evidence.append(f'max {_mm(_worst(score))}')
+        failed |= not worst_error(score) < claim.max_error
+        evidence.append(f'max {_mm(worst_error(score))}')
     if claim.settles_within is not None:
         impulse = score.impulses[0] if score.impulses else None
         if impulse is None or impulse.settling_time is None:
@@ -95,8 +96,8 @@ def judge(claim: Claim, score: Score, others: Mapping[str, Score] | None = None)
                             f'after the impulse (paper: {claim.settles_within:g} s)'
                             + (': settles, but slower' if slower else ''))
     if claim.larger_than is not None and claim.larger_than in others:
-        other = _worst(others[claim.larger_than])
-        partly |= not _worst(score) > other
+        other = worst_error(others[claim.larger_than])
+        partly |= not worst_error(score) > other
         evidence.append(f'{claim.larger_than}: max {_mm(other)}')
     if claim.compare_with is not None and claim.compare_with in others:
         compared = others[claim.compare_with].phases['path']

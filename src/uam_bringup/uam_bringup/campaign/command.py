@@ -14,10 +14,10 @@ from distributed import Client
 from uam_bringup.campaign import report
 from uam_bringup.campaign.engine import ClusterLost, connect, execute
 from uam_bringup.campaign.results import SPEC, Journal, check_folder, load_rows, write_tables
-from uam_bringup.campaign.spec import CampaignSpec, PlannedRun, load_spec, plan, spec_from_mapping
+from uam_bringup.campaign.spec import PlannedRun, load_spec, plan
 from uam_bringup.campaign.task import Row
 from uam_bringup.report import write_section
-from uam_bringup.scenario import load_scenario, load_scenario_data
+from uam_bringup.scenario import load_scenario
 from uam_sim.params import ParameterError
 
 
@@ -82,12 +82,13 @@ def check_graph_sample(runs: list[PlannedRun], rows: list[Row], count: int, fold
         bag = folder / 'graph' / run.run_id.replace('/', '_')
         if bag.exists():
             raise ParameterError(f'--graph-sample: {bag} exists; remove {bag.parent} to check the sample again')
-        result = run_graph(run.build(), bag, bag.with_name(bag.name + '.logs'), root)
+        scenario = run.build()
+        result = run_graph(scenario, bag, bag.with_name(bag.name + '.logs'), root)
         if not result.completed:
             print(f'uam campaign: graph run {run.run_id} failed: {result.reason}', file=sys.stderr)
             failed += 1
             continue
-        graph = judged(run, score_recording(read_recording(bag)))
+        graph = judged(scenario.claim, score_recording(read_recording(bag)))
         differ = [key for key, value in graph.items() if not _same(value, by_id[run.run_id].get(key))]
         print(f'uam campaign: graph run {run.run_id}: ' + (f'DIFFERS in {", ".join(differ)}' if differ else
                                                          'equals the in-process run'), flush=True)
@@ -106,7 +107,7 @@ def report_campaign(folder: Path, markdown_out: Path | None, figures: Path | Non
     rows = load_rows(folder)
     if not (folder / SPEC).exists():
         raise ParameterError(f'{folder}: no {SPEC}; not a campaign results folder')
-    spec: CampaignSpec = spec_from_mapping(load_scenario_data(folder / SPEC))
+    spec = load_spec(folder / SPEC)
     write_tables(folder, rows)
     claims = {name: load_scenario(scenario_path(name)).claim.text for name in spec.scenarios}
     written = report.write_figures(spec, report.groups_of(spec, rows), figures or folder / 'figures') if rows else []

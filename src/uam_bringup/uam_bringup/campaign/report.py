@@ -51,10 +51,21 @@ class Group:
         return [row for row in self.rows if row['status'] != 'error']
 
     def column(self, name: str) -> np.ndarray:
-        return np.array([np.nan if row.get(name) is None else row[name] for row in self.results], dtype=float)
+        return np.array([_number(row, name) for row in self.results], dtype=float)
 
     def by_realization(self, name: str) -> dict[int, float]:
-        return {row['realization']: np.nan if row.get(name) is None else row[name] for row in self.results}
+        return {row['realization']: _number(row, name) for row in self.results}
+
+
+def _number(row: Row, name: str) -> float:
+    """A row's figure, NaN where the row has none (a search that never failed, a run never settled)."""
+    value = row.get(name)
+    return np.nan if value is None else value
+
+
+def _nan_quantile(values: np.ndarray, q: float) -> float:
+    """The q-quantile of the finite values, NaN when there are none."""
+    return float(np.nanquantile(values, q)) if np.any(np.isfinite(values)) else np.nan
 
 
 def groups_of(spec: CampaignSpec, rows: Sequence[Row]) -> list[Group]:
@@ -171,9 +182,7 @@ def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) 
         for label, members in series.items():
             rows = sorted(((dict(g.point)[key], g.column('threshold')) for g in members), key=lambda item: item[0])
             x = np.array([value for value, _ in rows], dtype=float)
-            median = np.array([np.nanmedian(v) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
-            low = np.array([np.nanquantile(v, 0.05) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
-            high = np.array([np.nanquantile(v, 0.95) if np.any(np.isfinite(v)) else np.nan for _, v in rows])
+            median, low, high = (np.array([_nan_quantile(v, q) for _, v in rows]) for q in (0.5, 0.05, 0.95))
             # A point where no run failed is drawn at the search's upper end, hollow: "at least this".
             never = np.isnan(median)
             median, low, high = (np.where(never, spec.bisect.high, a) for a in (median, low, high))

@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from uam_bringup.campaign.spec import Bisection, PlannedRun, override
-from uam_bringup.claims import holds, judge
+from uam_bringup.claims import Claim, holds, judge, worst_error
 from uam_bringup.runner import RunRecord, run_scenario
 from uam_bringup.scenario import Scenario
 from uam_bringup.scoring.metrics import ee_error
@@ -34,13 +34,10 @@ def identity(run: PlannedRun) -> Row:
     return row
 
 
-def judged(run: PlannedRun, score: Score) -> Row:
+def judged(claim: Claim, score: Score) -> Row:
     """The score's figures and the claim's verdict on it."""
-    claim = run.build().claim
-    worst = max(score.phases['path'].max, score.phases['hold'].max) if 'path' in score.phases else \
-        score.phases['whole'].max
     return {'status': score.status, 'verdict': score.verdict, 'claim': judge(claim, score)[0],
-            'claim_holds': holds(claim, score), 'max_error': worst, **score.figures()}
+            'claim_holds': holds(claim, score), 'max_error': worst_error(score), **score.figures()}
 
 
 def error_row(run: PlannedRun, reason: str) -> Row:
@@ -65,7 +62,7 @@ def run_one(run: PlannedRun) -> Row:
     record, score = _simulate(run.build())
     _, e = ee_error(record.topics)
     every = max(1, round(run.trace_every / record.scenario.dt))
-    return {**identity(run), **judged(run, score), 'error': '',
+    return {**identity(run), **judged(record.scenario.claim, score), 'error': '',
             'first_singular_time': record.verdict.first_singular_time, 'singular_steps': record.verdict.singular_steps,
             'wall_time': time.perf_counter() - start, 'worker': _where(),
             'trace_dt': every * record.scenario.dt, 'trace': np.asarray(e[::every], dtype=float).tolist()}

@@ -62,20 +62,17 @@ class RecorderNode(Node):
 
     def _on_message(self, topic: contract.Topic, data: bytes) -> None:
         stamp = header_stamp_ns(data)
-        if topic in contract.EVENTS:
-            self.bag.write(self.names[topic], stamp, data)
-            self.counts[topic] += 1
-            return
-        step = stamp // self.dt_ns
-        expected = self._next_step[topic]
-        if step != expected:
-            # Outside the lock-step the recorder can fall behind; it never goes on with a hole.
-            what = (f'{step - expected} messages lost, or this one is not from the graph' if step > expected
-                    else 'a repeated or out-of-order message')
-            self.failure = f'{topic.name}: step {step} arrived where step {expected} was due ({what})'
-            self.get_logger().error(self.failure)
-            return
-        self._next_step[topic] = step + 1
+        if topic not in contract.EVENTS:
+            step = stamp // self.dt_ns
+            expected = self._next_step[topic]
+            if step != expected:
+                # Outside the lock-step the recorder can fall behind; it never goes on with a hole.
+                what = (f'{step - expected} messages lost, or this one is not from the graph' if step > expected
+                        else 'a repeated or out-of-order message')
+                self.failure = f'{topic.name}: step {step} arrived where step {expected} was due ({what})'
+                self.get_logger().error(self.failure)
+                return
+            self._next_step[topic] = step + 1
         self.bag.write(self.names[topic], stamp, data)
         self.counts[topic] += 1
 
