@@ -51,8 +51,10 @@ def assert_equal_to_in_process(bag: Path) -> None:
 
 @pytest.mark.parametrize('scenario, extra', [
     ('fig12_acc', ['--set', 'clik.kd=20']),         # acceleration CLIK, all disturbances; an integer for a double
-    # velocity CLIK, an impulse, the base position loop
-    ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]', '--set', 'pid.control_x=true']),
+    # velocity CLIK, an impulse, the base position loop, a torque limit that acts in the push (74
+    # steps) given as a list with a null
+    ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]', '--set', 'pid.control_x=true',
+                           '--set', 'plant.joint_limits.torque=[3.0, null]']),
 ])
 def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
     bag = tmp_path / 'bag'

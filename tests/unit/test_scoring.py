@@ -25,6 +25,7 @@ from uam_bringup.scenario import scenario_from_mapping
 from uam_bringup.scoring.bag_export import write_bag
 from uam_bringup.scoring.bag_reader import BagError, _sequence_damage, read_recording
 from uam_bringup.scoring.score import SCHEMA_VERSION, score_recording
+from uam_sim.model.servo import ACCELERATION, TORQUE, VELOCITY
 
 DT = 1e-3
 STEPS = 3000                      # 3 s
@@ -45,18 +46,26 @@ def synthetic_topics(error: np.ndarray, singular_from: int | None = None):
     singular = np.zeros(n, dtype=bool)
     if singular_from is not None:
         singular[singular_from:] = True
+    # The servo at the velocity limit of joint 1 on steps 100-149, at its torque limit on both
+    # joints on 200-209; the CLIK at the acceleration limit of joint 2 on 300-329.
+    servo_bits, clik_bits = np.zeros((n, 2), np.uint8), np.zeros((n, 2), np.uint8)
+    servo_bits[100:150, 0] = VELOCITY
+    servo_bits[200:210] |= TORQUE
+    clik_bits[300:330, 1] = ACCELERATION
     return {
         'uam/state': {'step': steps, 'base_pose': np.column_stack([np.linspace(0, 0.05, n), zeros2]),
                        'base_twist': zeros3, 'q': np.tile([-1.3, -1.1], (n, 1)), 'dq': np.full((n, 2), 0.5),
                        'ddq': np.full((n, 2), -2.0), 'tau': np.full((n, 2), 0.25), 'ee_position': ee,
-                       'ee_velocity': zeros2, 'cog_position': zeros2, 'momentum': zeros3},
+                       'ee_velocity': zeros2, 'cog_position': zeros2, 'momentum': zeros3,
+                       'saturation': servo_bits},
         'uam/disturbance': {'step': steps, 'wind_velocity': zeros2, 'wind_force': zeros2, 'ee_force': zeros2},
         'uam/measured': {'step': steps, 'base_pose': zeros3, 'base_twist': zeros3},
         'uam/thrust': {'step': steps, 'u1': np.full(n, 47.0), 'u2': np.where(steps % 2, 1.0, -1.0)},
         'uam/joint_command': {'step': steps, 'q': np.zeros((n, 2)), 'dq': np.zeros((n, 2)), 'ddq': np.zeros((n, 2))},
         'uam/ee_reference': {'step': steps, 'position': zeros2, 'velocity': zeros2, 'acceleration': zeros2},
         'uam/clik_status': {'step': steps, 'error': ee, 'error_norm': error, 'manipulability': np.ones(n),
-                             'arm_manipulability': np.full(n, 0.05), 'singular': singular},
+                             'arm_manipulability': np.full(n, 0.05), 'singular': singular,
+                             'saturation': clik_bits},
     }
 
 
@@ -96,6 +105,16 @@ def test_metrics_of_a_known_signal(synthetic_bag):
     assert score.status == 'completed' and score.events == [] and score.algorithm == 'velocity'
     # A tighter threshold changes the fraction exactly.
     assert score_recording(read_recording(synthetic_bag), threshold=0.001).phases['path'].fraction_under == 0.0
+
+
+def test_limit_counts_go_through_the_bag(synthetic_bag):
+    score = score_recording(read_recording(synthetic_bag))
+    servo, clik = score.limits['servo'], score.limits['clik']
+    assert servo['velocity'] == {'steps': 50, 'time': pytest.approx(50 * DT), 'first': pytest.approx(100 * DT)}
+    assert servo['torque'] == {'steps': 10, 'time': pytest.approx(10 * DT), 'first': pytest.approx(200 * DT)}
+    assert servo['position']['steps'] == servo['acceleration']['steps'] == 0 and servo['position']['first'] is None
+    assert clik['acceleration']['steps'] == 30 and clik['velocity']['steps'] == 0
+    assert score.figures()['servo.torque.steps'] == 10
 
 
 def test_singular_events_and_verdict(tmp_path):
@@ -177,8 +196,8 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
     # The schema documented in docs/scoring.md.
     assert set(data[0]) == {'schema_version', 'bag', 'scenario', 'algorithm', 'seed', 'status', 'verdict',
                             'duration', 't_path', 'threshold', 'band', 'phases', 'impulses', 'base', 'effort',
-                            'events'}
-    assert data[0]['schema_version'] == SCHEMA_VERSION == 1
+                            'events', 'limits'}
+    assert data[0]['schema_version'] == SCHEMA_VERSION == 2
     assert set(data[0]['phases']) == {'whole', 'path', 'hold', 'impulse_0'}
     assert set(data[0]['phases']['path']) == {'max', 'rmse', 'mean', 'median', 'std', 'min', 'fraction_under'}
     assert set(data[0]['impulses'][0]) == {'start', 'peak', 'peak_time', 'settling_time'}

@@ -89,7 +89,7 @@ class _Recorder:
 
 
 def _record_plant(recorder: _Recorder, sample: PlantSample) -> None:
-    recorder.add(contract.STATE, sample.step, sample.state, sample.inputs, sample.observation)
+    recorder.add(contract.STATE, sample.step, sample.state, sample.inputs, sample.observation, sample)
     recorder.add(contract.DISTURBANCE, sample.step, sample.disturbance)
 
 

@@ -18,6 +18,7 @@ import numpy as np
 
 from uam_clik.trajectory import Reference
 from uam_sim.control.pid_hover import Thrust
+from uam_sim.model import servo
 from uam_sim.model.newton_euler import chain
 from uam_sim.params import UamParams
 from uam_sim.sensors.noise import BaseState
@@ -38,6 +39,7 @@ class ClikOutput:
     manipulability: float         # sqrt(det(A A^T)) of the matrix A it inverts
     arm_manipulability: float     # sqrt(det(J J^T)) of the arm's own Jacobian [m^2]: the singularity measure
     singular: bool                # arm_manipulability below the threshold: damped least squares used
+    saturation: np.ndarray        # (n,) uint8: the joint limits that shaped the command (servo.py bits)
 
 
 def arm_threshold(params: ClikParams, model: UamParams) -> float:
@@ -64,6 +66,9 @@ class ClikController(abc.ABC):
                                 params.damping])
         # The known wrench and base velocity of the last step, for this step's Eq 14.
         self._last: tuple[np.ndarray, float, np.ndarray] | None = None
+        limited = params.respect_limits and model.joint_limits.any
+        self._limits = servo.limits_array(model.joint_limits, len(self.q)) if limited else None
+        self._unlimited = np.zeros(len(self.q), np.uint8)
 
     @abc.abstractmethod
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
@@ -81,5 +86,12 @@ class ClikController(abc.ABC):
             np.asarray(reference[0], floats), np.asarray(reference[1], floats), np.asarray(reference[2], floats),
             self.q, self.dq, self.h, self._last is not None, force, moment, velocity, self._gains,
             self.params.base_velocity == 'momentum', self.dt)
+        saturation = self._unlimited
+        if self._limits is not None:
+            limited, saturation = servo.kinematic(self._limits, self.q, self.dq, ddq, self.dt, True)
+            if saturation.any():
+                # The joints then move as the servo will move them, so q stays the plant's.
+                ddq = limited
+                q, dq = self.q + self.dt * self.dq + 0.5 * self.dt ** 2 * ddq, self.dq + self.dt * ddq
         self.q, self.dq, self.h, self._last = q, dq, h, (force, float(moment), velocity)
-        return ClikOutput(q, dq, ddq, error, error_norm, float(w), float(w_arm), bool(singular))
+        return ClikOutput(q, dq, ddq, error, error_norm, float(w), float(w_arm), bool(singular), saturation)

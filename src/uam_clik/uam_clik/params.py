@@ -29,6 +29,8 @@ class ClikParams:
     singular_threshold: float = 0.05     # the arm is singular below this share of (L/2)^2 in its own
                                          # manipulability sqrt(det(J J^T)) (controller.arm_threshold)
     damping: float = 0.01                # lambda of damped least squares
+    respect_limits: bool = True          # keep the commands inside plant.joint_limits (position, velocity,
+                                         # acceleration; uam_sim.model.servo); false leaves it to the servo
 
     def __post_init__(self) -> None:
         _one_of('clik.algorithm', self.algorithm, ALGORITHMS)
@@ -39,3 +41,5 @@ class ClikParams:
         check_number('clik.momentum_gain', self.momentum_gain, 0.0, 1e3)
         check_number('clik.singular_threshold', self.singular_threshold, 0.0, 1.0)
         check_number('clik.damping', self.damping, 0.0, 1e3, low_open=True)
+        if not isinstance(self.respect_limits, bool):
+            raise ParameterError(f'clik.respect_limits: expected true or false, got {self.respect_limits!r}')

@@ -6,3 +6,4 @@ float64 error_norm           # [m]
 float64 manipulability       # sqrt(det(A A^T)) of the matrix A the controller inverts
 float64 arm_manipulability   # sqrt(det(J J^T)) of the arm's own Jacobian [m^2]: the singularity measure
 bool singular                # arm_manipulability below clik.singular_threshold (damped least squares used)
+uint8[] saturation           # per joint, the joint limits that shaped the command (bits as UamState.saturation)

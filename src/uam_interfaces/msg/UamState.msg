@@ -12,3 +12,5 @@ float64[2] ee_position       # end-effector x, z [m]
 float64[2] ee_velocity       # end-effector vx, vz [m/s]
 float64[2] cog_position      # whole-system CoG x, z [m]
 float64[3] momentum          # px, pz [kg m/s], angular momentum about the base CoG [kg m^2/s]
+uint8[] saturation           # per joint, the servo's limits that shaped ddq: 1 position, 2 velocity,
+                             # 4 acceleration, 8 torque (bits; uam_sim.model.servo); 0 without limits

@@ -105,16 +105,93 @@ class ArmParams:
         return cls((mass,) * n, (inertia,) * n, (length,) * n, (a,) * n)
 
 
+def _bound(key: str, value: Any, none: float) -> float:
+    """A limit that may be absent: null or an infinity of the sign `none` is no limit."""
+    if value is None or value == none:
+        return none
+    return check_number(key, value)
+
+
+def _magnitudes(key: str, value: Any, n: int) -> tuple[float, ...]:
+    """n limits > 0 (inf: none) from a list of n entries or one entry for every joint."""
+    entries = (value,) * n if value is None or isinstance(value, (int, float)) else value
+    if isinstance(entries, (str, bytes)) or not hasattr(entries, '__len__') or len(entries) != n:
+        raise ParameterError(f'{key}: expected {n} values (one per joint) or one for every joint, got {value!r}')
+    limits = tuple(_bound(f'{key}[{i}]', v, math.inf) for i, v in enumerate(entries))
+    for i, v in enumerate(limits):
+        if v != math.inf:
+            check_number(f'{key}[{i}]', v, 0.0, None, low_open=True)
+    return limits
+
+
+def _intervals(key: str, value: Any, n: int) -> tuple[tuple[float, float], ...]:
+    """n (lower, upper) pairs from n pairs, one pair for every joint, or the 2n numbers of a
+    ROS parameter (which cannot nest lists); a null pair or bound is no limit."""
+    if value is None or isinstance(value, (str, bytes)) or not hasattr(value, '__len__'):
+        raise ParameterError(f'{key}: expected {n} pairs [lower, upper] or one for every joint, got {value!r}')
+    flat = all(v is None or isinstance(v, (int, float)) for v in value)
+    if flat and len(value) in (2, 2 * n):
+        pairs = [value[i:i + 2] for i in range(0, len(value), 2)] * (n if len(value) == 2 else 1)
+    elif not flat and len(value) == n:
+        pairs = [(None, None) if pair is None else pair for pair in value]
+    else:
+        raise ParameterError(f'{key}: expected {n} pairs [lower, upper] or one for every joint, got {value!r}')
+    intervals = []
+    for i, pair in enumerate(pairs):
+        if isinstance(pair, (str, bytes)) or not hasattr(pair, '__len__') or len(pair) != 2:
+            raise ParameterError(f'{key}[{i}]: expected [lower, upper], got {pair!r}')
+        low, high = _bound(f'{key}[{i}][0]', pair[0], -math.inf), _bound(f'{key}[{i}][1]', pair[1], math.inf)
+        if not low < high:
+            raise ParameterError(f'{key}[{i}]: the lower limit {low:g} must be below the upper one {high:g}')
+        intervals.append((low, high))
+    return tuple(intervals)
+
+
+@dataclasses.dataclass(frozen=True)
+class JointLimits:
+    """The joint servos' limits (docs/model.md, "Joint limits"), per joint. An empty list (the
+    default) or null is no limit of that kind, and a null (or .inf) entry frees one joint; one
+    entry instead of a list applies to every joint. UamParams sizes them to its arm."""
+
+    position: tuple[tuple[float, float], ...] = ()   # (lower, upper) of each relative joint angle [rad]
+    velocity: tuple[float, ...] = ()                 # |q_dot_i| [rad/s]
+    acceleration: tuple[float, ...] = ()             # |q_ddot_i| [rad/s^2]
+    torque: tuple[float, ...] = ()                   # |tau_i| [N m]
+
+    def sized(self, n: int) -> JointLimits:
+        """These limits checked against an arm of n joints, each kind either () or n entries."""
+        key = 'plant.joint_limits'
+        none = {'position': (-math.inf, math.inf)}
+        values: dict[str, Any] = {}
+        for name in ('position', 'velocity', 'acceleration', 'torque'):
+            raw = getattr(self, name)
+            if raw is None or isinstance(raw, (list, tuple)) and not raw:
+                values[name] = ()
+                continue
+            limits = _intervals(f'{key}.{name}', raw, n) if name == 'position' else _magnitudes(
+                f'{key}.{name}', raw, n)
+            values[name] = () if all(v == none.get(name, math.inf) for v in limits) else limits
+        return JointLimits(**values)
+
+    @property
+    def any(self) -> bool:
+        return bool(self.position or self.velocity or self.acceleration or self.torque)
+
+
 @dataclasses.dataclass(frozen=True)
 class UamParams:
-    """The whole plant: base, arm and gravity."""
+    """The whole plant: base, arm, gravity and the limits of the arm's joints."""
 
     uav: UavParams = dataclasses.field(default_factory=UavParams)
     arm: ArmParams = dataclasses.field(default_factory=ArmParams)
     gravity: float = 9.81                              # g [m/s^2], acting along -z
+    joint_limits: JointLimits = dataclasses.field(default_factory=JointLimits)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, 'gravity', check_number('gravity', self.gravity, 0.0, 100.0))
+        if not isinstance(self.joint_limits, JointLimits):
+            raise ParameterError(f'plant.joint_limits: expected a mapping, got {self.joint_limits!r}')
+        object.__setattr__(self, 'joint_limits', self.joint_limits.sized(self.arm.n))
 
     @property
     def total_mass(self) -> float:
@@ -246,6 +323,11 @@ def to_mapping(instance: Any) -> dict[str, Any]:
     return plain(dataclasses.asdict(instance))
 
 
+def _flattened(values: tuple[Any, ...]) -> list[Any]:
+    """Nested tuples as one list (joint_limits.position: pairs become 2n numbers)."""
+    return [leaf for v in values for leaf in (_flattened(v) if isinstance(v, tuple) else [v])]
+
+
 def flat_parameters(instance: Any, prefix: str) -> dict[str, Any]:
     """{'prefix.field.leaf': value} for every leaf of the dataclass `instance`: the ROS 2
     parameters of a section (tuples as lists of floats, the type a parameter file declares)."""
@@ -257,7 +339,7 @@ def flat_parameters(instance: Any, prefix: str) -> dict[str, Any]:
         if field.name in sections:
             values.update(flat_parameters(value, name))
         elif isinstance(value, tuple):
-            values[name] = [float(v) for v in value]
+            values[name] = [float(v) for v in _flattened(value)]
         elif hints[field.name] is float and not isinstance(value, bool):
             # YAML reads `30` as an int; a parameter declared double refuses an integer.
             values[name] = float(value)

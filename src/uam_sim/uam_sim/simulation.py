@@ -19,6 +19,7 @@ import numpy as np
 
 from uam_sim.disturbances.impulse import Impulse, ee_force
 from uam_sim.disturbances.wind import DrydenGust, wind_force
+from uam_sim.model import servo
 from uam_sim.model.plant import Observation, Plant, PlantInputs, PlantState
 from uam_sim.params import UamParams, WindParams
 
@@ -38,6 +39,7 @@ class PlantSample:
     inputs: PlantInputs          # those of the last interval (hover at k = 0)
     observation: Observation
     disturbance: DisturbanceSample
+    saturation: np.ndarray       # (n,) uint8: the servo's limits that shaped inputs.ddq (servo.py bits)
 
 
 class PlantSimulation:
@@ -50,6 +52,8 @@ class PlantSimulation:
         self.step = 0
         self.state = initial
         self._last_inputs = PlantInputs(hover_thrust[0], hover_thrust[1], np.zeros(params.arm.n))
+        self._saturation = np.zeros(params.arm.n, np.uint8)
+        self._limits = servo.limits_array(params.joint_limits, params.arm.n) if params.joint_limits.any else None
         self._disturbance = self._disturbance_at(0.0)
 
     @property
@@ -63,12 +67,16 @@ class PlantSimulation:
     def sample(self) -> PlantSample:
         """State k, its observation, and the disturbances that act over step k."""
         observation = self.plant.observe(self.state, self._last_inputs)
-        return PlantSample(self.step, self.time, self.state, self._last_inputs, observation, self._disturbance)
+        return PlantSample(self.step, self.time, self.state, self._last_inputs, observation, self._disturbance,
+                           self._saturation)
 
     def advance(self, u1: float, u2: float, ddq: np.ndarray) -> None:
-        """Apply the commands of step k over [t_k, t_k+1) and move to step k+1."""
+        """Apply the commands of step k over [t_k, t_k+1), through the joint servos when the
+        plant has joint limits, and move to step k+1."""
         d = self._disturbance
         inputs = PlantInputs(float(u1), float(u2), np.asarray(ddq, dtype=float), d.wind_force, d.ee_force)
+        if self._limits is not None:
+            inputs, self._saturation = servo.apply(self.plant, self._limits, self.state, inputs, self.dt)
         self.state = self.plant.step(self.state, inputs, self.dt)
         self._last_inputs = inputs
         self.step += 1

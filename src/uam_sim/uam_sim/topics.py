@@ -55,7 +55,7 @@ def values(topic: Topic, *sources: object) -> dict[str, Any]:
 CLOCK = Topic('/clock', 'rosgraph_msgs/msg/Clock')
 STATE = Topic('uam/state', 'uam_interfaces/msg/UamState',
               ('base_pose', 'base_twist', 'q', 'dq', 'ddq', 'tau', 'ee_position', 'ee_velocity', 'cog_position',
-               'momentum'), extra=('step',))
+               'momentum', 'saturation'), extra=('step',))
 DISTURBANCE = Topic('uam/disturbance', 'uam_interfaces/msg/Disturbance', ('wind_velocity', 'wind_force', 'ee_force'))
 MEASURED = Topic('uam/measured', 'uam_interfaces/msg/BaseMeasurement', ('base_pose', 'base_twist'))
 THRUST = Topic('uam/thrust', 'uam_interfaces/msg/ThrustCommand', ('u1', 'u2'))
@@ -63,7 +63,8 @@ JOINT_COMMAND = Topic('uam/joint_command', 'uam_interfaces/msg/JointCommand', ('
 EE_REFERENCE = Topic('uam/ee_reference', 'uam_interfaces/msg/EndEffectorReference',
                      ('position', 'velocity', 'acceleration'))
 CLIK_STATUS = Topic('uam/clik_status', 'uam_interfaces/msg/ClikStatus',
-                    ('error', 'error_norm', 'manipulability', 'arm_manipulability', 'singular'), extra=('algorithm',))
+                    ('error', 'error_norm', 'manipulability', 'arm_manipulability', 'singular', 'saturation'),
+                    extra=('algorithm',))
 IMPULSE = Topic('uam/impulse', 'uam_interfaces/msg/ImpulseRequest')
 # An impulse the plant took from IMPULSE while running, as it applies it: stamped with the step
 # at which it took it, `start` the time from which it acts. With the scenario's own impulses it

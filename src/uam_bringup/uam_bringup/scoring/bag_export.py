@@ -51,7 +51,7 @@ def write_bag(path: Path, topics: Topics, run_info: RunInfo) -> Path:
 
 def _field(value: Any) -> Any:
     if isinstance(value, np.ndarray):
-        return value.astype(np.float64)
+        return value.astype(np.uint8 if value.dtype == np.uint8 else np.float64)
     if isinstance(value, (np.bool_, bool)):
         return bool(value)
     return float(value)

@@ -22,9 +22,11 @@ from uam_bringup.scoring.metrics import (
     ee_error,
     impulse_response,
 )
+from uam_sim.model.servo import LIMIT_BITS, saturation_steps
 from uam_sim.topics import CLIK_STATUS, STATE, THRUST
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
+READABLE_VERSIONS = (1, 2)   # version 1 has no `limits`
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,6 +46,9 @@ class Score:
     base: dict[str, float]
     effort: dict[str, dict[str, float]]
     events: list[dict[str, Any]]
+    # Per limit kind, how often the joint limits acted: `servo` in the plant, `clik` in the
+    # controller's own commands (steps, time [s], first [s] or None); empty for a bag that predates them.
+    limits: dict[str, dict[str, dict[str, float | None]]] = dataclasses.field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         data = dataclasses.asdict(self)
@@ -61,14 +66,17 @@ class Score:
         flat.update({f'base.{name}': value for name, value in self.base.items()})
         for quantity, values in self.effort.items():
             flat.update({f'effort.{quantity}.{name}': value for name, value in values.items()})
+        for where, kinds in self.limits.items():
+            for kind, counts in kinds.items():
+                flat.update({f'{where}.{kind}.{name}': value for name, value in counts.items()})
         return flat
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> Score:
         """A score saved by `uam score --json` (docs/scoring.md)."""
         version = data.get('schema_version')
-        if version != SCHEMA_VERSION:
-            raise ValueError(f'schema_version {version!r}: this uam reads version {SCHEMA_VERSION}')
+        if version not in READABLE_VERSIONS:
+            raise ValueError(f'schema_version {version!r}: this uam reads versions {READABLE_VERSIONS}')
         fields = {f.name for f in dataclasses.fields(cls)}
         values = {key: value for key, value in data.items() if key in fields}
         values['phases'] = {name: ErrorStats(**stats) for name, stats in data['phases'].items()}
@@ -81,6 +89,20 @@ def _peak_rms(values: np.ndarray) -> dict[str, float]:
     if not magnitude.size:
         return {'peak': float('nan'), 'rms': float('nan')}
     return {'peak': float(magnitude.max()), 'rms': float(np.sqrt(np.mean(magnitude ** 2)))}
+
+
+def limit_counts(t: np.ndarray, bits: np.ndarray, dt: float) -> dict[str, dict[str, float | None]]:
+    """Per limit kind (uam_sim.model.servo bits, steps x joints): the steps it acted on any
+    joint, their time [s] and the first [s]; {} where the bag has no such field."""
+    bits = np.asarray(bits)
+    if bits.ndim != 2 or bits.dtype.kind not in 'ui':
+        return {}
+    counts: dict[str, dict[str, float | None]] = {}
+    for kind in LIMIT_BITS:
+        active = saturation_steps(bits, kind)
+        first = float(t[np.argmax(active)]) if active.any() else None
+        counts[kind] = {'steps': int(active.sum()), 'time': float(active.sum() * dt), 'first': first}
+    return counts
 
 
 def singular_events(t: np.ndarray, singular: np.ndarray) -> list[dict[str, Any]]:
@@ -114,6 +136,9 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
     effort = {'u1': _peak_rms(thrust['u1']), 'u2': _peak_rms(thrust['u2']),
               'joint_rate': _peak_rms(state['dq']), 'joint_acceleration': _peak_rms(state['ddq']),
               'joint_torque': _peak_rms(state['tau'])}
+    limits = {where: counts for where, counts in (
+        ('servo', limit_counts(state['step'] * dt, state['saturation'], dt)),
+        ('clik', limit_counts(status_topic['step'] * dt, status_topic['saturation'], dt))) if counts}
     if recording.corrupt:
         status, verdict = 'corrupt', f'corrupt: {recording.corrupt}' + (f'; {recording.partial}' if recording.partial
                                                                        else '')
@@ -128,4 +153,4 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
     return Score(str(recording.path), scenario.name if scenario else recording.path.name,
                  scenario.clik.algorithm if scenario else 'unknown', scenario.seed if scenario else None,
                  status, verdict, float(t[-1]), t_path, threshold, band, phases, impulses, base_excursion(topics),
-                 effort, events)
+                 effort, events, limits)

@@ -34,6 +34,10 @@ def score_table(score: Score) -> str:
                  f'max CoG offset {b["max_cog_offset"]:.4f} m')
     lines.append('  effort: ' + ', '.join(f'{name} peak {v["peak"]:.4g} rms {v["rms"]:.4g}'
                                           for name, v in score.effort.items()))
+    for where, kinds in score.limits.items():
+        acted = [f'{kind} {v["steps"]} steps from {v["first"]:.3f} s' for kind, v in kinds.items() if v['steps']]
+        if acted:
+            lines.append(f'  joint limits ({where}): ' + ', '.join(acted))
     for event in score.events:
         lines.append(f'  event: {event["event"]} at t = {event["time"]:.3f} s for {event["steps"]} steps')
     return '\n'.join(lines)

@@ -18,6 +18,9 @@ import numpy as np
 
 jit = numba.njit(cache=True)
 
+# The bits of the joint servo's rules that acted (servo.py; UamState.saturation).
+POSITION, VELOCITY, ACCELERATION, TORQUE = 1, 2, 4, 8
+
 
 @jit
 def forward(base, links, pose, twist, acc, q, dq, ddq):
@@ -204,6 +207,56 @@ def observe(base, links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, 
     cog = system_cog(base, links, pose[:2], cogs)
     return (acc, tau, joints[n].copy(), joint_v[n].copy(), np.array([cog[0], cog[1]]),
             momentum(base, links, pose[:2], twist, cogs, cog_v, rates))
+
+
+@jit
+def torque_map(base, links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z):
+    """(A, b) with the joint torques tau = A q_ddot + b of the state under these inputs: affine,
+    since the base acceleration of Eq 5 is (`ddq` is not used; the argument list is observe's)."""
+    n = links.shape[0]
+    unit = np.zeros(n)
+    b = observe(base, links, pose, q, twist, dq, u1, u2, unit, wind_x, wind_z, ee_x, ee_z)[1]
+    a = np.empty((n, n))
+    for j in range(n):
+        unit[:] = 0.0
+        unit[j] = 1.0
+        a[:, j] = observe(base, links, pose, q, twist, dq, u1, u2, unit, wind_x, wind_z, ee_x, ee_z)[1] - b
+    return a, b
+
+
+@jit
+def servo_kinematic(limits, q, dq, ddq, dt, braking):
+    """The joint servo's rules 1-3 (servo.py), with the braking envelope when `braking`:
+    (q_ddot limited, bits per joint); `limits` rows (lower, upper, velocity, acceleration, torque)."""
+    n = q.shape[0]
+    out = ddq.copy()
+    bits = np.zeros(n, np.uint8)
+    for i in range(n):
+        low, high, v, a = limits[i, 0], limits[i, 1], limits[i, 2], limits[i, 3]
+        x = out[i]
+        up, down, up_bit, down_bit = v, v, VELOCITY, VELOCITY
+        if braking and a < math.inf:
+            stop_up, stop_down = math.sqrt(2.0 * a * max(high - q[i], 0.0)), math.sqrt(2.0 * a * max(q[i] - low, 0.0))
+            if stop_up < up:
+                up, up_bit = stop_up, POSITION
+            if stop_down < down:
+                down, down_bit = stop_down, POSITION
+        if x > (up - dq[i]) / dt:
+            x, bits[i] = (up - dq[i]) / dt, bits[i] | up_bit
+        elif x < (-down - dq[i]) / dt:
+            x, bits[i] = (-down - dq[i]) / dt, bits[i] | down_bit
+        if x > a:
+            x, bits[i] = a, bits[i] | ACCELERATION
+        elif x < -a:
+            x, bits[i] = -a, bits[i] | ACCELERATION
+        end = q[i] + dq[i] * dt + 0.5 * x * dt * dt
+        if end > max(high, q[i]) or end < min(low, q[i]):
+            bound = high if end > high else low
+            x, bits[i] = -dq[i] / dt, bits[i] | POSITION
+            if (q[i] + 0.5 * dq[i] * dt - bound) * (end - bound) > 0.0:
+                x = 2.0 * (bound - q[i] - dq[i] * dt) / (dt * dt)
+        out[i] = x
+    return out, bits
 
 
 @jit

@@ -35,4 +35,4 @@ def controller_model(true: UamParams, error: ModelErrorParams, seed: int | None 
     arm = ArmParams(tuple(np.asarray(true.arm.masses) * (1 + variation['link_mass'])),
                     tuple(np.asarray(true.arm.inertias) * (1 + variation['link_inertia'])),
                     true.arm.lengths, true.arm.com_distances)
-    return UamParams(uav=uav, arm=arm, gravity=true.gravity)
+    return dataclasses.replace(true, uav=uav, arm=arm)

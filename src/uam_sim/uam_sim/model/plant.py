@@ -1,7 +1,7 @@
 """The plant's step: the arm moves as commanded, the base obeys Eq 5 (paper Sec 3, 4).
 
-The joint servo is not modelled: the commanded joint acceleration is applied
-exactly. The base then follows the first block row of Eq 5,
+The joint acceleration given to `step` is applied exactly (the paper's servo; with
+joint limits, the servo of servo.py decides it first). The base then follows the first block row of Eq 5,
 
     H_b x_b_ddot = F_b + J_b^T F_e - c_b - g_b - H_bm q_ddot,
 
@@ -76,6 +76,12 @@ class Plant:
         n = self.n
         end = kernels.rk4_step(*self._arguments(state, inputs), dt)
         return PlantState(end[:3], end[3 + n:6 + n], end[3:3 + n], end[6 + n:])
+
+    def torque_map(self, state: PlantState, inputs: PlantInputs) -> tuple[np.ndarray, np.ndarray]:
+        """(A (n, n), b (n,)): the joint torques tau = A q_ddot + b [N m] in `state` under the
+        inputs' thrust and forces, for any joint acceleration q_ddot held over the step."""
+        a, b = kernels.torque_map(*self._arguments(state, inputs))
+        return a, b
 
     def observe(self, state: PlantState, inputs: PlantInputs) -> Observation:
         """Everything the plant publishes about `state` while `inputs` act on it."""

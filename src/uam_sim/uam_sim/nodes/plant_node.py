@@ -128,7 +128,7 @@ class PlantNode(Node):
         # for the time sources and the recorder, off the step's critical path.
         t = stamp(sample.step, self.dt_ns)
         state = fill(message_class(contract.STATE)(),
-                     contract.values(contract.STATE, sample.state, sample.inputs, sample.observation))
+                     contract.values(contract.STATE, sample.state, sample.inputs, sample.observation, sample))
         state.header.stamp, state.header.frame_id, state.step = t, 'world', sample.step
         self.publishers_[contract.STATE].publish(state)
         self.publishers_[contract.CLOCK].publish(message_class(contract.CLOCK)(clock=t))

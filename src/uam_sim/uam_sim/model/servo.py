@@ -1,0 +1,100 @@
+"""The joint servos: what the arm does with a commanded joint acceleration (docs/model.md,
+"Joint limits"). Not in the paper, whose servo applies any command exactly; without limits
+(the default) this module is not in the loop at all.
+
+Each step the servo of joint i takes the commanded q_ddot_i, held over the step as the plant
+holds every input, and limits it by these rules in turn, a later one overriding the earlier:
+
+1. velocity: the rate at the end of the step within +-v_i;
+2. acceleration: |q_ddot_i| <= a_i;
+3. position, a mechanical end stop: a step that would carry q_i past a bound (further out
+   than it is) stops the joint instead, its rate brought to zero over the step; a joint too
+   close to stop before the bound lands on it;
+4. torque (the plant's servo only): a joint that would need more than tau_i is driven by
+   +-tau_i instead, its acceleration following from the coupled dynamics. With the base free,
+   tau is affine in q_ddot (the first block row of Eq 5 gives the base acceleration, the
+   inverse dynamics the torques), tau = A q_ddot + b; the torque-limited joints S solve
+   A_SS q_ddot_S = tau_S - b_S - A_SF q_ddot_F, until no other joint exceeds its limit.
+
+The rules are decided at the start of the step, from the state then (the servo is a
+digital one, sampled with the controller). A controller that knows the limits applies rules
+1-3 itself (`braking`) with one more: a joint approaching a bound is slowed so that its
+acceleration limit can stop it there, |q_dot| <= sqrt(2 a d) with d the distance left; its
+commands then never need the end stop, and the servo leaves them as they are.
+
+Which rules acted is a set of bits per joint, as UamState.saturation and ClikStatus.saturation
+report it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from uam_sim.model import kernels
+from uam_sim.model.kernels import ACCELERATION, POSITION, TORQUE, VELOCITY
+from uam_sim.model.plant import Plant, PlantInputs, PlantState
+from uam_sim.params import JointLimits
+
+LIMIT_BITS = {'position': POSITION, 'velocity': VELOCITY, 'acceleration': ACCELERATION, 'torque': TORQUE}
+
+def limits_array(limits: JointLimits, n: int) -> np.ndarray:
+    """(n, 5): lower, upper [rad], velocity [rad/s], acceleration [rad/s^2], torque [N m]; inf for none."""
+    table = np.empty((n, 5))
+    table[:, 0], table[:, 1] = -math.inf, math.inf
+    table[:, 2:] = math.inf
+    if limits.position:
+        table[:, :2] = limits.position
+    for column, values in enumerate((limits.velocity, limits.acceleration, limits.torque), start=2):
+        if values:
+            table[:, column] = values
+    return table
+
+
+def kinematic(limits: np.ndarray, q: np.ndarray, dq: np.ndarray, ddq: np.ndarray, dt: float,
+              braking: bool) -> tuple[np.ndarray, np.ndarray]:
+    """Rules 1-3, with the braking envelope when `braking`: (q_ddot limited, bits per joint)."""
+    return kernels.servo_kinematic(limits, q, dq, np.asarray(ddq, dtype=np.float64), dt, braking)
+
+
+def torque_limited(a: np.ndarray, b: np.ndarray, ddq: np.ndarray,
+                   limits: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rule 4: (q_ddot, bits) with every |tau_i| <= limits[i, 4], for the joint torques
+    tau = A q_ddot + b [N m] of the coupled system in the step's state (Plant.torque_map)."""
+    n = len(ddq)
+    tau_max = limits[:, 4]
+    out = np.array(ddq, dtype=float)
+    tau = a @ out + b
+    active = np.zeros(n, dtype=bool)
+    target = np.zeros(n)
+    for _ in range(n):
+        over = ~active & (np.abs(tau) > tau_max)
+        if not over.any():
+            break
+        target[over] = np.sign(tau[over]) * tau_max[over]
+        active |= over
+        free = ~active
+        out[active] = np.linalg.solve(a[np.ix_(active, active)], target[active] - b[active]
+                                      - a[np.ix_(active, free)] @ out[free])
+        tau = a @ out + b
+    return out, np.where(active, TORQUE, 0).astype(np.uint8)
+
+
+def apply(plant: Plant, limits: np.ndarray, state: PlantState, inputs: PlantInputs,
+          dt: float) -> tuple[PlantInputs, np.ndarray]:
+    """The plant's servo, rules 1-4: the inputs with the joint accelerations it applies, and
+    the bits of the rules that acted."""
+    ddq, bits = kinematic(limits, state.q, state.dq, inputs.ddq, dt, False)
+    if np.isfinite(limits[:, 4]).any():
+        ddq, torque_bits = torque_limited(*plant.torque_map(state, inputs), ddq, limits)
+        bits |= torque_bits
+    return dataclasses.replace(inputs, ddq=ddq), bits
+
+
+def saturation_steps(bits: np.ndarray, limit: str) -> np.ndarray:
+    """Per step, whether any joint had the rule of `limit` act (bits: steps x joints)."""
+    if not len(bits):
+        return np.zeros(0, bool)
+    return np.asarray((np.asarray(bits, dtype=np.uint8) & LIMIT_BITS[limit]).any(axis=1))
