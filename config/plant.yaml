@@ -11,6 +11,11 @@ plant:
     inertias: [0.0016, 0.0016]  # about the link CoG [kg m^2]
     lengths: [0.25, 0.25]    # [m]
     com_distances: [0.125, 0.125]  # joint i to the CoG of link i [m]
+  joint_limits:              # none by default (docs/model.md, "Joint limits"); per joint, or one for all:
+    position: []             # [[lower, upper], ...] [rad], e.g. [[-3.1416, 0.0], [-2.97, 2.97]]
+    velocity: []             # [rad/s], e.g. 5.55 (DYNAMIXEL XM540-W150 at 12 V)
+    acceleration: []         # [rad/s^2], e.g. 100
+    torque: []               # [N m], e.g. 7.3
 wind:                        # Dryden sum of sines, Eqs 29-36, Table 3
   enabled: true
   n_sines: 40

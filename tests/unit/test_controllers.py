@@ -7,6 +7,9 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
+from uam_bringup.runner import run_scenario
+from uam_bringup.scenario import load_scenario
+from uam_bringup.scoring.score import score_recording
 from uam_clik.algorithms import ALGORITHMS, CONTROLLERS, make_clik
 from uam_clik.controller import ClikController, arm_threshold
 from uam_clik.momentum import known_wrench
@@ -202,3 +205,68 @@ def test_one_registry_names_the_algorithms():
         ClikParams(algorithm='jerk')
     with pytest.raises(TypeError, match='abstract'):
         ClikController(ClikParams(), UamParams(), UamParams(), np.zeros(2), 1e-3)  # type: ignore[abstract]
+
+
+@pytest.mark.parametrize('algorithm', ['velocity', 'acceleration'])
+@pytest.mark.parametrize('task', ['manipulability', 'reaction'])
+def test_the_null_space_task_leaves_the_end_effector_alone(algorithm, task):
+    """With the same state and reference, the task changes the joint command only by a motion
+    J_gen sees nothing of (the Generalized Jacobian of the oracle's H and J), and that motion
+    goes the task's way: up the arm's manipulability, or toward the arm's CoG under the base."""
+    params = params_for(3)
+    rng = np.random.default_rng(50)
+    for _ in range(10):
+        base_pose, q, twist, dq = random_state(rng, 3)
+        q[1:] = rng.uniform(0.4, 2.6, 2) * rng.choice([-1, 1], 2)    # away from straight or folded
+        reference = (rng.normal(size=2), rng.normal(size=2), rng.normal(size=2))
+        outs = {}
+        for name in ('none', task):
+            clik = _controller(algorithm, params, q, dq, singular_threshold=0.0, null_space=name,
+                               null_space_gain=100.0)
+            outs[name] = clik.step((base_pose, twist), (47.0, 0.0), reference)
+        h = dyn.mass_matrix(params, base_pose, q)
+        jb, jm = kin.ee_jacobians(params, base_pose, q)
+        j_gen = jm - jb @ np.linalg.solve(h[:3, :3], h[:3, 3:])
+        field = 'dq' if algorithm == 'velocity' else 'ddq'
+        change = getattr(outs[task], field) - getattr(outs['none'], field)
+        assert np.linalg.norm(change) > 1e-6
+        np.testing.assert_allclose(j_gen @ change, 0.0, atol=1e-9 * max(1.0, np.linalg.norm(change)))
+        if algorithm == 'velocity':
+            def w(angles):
+                j = kin.ee_jacobians(params, base_pose, angles)[1]
+                return np.sqrt(np.linalg.det(j @ j.T))
+
+            def offset(angles):
+                cogs, masses = kin.configuration(params, base_pose, angles).cogs, np.array(params.arm.masses)
+                return abs(masses @ (cogs[:, 0] - base_pose[0]) / masses.sum())
+            step = 1e-4 * change / np.linalg.norm(change)
+            if task == 'manipulability':
+                assert w(q + step) > w(q)
+            else:
+                assert offset(q + step) < offset(q)
+
+
+@pytest.mark.parametrize('algorithm', ['fixed_base', 'frozen'])
+def test_the_baselines_have_no_null_space_task(algorithm):
+    with pytest.raises(ParameterError, match="clik.null_space: 'manipulability' needs clik.algorithm velocity or "
+                                             f"acceleration, got '{algorithm}'"):
+        ClikParams(algorithm=algorithm, null_space='manipulability')
+    with pytest.raises(ParameterError, match="clik.null_space: 'sideways' is not one of none, manipulability"):
+        ClikParams(null_space='sideways')
+
+
+def test_what_the_null_space_tasks_buy_on_the_3dof_circle():
+    """Fig 13 (acceleration level, 3-DOF, every disturbance): the manipulability task keeps the arm
+    farther from singular postures, the reaction task lowers the pitch disturbance and the
+    hover controller's torque, both at the tracking error of the paper's algorithm."""
+    def run(*overrides):
+        record = run_scenario(load_scenario('config/scenarios/fig13_acc_3dof.yaml', overrides))
+        return record.topics['uam/clik_status']['arm_manipulability'], score_recording(record.recording())
+    w, plain = run()
+    w_task, manipulable = run('clik.null_space=manipulability')
+    _, reacting = run('clik.null_space=reaction', 'clik.null_space_gain=1000')
+    assert w_task.min() > 1.4 * w.min()
+    assert reacting.base['max_abs_pitch'] < 0.75 * plain.base['max_abs_pitch']
+    assert reacting.effort['u2']['rms'] < 0.75 * plain.effort['u2']['rms']
+    for score in (manipulable, reacting):
+        assert score.phases['path'].rmse < 1.1 * plain.phases['path'].rmse

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from uam_clik.kernels import NULL_SPACE
 from uam_clik.trajectory import Reference
 from uam_sim.control.pid_hover import Thrust
 from uam_sim.model import servo
@@ -63,7 +64,8 @@ class ClikController(abc.ABC):
         self.h = np.zeros(3)                  # the momentum of Eq 14: (p_x, p_z, K about the base CoG)
         self._model, self._gravity = chain(model), chain(gravity_model)
         self._gains = np.array([params.kp, params.kd, params.momentum_gain, arm_threshold(params, model),
-                                params.damping])
+                                params.damping, params.null_space_gain])
+        self._null_space = NULL_SPACE.index(params.null_space)
         # The known wrench and base velocity of the last step, for this step's Eq 14.
         self._last: tuple[np.ndarray, float, np.ndarray] | None = None
         limited = params.respect_limits and model.joint_limits.any
@@ -85,7 +87,7 @@ class ClikController(abc.ABC):
             np.asarray(measured[0], floats), np.asarray(measured[1], floats), float(thrust[0]), float(thrust[1]),
             np.asarray(reference[0], floats), np.asarray(reference[1], floats), np.asarray(reference[2], floats),
             self.q, self.dq, self.h, self._last is not None, force, moment, velocity, self._gains,
-            self.params.base_velocity == 'momentum', self.dt)
+            self.params.base_velocity == 'momentum', self._null_space, self.dt)
         saturation = self._unlimited
         if self._limits is not None:
             limited, saturation = servo.kinematic(self._limits, self.q, self.dq, ddq, self.dt, True)

@@ -6,10 +6,12 @@ from __future__ import annotations
 import dataclasses
 
 from uam_clik.algorithms import ALGORITHMS
+from uam_clik.kernels import NULL_SPACE
 from uam_sim.params import ParameterError, check_number
 
 GRAVITY_MASSES = ('true', 'model')
 BASE_VELOCITY = ('measured', 'momentum')
+NULL_SPACE_ALGORITHMS = ('velocity', 'acceleration')   # the paper's two; the baselines have no secondary task
 
 
 def _one_of(key: str, value: object, allowed: tuple[str, ...]) -> None:
@@ -29,6 +31,8 @@ class ClikParams:
     singular_threshold: float = 0.05     # the arm is singular below this share of (L/2)^2 in its own
                                          # manipulability sqrt(det(J J^T)) (controller.arm_threshold)
     damping: float = 0.01                # lambda of damped least squares
+    null_space: str = 'none'             # the secondary task of a redundant arm (docs/controllers.md)
+    null_space_gain: float = 100.0       # k of the task's joint rate q_dot_0 = k grad [rad/s per m^2/rad]
     respect_limits: bool = True          # keep the commands inside plant.joint_limits (position, velocity,
                                          # acceleration; uam_sim.model.servo); false leaves it to the servo
 
@@ -41,5 +45,10 @@ class ClikParams:
         check_number('clik.momentum_gain', self.momentum_gain, 0.0, 1e3)
         check_number('clik.singular_threshold', self.singular_threshold, 0.0, 1.0)
         check_number('clik.damping', self.damping, 0.0, 1e3, low_open=True)
+        _one_of('clik.null_space', self.null_space, NULL_SPACE)
+        if self.null_space != 'none' and self.algorithm not in NULL_SPACE_ALGORITHMS:
+            raise ParameterError(f"clik.null_space: {self.null_space!r} needs clik.algorithm "
+                                 f"{' or '.join(NULL_SPACE_ALGORITHMS)}, got {self.algorithm!r}")
+        check_number('clik.null_space_gain', self.null_space_gain, 0.0, 1e4)
         if not isinstance(self.respect_limits, bool):
             raise ParameterError(f'clik.respect_limits: expected true or false, got {self.respect_limits!r}')

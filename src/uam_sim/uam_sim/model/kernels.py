@@ -260,6 +260,31 @@ def servo_kinematic(limits, q, dq, ddq, dt, braking):
 
 
 @jit
+def servo_torque(a, b, ddq, tau_max):
+    """The joint servo's rule 4 (servo.py) for tau = A q_ddot + b: the joints over their limit take
+    +-tau_max and their accelerations from A_SS q_ddot_S = tau_S - b_S - A_SF q_ddot_F, until no
+    other joint is over. Returns (q_ddot, bits per joint)."""
+    n = ddq.shape[0]
+    out = ddq.copy()
+    bits = np.zeros(n, np.uint8)
+    target = np.zeros(n)
+    tau = a @ out + b
+    for _ in range(n):
+        over = False
+        for i in range(n):
+            if bits[i] == 0 and abs(tau[i]) > tau_max[i]:
+                bits[i], target[i], over = TORQUE, math.copysign(tau_max[i], tau[i]), True
+        if not over:
+            break
+        held = np.nonzero(bits)[0]
+        free = np.nonzero(bits == 0)[0]
+        rhs = target[held] - b[held] - a[held][:, free] @ out[free]
+        out[held] = np.linalg.solve(np.ascontiguousarray(a[held][:, held]), rhs)
+        tau = a @ out + b
+    return out, bits
+
+
+@jit
 def snapshot(base, links, pose, q):
     """(ee, J_b, J, H_b, H_bm, cogs) of a configuration (paper Eqs 3, 5, 6):
     J_b = [I | perp(p_e - r_B)], J column j = perp(p_e - p_j),

@@ -63,23 +63,7 @@ def torque_limited(a: np.ndarray, b: np.ndarray, ddq: np.ndarray,
                    limits: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Rule 4: (q_ddot, bits) with every |tau_i| <= limits[i, 4], for the joint torques
     tau = A q_ddot + b [N m] of the coupled system in the step's state (Plant.torque_map)."""
-    n = len(ddq)
-    tau_max = limits[:, 4]
-    out = np.array(ddq, dtype=float)
-    tau = a @ out + b
-    active = np.zeros(n, dtype=bool)
-    target = np.zeros(n)
-    for _ in range(n):
-        over = ~active & (np.abs(tau) > tau_max)
-        if not over.any():
-            break
-        target[over] = np.sign(tau[over]) * tau_max[over]
-        active |= over
-        free = ~active
-        out[active] = np.linalg.solve(a[np.ix_(active, active)], target[active] - b[active]
-                                      - a[np.ix_(active, free)] @ out[free])
-        tau = a @ out + b
-    return out, np.where(active, TORQUE, 0).astype(np.uint8)
+    return kernels.servo_torque(a, b, np.asarray(ddq, dtype=np.float64), np.ascontiguousarray(limits[:, 4]))
 
 
 def apply(plant: Plant, limits: np.ndarray, state: PlantState, inputs: PlantInputs,
@@ -87,7 +71,7 @@ def apply(plant: Plant, limits: np.ndarray, state: PlantState, inputs: PlantInpu
     """The plant's servo, rules 1-4: the inputs with the joint accelerations it applies, and
     the bits of the rules that acted."""
     ddq, bits = kinematic(limits, state.q, state.dq, inputs.ddq, dt, False)
-    if np.isfinite(limits[:, 4]).any():
+    if limits[:, 4].min() < math.inf:
         ddq, torque_bits = torque_limited(*plant.torque_map(state, inputs), ddq, limits)
         bits |= torque_bits
     return dataclasses.replace(inputs, ddq=ddq), bits
