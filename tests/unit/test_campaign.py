@@ -15,12 +15,14 @@ import cloudpickle
 import dask
 import numpy as np
 import psutil
+import pyarrow.parquet as pq
 import pytest
 from distributed import Client, LocalCluster
 
+from uam_bringup import controllers_table
 from uam_bringup.campaign import report, stats
 from uam_bringup.campaign.engine import SCHEDULER_CONFIG, execute
-from uam_bringup.campaign.results import JOURNAL, PARQUET, Journal, read_rows
+from uam_bringup.campaign.results import CSV, JOURNAL, PARQUET, Journal, read_rows, write_tables
 from uam_bringup.campaign.spec import PlannedRun, plan, realization_seed, spec_from_mapping
 from uam_bringup.campaign.task import error_row, identity, run_one
 from uam_bringup.runner import run_scenario
@@ -138,6 +140,16 @@ def test_a_torn_last_line_is_a_run_not_done(tmp_path):
     assert [row['run_id'] for row in read_rows(tmp_path)] == [runs[0].run_id, runs[1].run_id]
     with pytest.raises(ParameterError, match='holds the results of another spec'):
         Journal(tmp_path, spec_from_mapping(small_spec(realizations=4)))
+
+
+def test_a_point_that_sets_a_mapping_goes_to_both_tables(tmp_path):
+    limits = {'velocity': 5.55, 'position': [[-3.1, 0.0], [-2.9, 2.9]]}
+    rows = [{'run_id': 'a/0/0', 'status': 'completed', 'set.plant.joint_limits': limits, 'trace': [0.0, 1.0]},
+            {'run_id': 'a/1/0', 'status': 'completed', 'trace': [0.5]}]
+    write_tables(tmp_path, rows)
+    assert pq.read_table(tmp_path / PARQUET).column('set.plant.joint_limits').to_pylist()[0] == limits
+    text = (tmp_path / CSV).read_text()
+    assert 'trace' not in text.splitlines()[0] and json.dumps(limits).replace('"', '""') in text
 
 
 def test_a_killed_campaign_resumes_with_the_missing_runs_only(tmp_path):
@@ -332,3 +344,26 @@ def test_a_search_finds_the_threshold_within_its_tolerance():
     assert len(row['tested']) <= spec.bisect.steps
     assert not run_scenario(run.build(f'impulses.0.peak={threshold}')).verdict.completed
     assert run_scenario(run.build(f'impulses.0.peak={survived}')).verdict.completed
+
+
+# --- the controllers table ---------------------------------------------------------------------
+
+def test_the_controllers_table_plans_every_variant_and_takes_medians():
+    """Every variant's overrides are valid on its scenarios (plan builds each one), and a line of
+    the table is the medians of that variant's rows, found by its point."""
+    def path(name):
+        return SCENARIOS / f'{name}.yaml'
+    rows = {}
+    for links in (2, 3):
+        for kind, spec in controllers_table.specs(links, 2, path).items():
+            runs = plan(spec, files(*spec.scenarios))
+            assert len(runs) == spec.size == len(spec.grid_points) * spec.realizations
+            rows[f'{links}:{kind}'] = [
+                {**identity(run), 'status': 'completed', 'path.max': 0.001 * (1 + run.realization),
+                 'path.rmse': 0.0005, 'base.max_abs_x': 0.1, 'base.max_abs_pitch': 0.01,
+                 **{f'servo.{kind}.steps': 0 for kind in ('position', 'velocity', 'acceleration')},
+                 'servo.torque.steps': 7 * run.realization, 'impulse_0.peak': 0.02, 'impulse_0.settling_time': None,
+                 'threshold': 13.5 if run.realization == 0 else None} for run in runs]
+    lines = controllers_table.table(rows).splitlines()
+    assert len(lines) == 2 + len(controllers_table.VARIANTS)
+    assert lines[2] == ('| velocity (paper) | 1.5 | 0.5 | 100 | 10 | 0 / 0 / 0 / 3.5 | - | 20 | - | 13.5 (3 never) |')

@@ -318,6 +318,16 @@ def campaign(args: argparse.Namespace) -> int:
                         args.graph_sample, scenario_path, repository_root())
 
 
+def controllers(args: argparse.Namespace) -> int:
+    """Every CLIK algorithm and variant on the paper's circle and impulse, one table (campaigns on
+    Dask, resumable; docs/controllers.md)."""
+    from uam_bringup.controllers_table import run_controllers
+    if not 1 <= args.realizations <= 10_000:
+        raise ParameterError(f'--realizations: expected 1 to 10000, got {args.realizations}')
+    return run_controllers(args.realizations, args.workers, args.scheduler,
+                           Path(args.markdown) if args.markdown else None, scenario_path, repository_root())
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog='uam', description=__doc__)
     commands = parser.add_subparsers(dest='command', required=True)
@@ -379,6 +389,14 @@ def main(argv: list[str] | None = None) -> int:
     campaign_parser.add_argument('--markdown', metavar='FILE', help='with report: write the report there')
     campaign_parser.add_argument('--figures', metavar='DIR', help='with report: figures folder (default DIR/figures)')
     campaign_parser.set_defaults(func=campaign)
+    controllers_parser = commands.add_parser('controllers', help=controllers.__doc__)
+    controllers_parser.add_argument('--realizations', type=int, default=10,
+                                    help='wind and noise draws of the circle (default 10)')
+    controllers_parser.add_argument('--workers', type=int, help='worker processes (default: one per core)')
+    controllers_parser.add_argument('--scheduler', metavar='ADDRESS', help='an existing Dask scheduler')
+    controllers_parser.add_argument('--markdown', metavar='FILE', help='write the table into FILE '
+                                    '(between its controllers:table markers)')
+    controllers_parser.set_defaults(func=controllers)
     args = parser.parse_args(argv)
     try:
         return args.func(args)

@@ -12,9 +12,9 @@ import numpy as np
 from distributed import Client
 
 from uam_bringup.campaign import report
-from uam_bringup.campaign.engine import ClusterLost, connect, execute
+from uam_bringup.campaign.engine import ClusterLost, connect, disconnect, execute
 from uam_bringup.campaign.results import SPEC, Journal, check_folder, load_rows, write_tables
-from uam_bringup.campaign.spec import PlannedRun, load_spec, plan
+from uam_bringup.campaign.spec import CampaignSpec, PlannedRun, load_spec, plan
 from uam_bringup.campaign.task import Row
 from uam_bringup.report import write_section
 from uam_bringup.scenario import load_scenario
@@ -28,15 +28,30 @@ def run_campaign(spec_path: Path, out: Path | None, workers: int | None, schedul
     if not 0 <= graph_sample <= len(runs):
         raise ParameterError(f'--graph-sample: expected 0 to {len(runs)} runs (the campaign has {len(runs)}), '
                              f'got {graph_sample}')
-    folder = out or root / 'bags' / 'campaigns' / spec.name
+    folder = out or campaign_folder(root, spec)
     check_folder(folder, spec)
-    start = time.monotonic()
     client = connect(workers, scheduler)
     try:
-        journal = Journal(folder, spec)
-    except ParameterError:
-        _close(client)
-        raise
+        rows = run_spec(spec, runs, folder, client)
+    finally:
+        disconnect(client)
+    if rows is None:
+        return 1
+    if graph_sample:
+        return check_graph_sample(runs, rows, graph_sample, folder, root)
+    return 0
+
+
+def campaign_folder(root: Path, spec: CampaignSpec) -> Path:
+    """Where a campaign's results go unless told: bags/campaigns/<name>."""
+    return root / 'bags' / 'campaigns' / spec.name
+
+
+def run_spec(spec: CampaignSpec, runs: list[PlannedRun], folder: Path, client: Client) -> list[Row] | None:
+    """The planned runs of `spec` on the client's workers, journaled in `folder` (resuming what is
+    there): every row, or None when the cluster was lost (the finished rows are kept)."""
+    start = time.monotonic()
+    journal = Journal(folder, spec)
     print(f'uam campaign: {spec.name}, {len(runs)} runs ({len(journal.done)} done already) into {folder}', flush=True)
     try:
         info = client.scheduler_info()
@@ -45,23 +60,14 @@ def run_campaign(spec_path: Path, out: Path | None, workers: int | None, schedul
     except ClusterLost as lost:
         print(f'uam campaign: stopped, {lost}; {len(journal.done)} of {len(runs)} runs done, kept in {folder}; '
               'the same command resumes', file=sys.stderr)
-        return 1
+        return None
     finally:
-        _close(client)
         journal.close()
     errors = sum(row['status'] == 'error' for row in journal.rows)
     print(f'uam campaign: {ran} runs in {time.monotonic() - start:.1f} s '
           f'({60 * ran / max(time.monotonic() - start, 1e-9):.0f} runs/min); {len(journal.rows)} of {len(runs)} '
           f'done, {errors} errors; results in {folder}', flush=True)
-    if graph_sample:
-        return check_graph_sample(runs, journal.rows, graph_sample, folder, root)
-    return 0
-
-
-def _close(client: Client) -> None:
-    client.close()
-    if client.cluster is not None:
-        client.cluster.close()
+    return journal.rows
 
 
 def sample(runs: list[PlannedRun], count: int) -> list[PlannedRun]:

@@ -68,6 +68,13 @@ def connect(workers: int | None, scheduler: str | None) -> Client:
     return Client(cluster)
 
 
+def disconnect(client: Client) -> None:
+    """Close the client, and the LocalCluster if `connect` started one."""
+    client.close()
+    if client.cluster is not None:
+        client.cluster.close()
+
+
 class Progress:
     """Runs done, failures and the time left: a bar on a terminal, a line per tenth otherwise."""
 

@@ -95,10 +95,15 @@ def read_rows(folder: Path) -> list[Row]:
     return list(rows.values())
 
 
-def _table(rows: Iterable[Row], drop: tuple[str, ...] = ()) -> pa.Table:
+def _table(rows: Iterable[Row], drop: tuple[str, ...] = (), flat: bool = False) -> pa.Table:
+    """The rows as columns; `flat` writes a list or mapping value (a point's `set.plant.joint_limits`,
+    say) as its JSON text, for a CSV, which has no nested types."""
     rows = list(rows)
     columns = list(dict.fromkeys(key for row in rows for key in row if key not in drop))
-    return pa.table({column: [row.get(column) for row in rows] for column in columns})
+
+    def cell(value: Any) -> Any:
+        return json.dumps(value) if flat and isinstance(value, (dict, list)) else value
+    return pa.table({column: [cell(row.get(column)) for row in rows] for column in columns})
 
 
 def write_tables(folder: Path, rows: list[Row]) -> None:
@@ -106,7 +111,7 @@ def write_tables(folder: Path, rows: list[Row]) -> None:
     if not rows:
         return
     pq.write_table(_table(rows), folder / PARQUET)
-    pa_csv.write_csv(_table(rows, drop=LIST_COLUMNS), folder / CSV)
+    pa_csv.write_csv(_table(rows, drop=LIST_COLUMNS, flat=True), folder / CSV)
 
 
 def load_rows(folder: Path) -> list[dict[str, Any]]:
