@@ -50,7 +50,8 @@ def assert_equal_to_in_process(bag: Path) -> None:
 
 
 @pytest.mark.parametrize('scenario, extra', [
-    ('fig12_acc', ['--set', 'clik.kd=20']),         # acceleration CLIK, all disturbances; an integer for a double
+    # acceleration CLIK, all disturbances; an integer for a double; a null-space task (a string parameter)
+    ('fig12_acc', ['--set', 'clik.kd=20', '--set', 'clik.null_space=manipulability']),
     # velocity CLIK, an impulse, the base position loop, a torque limit that acts in the push (74
     # steps) given as a list with a null
     ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]', '--set', 'pid.control_x=true',
