@@ -14,6 +14,7 @@ pin = pytest.importorskip('pinocchio')
 
 from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, positions  # noqa: E402
 from uam_sim.model.urdf import END_EFFECTOR, joint_names, link_names, urdf  # noqa: E402
+from uam_sim.params import JointLimits, UamParams  # noqa: E402
 
 from model_states import params_for, random_state  # noqa: E402
 from oracle import dynamics as dyn  # noqa: E402
@@ -55,3 +56,14 @@ def test_urdf_names_every_body_once():
     assert len(set(links)) == len(links) and len(set(joints)) == len(joints)
     assert set(link_names(3)) | {END_EFFECTOR, 'world'} <= set(links)
     assert [j.get('name') for j in robot.iter('joint') if j.get('type') != 'fixed'] == list(joint_names(3))
+
+
+def test_the_joint_limits_are_in_the_urdf():
+    params = UamParams(joint_limits=JointLimits(position=[[-3.0, 0.0], None], velocity=5.55, torque=[7.3, None]))
+    joints = {j.get('name'): j.find('limit').attrib for j in ElementTree.fromstring(urdf(params)).iter('joint')
+              if j.find('limit') is not None}
+    assert joints['joint_1'] == {'lower': '-3.0', 'upper': '0.0', 'effort': '7.3', 'velocity': '5.55'}
+    assert joints['joint_2'] == {'lower': '-1000000000.0', 'upper': '1000000000.0', 'effort': '1000000000.0',
+                                 'velocity': '5.55'}
+    model = pin.buildModelFromXML(urdf(params))
+    assert model.lowerPositionLimit[3] == -3.0 and model.upperPositionLimit[3] == 0.0

@@ -318,6 +318,21 @@ def campaign(args: argparse.Namespace) -> int:
                         args.graph_sample, scenario_path, repository_root())
 
 
+def export(args: argparse.Namespace) -> int:
+    """A recorded run with standard ROS 2 messages beside its own (joint_states, end-effector poses
+    and wrench, /tf, robot_description), for evo, Foxglove and RViz (docs/viewing.md)."""
+    from uam_bringup.scoring.bag_reader import BagError
+    from uam_bringup.standard_export import export as export_bag
+    bag = Path(args.bag)
+    out = Path(args.out) if args.out else bag.with_name(f'{bag.name}_standard')
+    try:
+        export_bag(bag, out, args.tf_rate)
+    except BagError as error:
+        raise ParameterError(str(error)) from None
+    print(f'wrote {out}')
+    return 0
+
+
 def controllers(args: argparse.Namespace) -> int:
     """Every CLIK algorithm and variant on the paper's circle and impulse, one table (campaigns on
     Dask, resumable; docs/controllers.md)."""
@@ -389,6 +404,11 @@ def main(argv: list[str] | None = None) -> int:
     campaign_parser.add_argument('--markdown', metavar='FILE', help='with report: write the report there')
     campaign_parser.add_argument('--figures', metavar='DIR', help='with report: figures folder (default DIR/figures)')
     campaign_parser.set_defaults(func=campaign)
+    export_parser = commands.add_parser('export', help=export.__doc__)
+    export_parser.add_argument('bag', help='a recorded run (a rosbag2 directory)')
+    export_parser.add_argument('--out', help='the new bag directory (default: BAG_standard beside it)')
+    export_parser.add_argument('--tf-rate', type=float, default=100.0, metavar='HZ', help='rate of /tf (default 100)')
+    export_parser.set_defaults(func=export)
     controllers_parser = commands.add_parser('controllers', help=controllers.__doc__)
     controllers_parser.add_argument('--realizations', type=int, default=10,
                                     help='wind and noise draws of the circle (default 10)')

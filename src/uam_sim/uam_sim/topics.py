@@ -106,6 +106,16 @@ def subscribers_parameter(topic: Topic) -> str:
 
 PLANT_COMMANDS = (THRUST, JOINT_COMMAND)
 
+# Standard ROS 2 messages of a run, for the tools ROS users reach for (evo, Foxglove, RViz):
+# written by `uam export` from a recorded run (uam_bringup/standard_export.py, docs/viewing.md),
+# beside every recorded topic. ROBOT_DESCRIPTION is the URDF they refer to.
+JOINT_STATES = Topic('joint_states', 'sensor_msgs/msg/JointState')
+EE_POSE = Topic('uam/ee_pose', 'geometry_msgs/msg/PoseStamped')
+EE_POSE_REFERENCE = Topic('uam/ee_pose_reference', 'geometry_msgs/msg/PoseStamped')
+EE_WRENCH = Topic('uam/ee_wrench', 'geometry_msgs/msg/WrenchStamped')
+TF = Topic('/tf', 'tf2_msgs/msg/TFMessage')
+STANDARD = (ROBOT_DESCRIPTION, JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH, TF)
+
 # QoS of every graph topic: reliable, transient local, keep-last of this depth (one
 # second at 1 kHz; nodes/runtime.py builds the rclpy profile, recording/bag.py the
 # profile a bag states).

@@ -5,13 +5,15 @@ then `base_link` and the arm's links `link_1` .. `link_n`, and a fixed `end_effe
 at the tip. A rotation about +y turns +x toward -z, the opposite of the project's angle
 convention (docs/conventions.md), so every revolute axis is -y: the URDF's joint positions
 are exactly the generalized coordinates xi = (x, z, pitch, q_1 .. q_n) with their signs.
-The plane is the URDF's x-z plane (y = 0). Masses, CoG offsets and inertias about y are the
+The arm's joints carry plant.joint_limits (position, torque as effort,
+velocity; 1e9 where none). The plane is the URDF's x-z plane (y = 0). Masses, CoG offsets and inertias about y are the
 plant's (Table 2); the out-of-plane inertias never enter planar motion and are set equal to
 the in-plane one (a valid inertia tensor). The base link is drawn as the paper's cylinder.
 """
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ElementTree
 
 from uam_sim.params import UamParams, WindParams
@@ -22,6 +24,7 @@ BASE_LINK = 'base_link'
 END_EFFECTOR = 'end_effector'
 BASE_JOINTS = ('base_x', 'base_z', 'base_pitch')
 LINK_RADIUS = 0.01    # [m] of the drawn links
+UNBOUNDED = 1e9       # what a URDF limit says for none (the format has no infinity)
 
 
 def joint_names(n: int) -> tuple[str, ...]:
@@ -61,7 +64,9 @@ def _visual(shape: str, origin: tuple[float, float, float], rpy: tuple[float, fl
 
 
 def _joint(robot: ElementTree.Element, name: str, kind: str, parent: str, child: str,
-           xyz: tuple[float, float, float] = (0.0, 0.0, 0.0), axis: str | None = None) -> None:
+           xyz: tuple[float, float, float] = (0.0, 0.0, 0.0), axis: str | None = None,
+           limits: tuple[float, float, float, float] = (-UNBOUNDED, UNBOUNDED, UNBOUNDED, UNBOUNDED)) -> None:
+    """A joint; `limits` = (lower, upper, effort, velocity), infinite ones written as UNBOUNDED."""
     joint = ElementTree.SubElement(robot, 'joint', name=name, type=kind)
     ElementTree.SubElement(joint, 'parent', link=parent)
     ElementTree.SubElement(joint, 'child', link=child)
@@ -69,8 +74,17 @@ def _joint(robot: ElementTree.Element, name: str, kind: str, parent: str, child:
     if axis is not None:
         ElementTree.SubElement(joint, 'axis', xyz=axis)
     if kind != 'fixed':
-        # Unbounded: the plant sets no limits (joint limits are issue 13's).
-        ElementTree.SubElement(joint, 'limit', lower='-1e9', upper='1e9', effort='1e9', velocity='1e9')
+        lower, upper, effort, velocity = (max(-UNBOUNDED, min(UNBOUNDED, v)) for v in limits)
+        ElementTree.SubElement(joint, 'limit', lower=_fmt(lower), upper=_fmt(upper), effort=_fmt(effort),
+                               velocity=_fmt(velocity))
+
+
+def _arm_limits(params: UamParams, i: int) -> tuple[float, float, float, float]:
+    """Joint i's (lower, upper, effort, velocity) from plant.joint_limits (inf where none)."""
+    limits = params.joint_limits
+    lower, upper = limits.position[i] if limits.position else (-math.inf, math.inf)
+    return (lower, upper, limits.torque[i] if limits.torque else math.inf,
+            limits.velocity[i] if limits.velocity else math.inf)
 
 
 def urdf(params: UamParams, body: WindParams | None = None) -> str:
@@ -94,7 +108,7 @@ def urdf(params: UamParams, body: WindParams | None = None) -> str:
         rod = _visual('cylinder', (length / 2, 0.0, 0.0), (0.0, 1.5707963267948966, 0.0), radius=LINK_RADIUS,
                       length=length)
         _link(robot, link, arm.masses[i], arm.inertias[i], arm.com_distances[i], visual=rod)
-        _joint(robot, joint, 'revolute', parent, link, origin, AXIS)
+        _joint(robot, joint, 'revolute', parent, link, origin, AXIS, _arm_limits(params, i))
         parent, origin = link, (length, 0.0, 0.0)
     _link(robot, END_EFFECTOR)
     _joint(robot, f'{END_EFFECTOR}_joint', 'fixed', parent, END_EFFECTOR, origin)

@@ -1,0 +1,59 @@
+"""The URDF's frames over a run: each joint's transform, parent to child, as TF carries them
+(what robot_state_publisher would compute from the joint positions; uam_sim.model.urdf).
+
+The plane is the URDF's x-z plane (y = 0). A project angle a (positive from +x toward +z) is a
+rotation by a about -y, the quaternion (x, y, z, w) = (0, -sin(a/2), 0, cos(a/2)).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from uam_sim.model.urdf import BASE_LINK, END_EFFECTOR, WORLD, link_names
+from uam_sim.params import UamParams
+
+
+@dataclasses.dataclass(frozen=True)
+class FrameTrack:
+    """One transform over the steps: the child frame in its parent's."""
+
+    parent: str
+    child: str
+    translation: np.ndarray     # (N, 3) [m]
+    rotation: np.ndarray        # (N, 4) quaternion (x, y, z, w)
+
+
+def plane_quaternion(angle: np.ndarray) -> np.ndarray:
+    """(N, 4): the rotation by `angle` [rad] (from +x toward +z) about -y, as (x, y, z, w)."""
+    half = 0.5 * np.asarray(angle, dtype=float)
+    return np.column_stack([np.zeros_like(half), -np.sin(half), np.zeros_like(half), np.cos(half)])
+
+
+def _in_plane(x: np.ndarray | float, z: np.ndarray | float, steps: int) -> np.ndarray:
+    return np.column_stack([np.broadcast_to(x, (steps,)), np.zeros(steps), np.broadcast_to(z, (steps,))])
+
+
+def frame_tracks(params: UamParams, base_pose: np.ndarray, q: np.ndarray) -> list[FrameTrack]:
+    """Every transform of the URDF tree from world to the end-effector, for the states
+    (base_pose (N, 3) = x, z, pitch; q (N, n) relative joint angles)."""
+    base_pose, q = np.asarray(base_pose, dtype=float), np.asarray(q, dtype=float)
+    steps, n = q.shape
+    none = np.zeros(steps)
+    tracks = [FrameTrack(WORLD, 'base_x_link', _in_plane(base_pose[:, 0], 0.0, steps), plane_quaternion(none)),
+              FrameTrack('base_x_link', 'base_z_link', _in_plane(0.0, base_pose[:, 1], steps), plane_quaternion(none)),
+              FrameTrack('base_z_link', BASE_LINK, _in_plane(0.0, 0.0, steps), plane_quaternion(base_pose[:, 2]))]
+    links = link_names(n)
+    origin = params.uav.joint_offset
+    for i in range(n):
+        tracks.append(FrameTrack(links[i], links[i + 1], _in_plane(origin[0], origin[1], steps),
+                                 plane_quaternion(q[:, i])))
+        origin = (params.arm.lengths[i], 0.0)
+    tracks.append(FrameTrack(links[n], END_EFFECTOR, _in_plane(origin[0], origin[1], steps), plane_quaternion(none)))
+    return tracks
+
+
+def end_effector_angle(base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """(N,) the last link's angle in the plane, pitch + q_1 + ... + q_n [rad]."""
+    return np.asarray(base_pose, dtype=float)[:, 2] + np.asarray(q, dtype=float).sum(axis=1)

@@ -1,0 +1,127 @@
+"""`uam export`: the standard messages of a recorded run. The URDF's frames over a run are the
+plant's kinematics (pinocchio on the URDF, the project's recursion), the exported topics hold
+the recorded numbers, every recorded message is kept byte for byte, and evo reads the poses and
+gives the translation RMSE `uam score` gives."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rosbags.rosbag2 import Reader
+from rosbags.typesys import Stores, get_typestore
+
+from uam_bringup.run_info import RunInfo
+from uam_bringup.runner import run_scenario
+from uam_bringup.scenario import load_scenario
+from uam_bringup.scoring.bag_export import write_bag
+from uam_bringup.scoring.score import score_recording
+from uam_bringup.standard_export import export
+from uam_sim import topics as contract
+from uam_sim.model.frames import FrameTrack, frame_tracks
+from uam_sim.model.newton_euler import positions
+from uam_sim.model.urdf import WORLD, joint_names, link_names, urdf
+
+from model_states import params_for, random_state
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def world_placements(tracks: list[FrameTrack]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Each frame's (position (N, 3), rotation matrices (N, 3, 3)) in world, composed along the tree."""
+    def matrix(q: np.ndarray) -> np.ndarray:
+        x, y, z, w = q.T
+        return np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+                         np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+                         np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], -2)
+    steps = len(tracks[0].translation)
+    placed = {WORLD: (np.zeros((steps, 3)), np.tile(np.eye(3), (steps, 1, 1)))}
+    for track in tracks:
+        position, rotation = placed[track.parent]
+        placed[track.child] = (position + np.einsum('nij,nj->ni', rotation, track.translation),
+                               rotation @ matrix(track.rotation))
+    return placed
+
+
+@pytest.mark.parametrize('n', [2, 3])
+def test_the_frames_are_the_urdf_and_the_plant(n):
+    pin = pytest.importorskip('pinocchio')
+    params = params_for(n)
+    model = pin.buildModelFromXML(urdf(params))
+    data = model.createData()
+    rng = np.random.default_rng(70 + n)
+    states = [random_state(rng, n)[:2] for _ in range(20)]
+    placed = world_placements(frame_tracks(params, np.array([s[0] for s in states]), np.array([s[1] for s in states])))
+    for k, (base_pose, q) in enumerate(states):
+        pin.framesForwardKinematics(model, data, np.concatenate([base_pose, q]))
+        for frame in (*link_names(n), 'end_effector'):
+            expected = data.oMf[model.getFrameId(frame)]
+            np.testing.assert_allclose(placed[frame][0][k], expected.translation, rtol=0, atol=1e-12)
+            np.testing.assert_allclose(placed[frame][1][k], expected.rotation, rtol=0, atol=1e-12)
+        tip = positions(params, base_pose, q).ee
+        np.testing.assert_allclose(placed['end_effector'][0][k], [tip[0], 0.0, tip[1]], rtol=0, atol=1e-12)
+
+
+@pytest.fixture(scope='module')
+def exported(tmp_path_factory):
+    """A short Fig 10 run with its 12 N push, as the in-process bag, and its export."""
+    folder = tmp_path_factory.mktemp('export')
+    scenario = load_scenario(ROOT / 'config/scenarios/fig10_vel_impulse.yaml', [
+        'trajectory.t_path=0.3', 'trajectory.t_post=0.4', 'impulses=[{start: 0.35, duration: 0.2, peak: 12.0}]'])
+    record = run_scenario(scenario)
+    bag = write_bag(folder / 'run', record.topics, RunInfo(scenario))
+    return record, bag, export(bag, folder / 'standard', tf_rate=100.0)
+
+
+def messages(bag: Path) -> dict[str, list[tuple[int, bytes]]]:
+    found: dict[str, list[tuple[int, bytes]]] = {}
+    with Reader(bag) as reader:
+        for connection, stamp, data in reader.messages():
+            found.setdefault(connection.topic, []).append((stamp, bytes(data)))
+    return found
+
+
+def test_the_export_holds_the_run_and_its_standard_topics(exported):
+    record, bag, out = exported
+    original, new = messages(bag), messages(out)
+    for topic, payloads in original.items():
+        assert new[topic] == payloads, topic                      # byte for byte, in order
+    steps = record.scenario.steps + 1
+    assert {topic.bag_name for topic in contract.STANDARD} <= set(new)
+    for topic in (contract.JOINT_STATES, contract.EE_POSE, contract.EE_POSE_REFERENCE, contract.EE_WRENCH):
+        assert len(new[topic.bag_name]) == steps, topic.name
+    assert len(new[contract.TF.bag_name]) == (steps - 1) // 10 + 1    # 100 Hz at dt = 1 ms
+    store = get_typestore(Stores.ROS2_KILTED)
+    description = store.deserialize_cdr(new[contract.ROBOT_DESCRIPTION.bag_name][0][1], 'std_msgs/msg/String')
+    assert description.data == urdf(record.scenario.plant, record.scenario.wind)
+    state = record.topics[contract.STATE.name]
+    joints = [store.deserialize_cdr(data, contract.JOINT_STATES.msgtype) for _, data in new['/joint_states']]
+    assert joints[0].name == list(joint_names(2))
+    np.testing.assert_array_equal([j.position for j in joints], np.hstack([state['base_pose'], state['q']]))
+    np.testing.assert_array_equal([j.effort[3:] for j in joints], state['tau'])
+    thrust = record.topics[contract.THRUST.name]
+    assert joints[5].effort[2] == thrust['u2'][4]                     # the moment of the interval ending there
+    wrench = [store.deserialize_cdr(data, contract.EE_WRENCH.msgtype).wrench.force for _, data in new['/uam/ee_wrench']]
+    np.testing.assert_array_equal([(f.x, f.z) for f in wrench], record.topics[contract.DISTURBANCE.name]['ee_force'])
+    assert max(abs(f.x) for f in wrench) == pytest.approx(12.0, rel=1e-3)
+    tf = store.deserialize_cdr(new['/tf'][3][1], contract.TF.msgtype)
+    assert [(t.header.frame_id, t.child_frame_id) for t in tf.transforms][-1] == ('link_2', 'end_effector')
+    assert tf.transforms[0].header.stamp.nanosec == 30_000_000
+
+
+def test_evo_reads_the_poses_and_agrees_with_uam_score(exported, tmp_path):
+    record, _, out = exported
+    results = tmp_path / 'ape.zip'
+    evo_ape = Path(sys.executable).parent / 'evo_ape'     # evo's own command, installed beside this Python
+    done = subprocess.run([str(evo_ape), 'bag2', str(out), '/uam/ee_pose_reference',
+                           '/uam/ee_pose', '--save_results', str(results)], capture_output=True, text=True,
+                          timeout=300, env={'HOME': str(tmp_path), 'PATH': '/usr/bin:/bin', 'MPLBACKEND': 'Agg'})
+    assert done.returncode == 0, done.stdout + done.stderr
+    with zipfile.ZipFile(results) as archive:
+        stats = json.loads(archive.read('stats.json'))
+    assert stats['rmse'] == pytest.approx(score_recording(record.recording()).phases['whole'].rmse, rel=0, abs=1e-9)
