@@ -333,6 +333,22 @@ def export(args: argparse.Namespace) -> int:
     return 0
 
 
+def animate(args: argparse.Namespace) -> int:
+    """The run in the x-z plane as a GIF or MP4: base, arm, desired path, end-effector trace,
+    the impulse's force."""
+    from uam_bringup.scoring.animation import animate as write_animation
+    from uam_bringup.scoring.bag_reader import BagError, read_recording
+    bag = Path(args.bag)
+    out = Path(args.out) if args.out else bag.with_name(f'{bag.name}.gif')
+    try:
+        recording = read_recording(bag)
+    except BagError as error:
+        raise ParameterError(str(error)) from None
+    write_animation(recording, out, args.fps, args.speed)
+    print(f'wrote {out}')
+    return 0
+
+
 def controllers(args: argparse.Namespace) -> int:
     """Every CLIK algorithm and variant on the paper's circle and impulse, one table (campaigns on
     Dask, resumable; docs/controllers.md)."""
@@ -409,6 +425,12 @@ def main(argv: list[str] | None = None) -> int:
     export_parser.add_argument('--out', help='the new bag directory (default: BAG_standard beside it)')
     export_parser.add_argument('--tf-rate', type=float, default=100.0, metavar='HZ', help='rate of /tf (default 100)')
     export_parser.set_defaults(func=export)
+    animate_parser = commands.add_parser('animate', help=animate.__doc__)
+    animate_parser.add_argument('bag', help='a recorded run (a rosbag2 directory)')
+    animate_parser.add_argument('--out', help='FILE.gif or FILE.mp4 (default: BAG.gif beside it)')
+    animate_parser.add_argument('--fps', type=float, default=20.0, help='frames per second (default 20)')
+    animate_parser.add_argument('--speed', type=float, default=1.0, help='simulated seconds per second (default 1)')
+    animate_parser.set_defaults(func=animate)
     controllers_parser = commands.add_parser('controllers', help=controllers.__doc__)
     controllers_parser.add_argument('--realizations', type=int, default=10,
                                     help='wind and noise draws of the circle (default 10)')

@@ -1,7 +1,7 @@
-"""`uam export`: the standard messages of a recorded run. The URDF's frames over a run are the
-plant's kinematics (pinocchio on the URDF, the project's recursion), the exported topics hold
-the recorded numbers, every recorded message is kept byte for byte, and evo reads the poses and
-gives the translation RMSE `uam score` gives."""
+"""Viewing runs (docs/viewing.md). `uam export`: the URDF's frames over a run are the plant's
+kinematics (pinocchio on the URDF, the project's recursion), the exported topics hold the
+recorded numbers, every recorded message is kept byte for byte, and evo reads the poses and
+gives the translation RMSE `uam score` gives. `uam animate`: one frame per 1/fps of the run."""
 
 from __future__ import annotations
 
@@ -19,13 +19,16 @@ from rosbags.typesys import Stores, get_typestore
 from uam_bringup.run_info import RunInfo
 from uam_bringup.runner import run_scenario
 from uam_bringup.scenario import load_scenario
+from uam_bringup.scoring.animation import animate
 from uam_bringup.scoring.bag_export import write_bag
+from uam_bringup.scoring.bag_reader import read_recording
 from uam_bringup.scoring.score import score_recording
 from uam_bringup.standard_export import export
 from uam_sim import topics as contract
 from uam_sim.model.frames import FrameTrack, frame_tracks
 from uam_sim.model.newton_euler import positions
 from uam_sim.model.urdf import WORLD, joint_names, link_names, urdf
+from uam_sim.params import ParameterError
 
 from model_states import params_for, random_state
 
@@ -125,3 +128,15 @@ def test_evo_reads_the_poses_and_agrees_with_uam_score(exported, tmp_path):
     with zipfile.ZipFile(results) as archive:
         stats = json.loads(archive.read('stats.json'))
     assert stats['rmse'] == pytest.approx(score_recording(record.recording()).phases['whole'].rmse, rel=0, abs=1e-9)
+
+
+def test_an_animation_of_the_run(exported, tmp_path):
+    image = pytest.importorskip('PIL.Image')
+    record, bag, _ = exported
+    out = animate(read_recording(bag), tmp_path / 'run.gif', fps=20.0, speed=1.0)
+    with image.open(out) as gif:
+        assert gif.n_frames == int(record.scenario.duration * 20) + 1 and gif.size[0] > 200
+    with pytest.raises(ParameterError, match=r'--out: run.avi must end in .gif or .mp4'):
+        animate(read_recording(bag), tmp_path / 'run.avi')
+    with pytest.raises(ParameterError, match=r'--fps: 0 is outside the allowed range \[1, 60\]'):
+        animate(read_recording(bag), tmp_path / 'run.gif', fps=0.0)
