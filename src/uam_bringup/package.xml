@@ -28,6 +28,7 @@
   <test_depend>python3-psutil</test_depend>
   <test_depend>ruff-pip</test_depend>
   <test_depend>python3-evo-pip</test_depend>
+  <test_depend>python3-websockets</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -53,7 +53,7 @@ class GraphRun:
 
 
 def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path,
-                    command_timeout_s: float) -> dict[str, dict[str, Any]]:
+                    command_timeout_s: float, live_port: int = 0) -> dict[str, dict[str, Any]]:
     """Each node's ROS 2 parameters, derived from the scenario and its solved initial condition."""
     seeds = scenario.seeds
     # Every node that needs the posture is handed the one solved here, so none solves it again.
@@ -70,7 +70,8 @@ def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path,
             **flat_parameters(scenario.model_error, 'model_error'), **flat_parameters(scenario.clik, 'clik'),
             **flat_parameters(scenario.trajectory, 'trajectory')}
     sensor = {**common, 'noise_seed': seeds.noise, **flat_parameters(scenario.noise, 'noise')}
-    recorder = {**common, 'bag_path': str(bag), 'steps': scenario.steps}
+    recorder = {**common, 'bag_path': str(bag), 'steps': scenario.steps, 'live_port': live_port,
+                **flat_parameters(scenario.plant, 'plant')}
     return {'plant': plant, 'pid_hover': pid, 'clik': clik, 'sensor': sensor, 'recorder': recorder}
 
 
@@ -122,8 +123,9 @@ def _tail(path: Path, lines: int = 8) -> str:
 
 
 def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: Callable[[str], None] = print,
-              command_timeout_s: float = 10.0, stall_timeout_s: float = 60.0) -> GraphRun:
-    """Run `scenario` through the node graph, recording into the new directory `bag`."""
+              command_timeout_s: float = 10.0, stall_timeout_s: float = 60.0, live_port: int = 0) -> GraphRun:
+    """Run `scenario` through the node graph, recording into the new directory `bag`; with a
+    `live_port`, the recorder serves the run to Foxglove there (docs/viewing.md)."""
     try:
         logs.mkdir(parents=True)
     except FileExistsError:
@@ -131,7 +133,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
     bag.parent.mkdir(parents=True, exist_ok=True)
     start = time.monotonic()
     parameters = node_parameters(scenario, initial_condition(scenario.plant, scenario.initial), bag,
-                                 command_timeout_s)
+                                 command_timeout_s, live_port)
     parameters['recorder']['run_info'] = RunInfo(scenario, git_revision(root), parameters).to_yaml()
     processes: dict[str, subprocess.Popen[bytes]] = {}
     with reserved_domain_id() as reservation, _signals_stop_the_run():

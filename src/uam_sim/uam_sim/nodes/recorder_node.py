@@ -6,23 +6,34 @@ recorder checks that the stamps of every lock-stepped topic advance one step at 
 and stops at the first gap, saying what was lost: it never goes on past a hole. Events
 (impulse requests, impulses applied) are recorded as they come. It stops by itself once
 it holds the whole run (`steps` steps), or on SIGINT/SIGTERM, and always closes the bag.
+
+With `live_port` > 0 it also serves what it records to Foxglove (uam_sim.recording.live): every
+`live_every`-th step, the URDF it relays from robot_description, and impulse requests from the
+viewer, which it publishes on uam/impulse.
 """
 
 from __future__ import annotations
 
+import queue
 import sys
 from pathlib import Path
+from typing import Any
 
 from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.serialization import deserialize_message
 
 from uam_sim import topics as contract
 from uam_sim.nodes.messages import message_class
-from uam_sim.nodes.parameters import declare_dt
-from uam_sim.nodes.runtime import GRAPH_QOS, run_node
+from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
+from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds
-from uam_sim.params import ParameterError
+from uam_sim.params import ParameterError, UamParams
+from uam_sim.recording import live
 from uam_sim.recording.bag import BagWriter, header_stamp_ns, message_dir, project_typestore
+
+LIVE_IMPULSE_POLL_S = 0.05   # [s] steady time between hand-overs of the viewer's impulse requests
 
 
 class RecorderNode(Node):
@@ -52,6 +63,7 @@ class RecorderNode(Node):
         self.counts = dict.fromkeys(contract.RECORDED, 0)
         self.failure: str | None = None
         self._next_step = dict.fromkeys(contract.LOCK_STEPPED, 0)
+        self.live = self._start_live(self.bag.typestore)
         # Subscribed last, once the bag is open. No publisher sends before these readers are matched
         # (docs/architecture.md, "Start-up"). A run of N steps has N + 1 messages on every
         # lock-stepped topic: every node answers every state.
@@ -59,6 +71,38 @@ class RecorderNode(Node):
             self.create_subscription(message_class(topic), topic.name,
                                      lambda data, topic=topic: self._on_message(topic, data), GRAPH_QOS, raw=True)
         self.get_logger().info(f'recording {len(contract.RECORDED)} topics into {path}')
+
+    def _start_live(self, store: Any) -> live.LiveView | None:
+        self.declare_parameter('live_port', 0, ParameterDescriptor(
+            description='serve the run to Foxglove on ws://127.0.0.1:PORT (0: no live view)',
+            integer_range=[IntegerRange(from_value=0, to_value=65535, step=1)]))
+        self.declare_parameter('live_every', 10, ParameterDescriptor(
+            description='steps between the states the live view shows',
+            integer_range=[IntegerRange(from_value=1, to_value=100_000, step=1)]))
+        declare_section(self, UamParams, 'plant')
+        port = self.get_parameter('live_port').value
+        if not port:
+            return None
+        self._requests: queue.SimpleQueue[dict[str, Any]] = queue.SimpleQueue()
+        self._impulses = self.create_publisher(message_class(contract.IMPULSE), contract.IMPULSE.name, GRAPH_QOS)
+        self.create_timer(LIVE_IMPULSE_POLL_S, self._publish_impulses, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        view = live.LiveView(port, store, self.names, read_section(self, UamParams, 'plant'),
+                             self.get_parameter('live_every').value, self._requests.put)
+        self.create_subscription(message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name,
+                                 lambda message: view.set_description(message.data), DESCRIPTION_QOS)
+        self.get_logger().info(f'live view for Foxglove on ws://{live.HOST}:{view.port}')
+        return view
+
+    def _publish_impulses(self) -> None:
+        """The viewer's impulse requests, published from this node's thread (they arrive on the server's)."""
+        while not self._requests.empty():
+            fields = self._requests.get()
+            try:
+                message = message_class(contract.IMPULSE)(**fields)
+            except (AttributeError, TypeError, AssertionError) as error:
+                self.get_logger().warning(f'impulse request from the live view refused: {error}')
+                continue
+            self._impulses.publish(message)
 
     def _on_message(self, topic: contract.Topic, data: bytes) -> None:
         stamp = header_stamp_ns(data)
@@ -75,6 +119,11 @@ class RecorderNode(Node):
             self._next_step[topic] = step + 1
         self.bag.write(self.names[topic], stamp, data)
         self.counts[topic] += 1
+        if self.live and topic in live.FORWARDED and self.live.due(stamp // self.dt_ns):
+            self.live.forward(topic, stamp, data)
+            if topic is contract.STATE:
+                state = deserialize_message(data, message_class(contract.STATE))
+                self.live.state(stamp, state.base_pose, state.q)
 
     @property
     def complete(self) -> bool:
@@ -83,6 +132,8 @@ class RecorderNode(Node):
     def destroy_node(self) -> None:
         # However the node ends, the bag is closed: metadata.yaml and the MCAP summary written.
         self.bag.close()
+        if self.live:
+            self.live.close()
         summary = ', '.join(f'{topic.name} {count}' for topic, count in self.counts.items())
         self.get_logger().info(f'closed {self.bag.path}: {summary}')
         super().destroy_node()

@@ -1,0 +1,129 @@
+"""A live view of a running graph in Foxglove, with no ROS install on the viewing side: a
+Foxglove WebSocket server (foxglove-sdk) on 127.0.0.1, fed by the recorder with what it records
+(docs/viewing.md, "Live").
+
+Every `every`-th step of the forwarded topics goes out as it is (CDR, schema `ros2msg`, the
+message definitions of the bag), so Foxglove decodes them as it decodes the bag; `/tf` carries
+the URDF's frames of that step's state (uam_sim.model.frames) as foxglove FrameTransforms, and
+`/robot_description` the URDF (the plant's, relayed), sent again to each client that subscribes. The server
+broadcasts the simulated time. A client may publish impulse requests on `/uam/impulse` (JSON with
+the fields of uam_interfaces/ImpulseRequest); they are handed to `on_impulse`.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections.abc import Callable
+from typing import Any
+
+import foxglove
+import numpy as np
+from foxglove import Capability, Channel, Schema
+from foxglove.channels import FrameTransformsChannel
+from foxglove.messages import FrameTransform, FrameTransforms, Quaternion, Timestamp, Vector3
+from rosbags.typesys.store import Typestore
+
+from uam_sim import topics as contract
+from uam_sim.model.frames import FrameTrack, frame_tracks
+from uam_sim.params import UamParams
+
+PORT = 8765               # Foxglove's default
+HOST = '127.0.0.1'        # this host only, as the graph's DDS traffic
+FORWARDED = (contract.STATE, contract.EE_REFERENCE, contract.CLIK_STATUS, contract.THRUST, contract.DISTURBANCE)
+IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction', 'profile')
+
+
+def _timestamp(stamp_ns: int) -> Timestamp:
+    seconds, nanoseconds = divmod(stamp_ns, 1_000_000_000)
+    return Timestamp(sec=seconds, nsec=nanoseconds)
+
+
+def _frame_transform(stamp: Timestamp, track: FrameTrack) -> FrameTransform:
+    """The first (only) step of a track as a foxglove FrameTransform."""
+    (x, y, z), (qx, qy, qz, qw) = track.translation[0].tolist(), track.rotation[0].tolist()
+    return FrameTransform(timestamp=stamp, parent_frame_id=track.parent, child_frame_id=track.child,
+                          translation=Vector3(x=x, y=y, z=z), rotation=Quaternion(x=qx, y=qy, z=qz, w=qw))
+
+
+class _Listener(foxglove.ServerListener):
+    """Impulse requests from clients, and the URDF again for each new subscriber."""
+
+    def __init__(self, view: LiveView) -> None:
+        self.view = view
+        self.client_topics: dict[tuple[int, int], str] = {}
+
+    def on_subscribe(self, client: Any, channel: Any) -> None:
+        if channel.topic == contract.ROBOT_DESCRIPTION.bag_name:
+            self.view.send_description()
+
+    def on_client_advertise(self, client: Any, channel: Any) -> None:
+        self.client_topics[(client.id, channel.id)] = channel.topic
+
+    def on_message_data(self, client: Any, client_channel_id: int, data: bytes) -> None:
+        if self.client_topics.get((client.id, client_channel_id)) != contract.IMPULSE.bag_name:
+            return
+        try:
+            request = json.loads(data)
+            fields = {name: request[name] for name in IMPULSE_FIELDS if name in request}
+        except (ValueError, TypeError) as error:
+            logging.getLogger(__name__).warning('impulse request from Foxglove is not JSON: %s', error)
+            return
+        self.view.on_impulse(fields)
+
+
+class LiveView:
+    """The server and its channels; `forward` and `state` are called by the recorder per message."""
+
+    def __init__(self, port: int, store: Typestore, names: dict[contract.Topic, str], params: UamParams,
+                 every: int, on_impulse: Callable[[dict[str, Any]], None]) -> None:
+        self.params, self.every, self.on_impulse = params, every, on_impulse
+        self._description = ''
+
+        self.channels = {topic: self._raw_channel(names[topic], topic.msgtype, store) for topic in FORWARDED}
+        self.description_channel = self._raw_channel(contract.ROBOT_DESCRIPTION.bag_name,
+                                                     contract.ROBOT_DESCRIPTION.msgtype, store)
+        self.tf = FrameTransformsChannel(contract.TF.bag_name)
+        self._string = store.types[contract.ROBOT_DESCRIPTION.msgtype]
+        self._store = store
+        self.server = foxglove.start_server(name='uam', host=HOST, port=port, server_listener=_Listener(self),
+                                            capabilities=[Capability.ClientPublish, Capability.Time],
+                                            supported_encodings=['json'])
+
+    @staticmethod
+    def _raw_channel(name: str, msgtype: str, store: Typestore) -> Channel:
+        definition, _ = store.generate_msgdef(msgtype, ros_version=2)
+        return Channel(name, schema=Schema(name=msgtype, encoding='ros2msg', data=definition.encode()),
+                       message_encoding='cdr')
+
+    @property
+    def port(self) -> int:
+        return int(self.server.port)
+
+    def due(self, step: int) -> bool:
+        return step % self.every == 0
+
+    def forward(self, topic: contract.Topic, stamp_ns: int, data: bytes) -> None:
+        """A recorded message of a FORWARDED topic, as it is."""
+        self.channels[topic].log(bytes(data), log_time=stamp_ns)
+
+    def state(self, stamp_ns: int, base_pose: np.ndarray, q: np.ndarray) -> None:
+        """The frames of one state on /tf, and the simulated time."""
+        stamp = _timestamp(stamp_ns)
+        tracks = frame_tracks(self.params, np.asarray(base_pose)[None], np.asarray(q)[None])
+        transforms = [_frame_transform(stamp, track) for track in tracks]
+        self.tf.log(FrameTransforms(transforms=transforms), log_time=stamp_ns)
+        self.server.broadcast_time(stamp_ns)
+
+    def set_description(self, urdf: str) -> None:
+        self._description = urdf
+        self.send_description()
+
+    def send_description(self) -> None:
+        if not self._description:
+            return
+        message = self._string(data=self._description)
+        self.description_channel.log(bytes(self._store.serialize_cdr(message, contract.ROBOT_DESCRIPTION.msgtype)))
+
+    def close(self) -> None:
+        self.server.stop()

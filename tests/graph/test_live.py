@@ -1,0 +1,82 @@
+"""The live view (`uam run --live`): a WebSocket client speaking Foxglove's protocol gets the
+channels, the frame transforms, the URDF and the run's messages while the run goes on, and an
+impulse it publishes on /uam/impulse reaches the plant and the bag."""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+import struct
+import subprocess
+import sys
+import time
+
+import pytest
+
+from uam_bringup.scoring.bag_reader import read_recording
+
+websockets = pytest.importorskip('websockets.sync.client')
+
+IMPULSE = {'start': 0.0, 'duration': 0.1, 'peak': 5.0, 'direction': 3.141592653589793, 'profile': 'triangular'}
+SERVER_MESSAGE, CLIENT_MESSAGE = 1, 1     # binary opcodes: server message data, client message data
+
+
+def free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(('127.0.0.1', 0))
+        return probe.getsockname()[1]
+
+
+def connect(port: int, deadline: float):
+    while time.monotonic() < deadline:
+        try:
+            return websockets.connect(f'ws://127.0.0.1:{port}', subprotocols=['foxglove.sdk.v1'], open_timeout=5)
+        except OSError:
+            time.sleep(0.2)
+    pytest.fail('the live view did not open its port')
+
+
+def test_the_live_view_serves_the_run_and_takes_an_impulse(tmp_path):
+    port, bag = free_port(), tmp_path / 'bag'
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    run = subprocess.Popen([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig12_acc', '--live', str(port),
+                            '--out', str(bag)], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        channels, received, payloads, sent = {}, {}, {}, False
+        with connect(port, time.monotonic() + 120) as client:
+            deadline = time.monotonic() + 60
+            while time.monotonic() < deadline and not (sent and received.get('/tf', 0) > 100):
+                try:
+                    message = client.recv(timeout=1)
+                except TimeoutError:
+                    continue
+                if isinstance(message, str):
+                    data = json.loads(message)
+                    if data['op'] == 'advertise':
+                        channels.update({channel['id']: channel for channel in data['channels']})
+                        client.send(json.dumps({'op': 'subscribe', 'subscriptions': [
+                            {'id': channel['id'], 'channelId': channel['id']} for channel in data['channels']]}))
+                elif message[0] == SERVER_MESSAGE:
+                    # opcode, subscription id (uint32), log time (uint64), then the message
+                    topic = channels[struct.unpack_from('<I', message, 1)[0]]['topic']
+                    received[topic] = received.get(topic, 0) + 1
+                    payloads.setdefault(topic, bytes(message[13:]))
+                    if topic == '/tf' and received[topic] == 20:
+                        client.send(json.dumps({'op': 'advertise', 'channels': [
+                            {'id': 1, 'topic': '/uam/impulse', 'encoding': 'json',
+                             'schemaName': 'uam_interfaces/msg/ImpulseRequest'}]}))
+                        client.send(struct.pack('<BI', CLIENT_MESSAGE, 1) + json.dumps(IMPULSE).encode())
+                        sent = True
+        out, err = run.communicate(timeout=300)
+    finally:
+        run.kill()
+    assert run.returncode == 0, out + err
+    by_topic = {channel['topic']: channel for channel in channels.values()}
+    assert {'/uam/state', '/uam/ee_reference', '/uam/clik_status', '/tf', '/robot_description'} <= set(by_topic)
+    assert by_topic['/uam/state']['encoding'] == 'cdr' and by_topic['/uam/state']['schemaEncoding'] == 'ros2msg'
+    assert by_topic['/tf']['schemaName'] == 'foxglove.FrameTransforms'
+    assert received['/tf'] > 100 and received['/uam/state'] > 100 and received['/robot_description'] >= 1
+    assert b'end_effector' in payloads['/tf'] and b'<robot name="uam">' in payloads['/robot_description']
+    applied = read_recording(bag).topics['uam/impulse_applied']
+    assert len(applied['step']) == 1 and applied['peak'][0] == 5.0
