@@ -6,6 +6,7 @@ gives the translation RMSE `uam score` gives. `uam animate`: one frame per 1/fps
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 import zipfile
@@ -16,6 +17,7 @@ import pytest
 from rosbags.rosbag2 import Reader
 from rosbags.typesys import Stores, get_typestore
 
+from uam_bringup.foxglove_layout import layout_json
 from uam_bringup.run_info import RunInfo
 from uam_bringup.runner import run_scenario
 from uam_bringup.scenario import load_scenario
@@ -140,3 +142,12 @@ def test_an_animation_of_the_run(exported, tmp_path):
         animate(read_recording(bag), tmp_path / 'run.avi')
     with pytest.raises(ParameterError, match=r'--fps: 0 is outside the allowed range \[1, 60\]'):
         animate(read_recording(bag), tmp_path / 'run.gif', fps=0.0)
+
+
+def test_the_shipped_foxglove_layout_is_the_generated_one():
+    shipped = (ROOT / 'config/foxglove/uam.json').read_text()
+    assert shipped == layout_json(), 'regenerate: uam layout > config/foxglove/uam.json'
+    known = {topic.bag_name for topic in (*contract.RECORDED, *contract.STANDARD)}
+    text = json.loads(shipped)
+    found = re.findall(r'"(/[a-z_/]+)(?:\.[a-z_\[\]0-9.]+)?"', json.dumps(text))
+    assert found and set(found) <= known, set(found) - known

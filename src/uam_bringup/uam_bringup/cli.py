@@ -352,6 +352,13 @@ def animate(args: argparse.Namespace) -> int:
     return 0
 
 
+def print_layout(args: argparse.Namespace) -> int:
+    """The Foxglove layout for our bags and live runs (config/foxglove/uam.json; docs/viewing.md)."""
+    from uam_bringup.foxglove_layout import layout_json
+    print(layout_json(), end='')
+    return 0
+
+
 def controllers(args: argparse.Namespace) -> int:
     """Every CLIK algorithm and variant on the paper's circle and impulse, one table (campaigns on
     Dask, resumable; docs/controllers.md)."""
@@ -430,6 +437,7 @@ def main(argv: list[str] | None = None) -> int:
     export_parser.add_argument('--out', help='the new bag directory (default: BAG_standard beside it)')
     export_parser.add_argument('--tf-rate', type=float, default=100.0, metavar='HZ', help='rate of /tf (default 100)')
     export_parser.set_defaults(func=export)
+    commands.add_parser('layout', help=print_layout.__doc__).set_defaults(func=print_layout)
     animate_parser = commands.add_parser('animate', help=animate.__doc__)
     animate_parser.add_argument('bag', help='a recorded run (a rosbag2 directory)')
     animate_parser.add_argument('--out', help='FILE.gif or FILE.mp4 (default: BAG.gif beside it)')

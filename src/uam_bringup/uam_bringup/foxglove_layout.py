@@ -1,0 +1,55 @@
+"""The Foxglove layout of config/foxglove/uam.json, built with foxglove-sdk's typed layout API
+(`foxglove.layouts`, the SDK's generated model of Foxglove's layout format), for a bag from
+`uam export` and for a live run (`uam run --live`; docs/viewing.md).
+
+Left: a 3D panel in `world` with the robot (its URDF from /robot_description, placed by /tf) and
+the end-effector's pose and reference. Right, stacked: the end-effector error, the thrust, the
+arm's joint angles, and a Publish panel that pushes the end-effector (/uam/impulse, live only).
+`uam layout` prints it; a test keeps the shipped file equal to it.
+"""
+
+from __future__ import annotations
+
+import json
+
+import foxglove.layouts as fl
+
+from uam_sim import topics as contract
+from uam_sim.model.urdf import WORLD
+
+PUSH = {'start': 0.0, 'duration': 0.2, 'peak': 12.0, 'direction': 3.141592653589793, 'profile': 'triangular'}
+
+
+def _plot(title: str, *paths: str) -> fl.SplitItem:
+    series = [fl.PlotSeries(value=path, timestamp_method='headerStamp') for path in paths]
+    return fl.SplitItem(content=fl.PlotPanel(title=title, config=fl.PlotConfig(paths=series)))
+
+
+ROBOT_LAYER = 'uam-urdf'
+
+
+def layout() -> fl.Layout:
+    robot = fl.BaseRendererUrdfLayerSettings(instance_id=ROBOT_LAYER, layer_id='foxglove.Urdf', label='uam',
+                                             source_type='topic', topic=contract.ROBOT_DESCRIPTION.bag_name,
+                                             visible=True)
+    poses: dict[str, fl.BaseRendererTopicSettings] = {
+        contract.EE_POSE.bag_name: fl.BaseRendererPoseTopicSettings(visible=True, type='axis', axis_scale=0.05),
+        contract.EE_POSE_REFERENCE.bag_name: fl.BaseRendererPoseTopicSettings(visible=True, type='arrow',
+                                                                              color='#1ea7fd')}
+    scene = fl.ThreeDeePanel(title='x-z plane', config=fl.ThreeDeeConfig(
+        follow_tf=WORLD, fixed_frame=WORLD, layers={ROBOT_LAYER: robot}, topics=poses))
+    state, status, thrust = contract.STATE.bag_name, contract.CLIK_STATUS.bag_name, contract.THRUST.bag_name
+    plots = [_plot('end-effector error [m]', f'{status}.error_norm'),
+             _plot('thrust U1 [N], U2 [N m]', f'{thrust}.u1', f'{thrust}.u2'),
+             _plot('joint angles [rad]', f'{state}.q[0]', f'{state}.q[1]'),
+             fl.SplitItem(content=fl.PublishPanel(title='push the end-effector (live)', config=fl.PublishConfig(
+                 topic_name=contract.IMPULSE.bag_name, datatype=contract.IMPULSE.msgtype.replace('/msg/', '/'),
+                 button_text='push', advanced_view=True, value=json.dumps(PUSH))))]
+    return fl.Layout(content=fl.SplitContainer(direction='row', items=[
+        fl.SplitItem(proportion=3, content=scene),
+        fl.SplitItem(proportion=2, content=fl.SplitContainer(direction='column', items=plots))]))
+
+
+def layout_json() -> str:
+    """The layout as the file holds it: indented JSON, one trailing newline."""
+    return json.dumps(json.loads(layout().to_json()), indent=2) + '\n'
