@@ -1,7 +1,8 @@
 """Benchmark of the node graph: real-time factor (simulated s / wall s while stepping) of a
 scenario run through the graph with recording, median of several runs.
 
-Run: tools/in-env python bench/graph_rtf.py [--scenario fig12_acc] [--runs 3]
+Run: tools/in-env python bench/graph_rtf.py [--scenario fig12_acc] [--runs 3] [--standard]
+(--standard: with the standard_topics node publishing and the recorder recording its topics)
 Prints each run's figure and the median; nothing is asserted.
 """
 
@@ -21,6 +22,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument('--scenario', default='fig12_acc')
     parser.add_argument('--runs', type=int, default=3)
+    parser.add_argument('--standard', action='store_true', help='run the graph with the standard_topics node')
     args = parser.parse_args()
     scenario = load_scenario(scenario_path(args.scenario))
     factors = []
@@ -28,7 +30,7 @@ def main() -> None:
         for i in range(args.runs):
             bag = Path(tmp) / f'run{i}'
             result = run_graph(scenario, bag, logs_of(bag), repository_root(),
-                               progress=lambda line: None)
+                               progress=lambda line: None, standard=args.standard)
             if not result.completed:
                 raise SystemExit(f'run {i} failed: {result.reason}')
             factors.append(result.real_time_factor)

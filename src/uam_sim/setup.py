@@ -23,6 +23,7 @@ setup(
             'sensor = uam_sim.nodes.sensor_node:main',
             'pid_hover = uam_sim.nodes.pid_hover_node:main',
             'recorder = uam_sim.nodes.recorder_node:main',
+            'standard_topics = uam_sim.nodes.standard_topics_node:main',
         ],
     },
 )

@@ -1,6 +1,7 @@
-"""The live view (`uam run --live`): a WebSocket client speaking Foxglove's protocol gets the
-channels, the frame transforms, the URDF and the run's messages while the run goes on, and an
-impulse it publishes on /uam/impulse reaches the plant and the bag."""
+"""Live views of a graph run. `uam run --live`: a WebSocket client speaking Foxglove's protocol
+gets the channels, the frame transforms, the URDF and the run's messages while the run goes on,
+and an impulse it publishes on /uam/impulse reaches the plant and the bag. `uam run --standard`:
+the standard topics are recorded, and equal those of an export."""
 
 from __future__ import annotations
 
@@ -13,8 +14,12 @@ import sys
 import time
 
 import pytest
+from rosbags.rosbag2 import Reader
 
 from uam_bringup.scoring.bag_reader import read_recording
+from uam_bringup.standard_export import standard_messages
+from uam_sim.recording.bag import message_dir, project_typestore
+from uam_sim.topics import STANDARD_STEPPED
 
 websockets = pytest.importorskip('websockets.sync.client')
 
@@ -80,3 +85,25 @@ def test_the_live_view_serves_the_run_and_takes_an_impulse(tmp_path):
     assert b'end_effector' in payloads['/tf'] and b'<robot name="uam">' in payloads['/robot_description']
     applied = read_recording(bag).topics['uam/impulse_applied']
     assert len(applied['step']) == 1 and applied['peak'][0] == 5.0
+
+
+def test_the_standard_topics_live_are_those_of_an_export(tmp_path):
+    """`uam run --standard`: the standard_topics node's messages are recorded, one per step, and
+    are byte for byte those `uam export` derives from the same bag."""
+    bag = tmp_path / 'bag'
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig10_vel_impulse', '--standard',
+                             '--set', 'trajectory.t_path=0.3', '--set', 'trajectory.t_post=0.2',
+                             '--set', 'impulses=[{start: 0.35, duration: 0.1, peak: 12.0}]', '--out', str(bag)],
+                            env=env, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+    recorded: dict[str, list[tuple[int, bytes]]] = {}
+    with Reader(bag) as reader:
+        for connection, stamp, data in reader.messages():
+            recorded.setdefault(connection.topic, []).append((stamp, bytes(data)))
+    derived: dict[str, list[tuple[int, bytes]]] = {}
+    for stamp, name, data in standard_messages(read_recording(bag), project_typestore(message_dir())):
+        derived.setdefault(name, []).append((stamp, data))
+    for topic in STANDARD_STEPPED:
+        assert len(recorded[topic.bag_name]) == 501, topic.name
+        assert recorded[topic.bag_name] == derived[topic.bag_name], topic.name

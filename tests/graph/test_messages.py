@@ -27,6 +27,8 @@ def _fill(message, rng: np.random.Generator):
             value = rng.standard_normal(size)
         elif kind == 'sequence<double>':
             value = rng.standard_normal(3)
+        elif kind == 'sequence<uint8>':
+            value = rng.integers(0, 16, 3, dtype=np.uint8)     # servo limit bits
         elif kind == 'double':
             value = float(rng.standard_normal())
         elif kind == 'boolean':
@@ -63,9 +65,10 @@ def test_public_fields_present():
     # The names scoring tools and users rely on (issue: messages are a public contract).
     fields = uam_msg.UamState.get_fields_and_field_types()
     for name in ['header', 'base_pose', 'base_twist', 'q', 'dq', 'ddq', 'tau', 'ee_position',
-                 'ee_velocity', 'cog_position', 'momentum']:
+                 'ee_velocity', 'cog_position', 'momentum', 'saturation']:
         assert name in fields
     assert set(uam_msg.ClikStatus.get_fields_and_field_types()) >= {
-        'header', 'algorithm', 'error', 'error_norm', 'manipulability', 'arm_manipulability', 'singular'}
+        'header', 'algorithm', 'error', 'error_norm', 'manipulability', 'arm_manipulability', 'singular',
+        'saturation'}
     assert set(uam_msg.Disturbance.get_fields_and_field_types()) >= {
         'header', 'wind_velocity', 'wind_force', 'ee_force'}

@@ -92,6 +92,9 @@ def run(args: argparse.Namespace) -> int:
     check_number('--command-timeout', args.command_timeout, 0.01, 3600.0)
     if args.live is not None and (args.in_process or not 1 <= args.live <= 65535):
         raise ParameterError('--live: a port in [1, 65535], for a run through the graph (not --in-process)')
+    if args.standard and args.in_process:
+        raise ParameterError('--standard: the standard topics are published by a node of the graph; for an '
+                             'in-process run, uam export BAG writes them')
     _check_out(bag)
     print(f'uam run: {scenario.name} ({scenario.description}), {scenario.duration:g} s, seed {scenario.seed}')
     if args.in_process:
@@ -99,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
     from uam_bringup.launcher import run_graph
     result = run_graph(scenario, bag, logs_of(bag), repository_root(),
                        progress=lambda line: print(f'  {line}', flush=True), command_timeout_s=args.command_timeout,
-                       live_port=args.live or 0)
+                       live_port=args.live or 0, standard=args.standard)
     print(f'uam run: bag {result.bag} (real-time factor {result.real_time_factor:.2f} while stepping; '
           f'{result.wall_time:.1f} s wall with start-up)')
     if not result.completed:
@@ -384,6 +387,8 @@ def main(argv: list[str] | None = None) -> int:
     run_parser.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
                             help='override a scenario value, e.g. --set clik.kp=50 (repeatable)')
     run_parser.add_argument('--seed', type=int)
+    run_parser.add_argument('--standard', action='store_true',
+                            help='also publish and record joint_states, end-effector poses, wrench (docs/viewing.md)')
     run_parser.add_argument('--live', type=int, nargs='?', const=8765, metavar='PORT',
                             help='serve the run to Foxglove on ws://127.0.0.1:PORT while it goes (default 8765)')
     run_parser.add_argument('--replay', metavar='BAG', help='run again the run recorded in BAG (its scenario, seed '

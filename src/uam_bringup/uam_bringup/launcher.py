@@ -27,12 +27,14 @@ from uam_bringup.domain_id import reserved_domain_id
 from uam_bringup.executables import find_executable
 from uam_bringup.run_info import RunInfo, git_revision
 from uam_bringup.scenario import Scenario
-from uam_sim import progress as status
+from uam_sim import progress as status, topics as contract
 from uam_sim.model.initial_condition import InitialCondition, initial_condition
 from uam_sim.params import ParameterError, flat_parameters, unflatten
+from uam_sim.topics import subscribers_parameter
 
 NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'), ('clik', 'uam_clik'),
          ('plant', 'uam_sim'))
+OBSERVER_NODE = (contract.OBSERVER, 'uam_sim')   # started with `standard`
 STOP_TIMEOUT_S = 10.0
 
 
@@ -52,8 +54,8 @@ class GraphRun:
         return self.simulated_time / self.stepping_time if self.stepping_time > 0 else 0.0
 
 
-def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path,
-                    command_timeout_s: float, live_port: int = 0) -> dict[str, dict[str, Any]]:
+def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path, command_timeout_s: float,
+                    live_port: int = 0, standard: bool = False) -> dict[str, dict[str, Any]]:
     """Each node's ROS 2 parameters, derived from the scenario and its solved initial condition."""
     seeds = scenario.seeds
     # Every node that needs the posture is handed the one solved here, so none solves it again.
@@ -72,7 +74,15 @@ def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path,
     sensor = {**common, 'noise_seed': seeds.noise, **flat_parameters(scenario.noise, 'noise')}
     recorder = {**common, 'bag_path': str(bag), 'steps': scenario.steps, 'live_port': live_port,
                 **flat_parameters(scenario.plant, 'plant')}
-    return {'plant': plant, 'pid_hover': pid, 'clik': clik, 'sensor': sensor, 'recorder': recorder}
+    parameters = {'plant': plant, 'pid_hover': pid, 'clik': clik, 'sensor': sensor, 'recorder': recorder}
+    if standard:
+        # The observer's subscriptions are awaited like the graph's own before the first message.
+        for topic in contract.OBSERVED:
+            publisher, listeners = contract.ENDPOINTS[topic]
+            parameters[publisher][subscribers_parameter(topic)] = len(listeners) + 1
+        parameters[contract.OBSERVER] = {**common, **flat_parameters(scenario.plant, 'plant')}
+        recorder['standard'] = True
+    return parameters
 
 
 class Stopped(KeyboardInterrupt):
@@ -123,9 +133,12 @@ def _tail(path: Path, lines: int = 8) -> str:
 
 
 def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: Callable[[str], None] = print,
-              command_timeout_s: float = 10.0, stall_timeout_s: float = 60.0, live_port: int = 0) -> GraphRun:
+              command_timeout_s: float = 10.0, stall_timeout_s: float = 60.0, live_port: int = 0,
+              standard: bool = False) -> GraphRun:
     """Run `scenario` through the node graph, recording into the new directory `bag`; with a
-    `live_port`, the recorder serves the run to Foxglove there (docs/viewing.md)."""
+    `live_port`, the recorder serves the run to Foxglove there; with `standard`, the
+    standard_topics node publishes the standard ROS 2 messages and the bag holds them
+    (docs/viewing.md)."""
     try:
         logs.mkdir(parents=True)
     except FileExistsError:
@@ -133,7 +146,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
     bag.parent.mkdir(parents=True, exist_ok=True)
     start = time.monotonic()
     parameters = node_parameters(scenario, initial_condition(scenario.plant, scenario.initial), bag,
-                                 command_timeout_s, live_port)
+                                 command_timeout_s, live_port, standard)
     parameters['recorder']['run_info'] = RunInfo(scenario, git_revision(root), parameters).to_yaml()
     processes: dict[str, subprocess.Popen[bytes]] = {}
     with reserved_domain_id() as reservation, _signals_stop_the_run():
@@ -142,7 +155,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
         progress(f'ROS_DOMAIN_ID={reservation.domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}, '
                  f'logs in {logs}')
         try:
-            for node, package in NODES:
+            for node, package in NODES + ((OBSERVER_NODE,) if standard else ()):
                 params_path = logs / f'{node}.params.yaml'
                 _params_file(params_path, node, parameters[node])
                 with open(logs / f'{node}.log', 'w') as log:

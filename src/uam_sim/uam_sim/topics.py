@@ -82,6 +82,21 @@ LOCK_STEPPED = (CLOCK, *STEPPED)
 # A message when something happens, any number per run.
 EVENTS = (IMPULSE, IMPULSE_APPLIED)
 RECORDED = (*LOCK_STEPPED, *EVENTS)
+# Standard ROS 2 messages of a run, for the tools ROS users reach for (evo, Foxglove, RViz),
+# built by uam_sim/recording/standard.py: live by the standard_topics node (`uam run --standard`,
+# recorded), or from a bag by `uam export` (docs/viewing.md). ROBOT_DESCRIPTION is the URDF they
+# refer to; /tf goes into exported bags only (tf2_msgs has no wheel on PyPI).
+JOINT_STATES = Topic('joint_states', 'sensor_msgs/msg/JointState')
+EE_POSE = Topic('uam/ee_pose', 'geometry_msgs/msg/PoseStamped')
+EE_POSE_REFERENCE = Topic('uam/ee_pose_reference', 'geometry_msgs/msg/PoseStamped')
+EE_WRENCH = Topic('uam/ee_wrench', 'geometry_msgs/msg/WrenchStamped')
+TF = Topic('/tf', 'tf2_msgs/msg/TFMessage')
+STANDARD = (ROBOT_DESCRIPTION, JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH, TF)
+# The node that publishes them live watches the lock-step without taking part in it: it is
+# started on request, and the publishers of its inputs then wait for it too (ENDPOINTS).
+OBSERVER = 'standard_topics'
+OBSERVED = (STATE, EE_REFERENCE, THRUST, DISTURBANCE)
+STANDARD_STEPPED = (JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH)   # one message per step, live
 # Who talks to whom: each stepped topic's publishing node and its subscribing nodes (the
 # launcher's node names). Before a node publishes a topic for the first time, it waits until
 # that many subscribers are matched (docs/architecture.md, "Start-up"): a reader that matches
@@ -96,6 +111,7 @@ ENDPOINTS: dict[Topic, tuple[str, tuple[str, ...]]] = {
     JOINT_COMMAND: ('clik', ('plant', 'recorder')),
     EE_REFERENCE: ('clik', ('recorder',)),
     CLIK_STATUS: ('clik', ('recorder',)),
+    **{topic: (OBSERVER, ('recorder',)) for topic in STANDARD_STEPPED},
 }
 
 
@@ -105,16 +121,6 @@ def subscribers_parameter(topic: Topic) -> str:
 
 
 PLANT_COMMANDS = (THRUST, JOINT_COMMAND)
-
-# Standard ROS 2 messages of a run, for the tools ROS users reach for (evo, Foxglove, RViz):
-# written by `uam export` from a recorded run (uam_bringup/standard_export.py, docs/viewing.md),
-# beside every recorded topic. ROBOT_DESCRIPTION is the URDF they refer to.
-JOINT_STATES = Topic('joint_states', 'sensor_msgs/msg/JointState')
-EE_POSE = Topic('uam/ee_pose', 'geometry_msgs/msg/PoseStamped')
-EE_POSE_REFERENCE = Topic('uam/ee_pose_reference', 'geometry_msgs/msg/PoseStamped')
-EE_WRENCH = Topic('uam/ee_wrench', 'geometry_msgs/msg/WrenchStamped')
-TF = Topic('/tf', 'tf2_msgs/msg/TFMessage')
-STANDARD = (ROBOT_DESCRIPTION, JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH, TF)
 
 # QoS of every graph topic: reliable, transient local, keep-last of this depth (one
 # second at 1 kHz; nodes/runtime.py builds the rclpy profile, recording/bag.py the

@@ -54,23 +54,29 @@ class RecorderNode(Node):
         self.steps = self.get_parameter('steps').value
         self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
         run_info = self.get_parameter('run_info').value
+        self.declare_parameter('standard', False, ParameterDescriptor(
+            description='also record the standard topics of the standard_topics node (uam run --standard)'))
+        standard = contract.STANDARD_STEPPED if self.get_parameter('standard').value else ()
+        # Checked one step at a time like the lock-stepped topics, and awaited before the end.
+        self.stepped = (*contract.LOCK_STEPPED, *standard)
+        recorded = (*contract.RECORDED, *standard)
         # Recorded under their resolved names, so a namespaced graph keeps its namespace.
-        self.names = {topic: self.resolve_topic_name(topic.name) for topic in contract.RECORDED}
-        self.bag = BagWriter(Path(path), {self.names[topic]: topic.msgtype for topic in contract.RECORDED},
+        self.names = {topic: self.resolve_topic_name(topic.name) for topic in recorded}
+        self.bag = BagWriter(Path(path), {self.names[topic]: topic.msgtype for topic in recorded},
                              project_typestore(message_dir()), {'run_info': run_info} if run_info else {})
         if run_info:
             self.bag.write_run_info(run_info)
-        self.counts = dict.fromkeys(contract.RECORDED, 0)
+        self.counts = dict.fromkeys(recorded, 0)
         self.failure: str | None = None
-        self._next_step = dict.fromkeys(contract.LOCK_STEPPED, 0)
+        self._next_step = dict.fromkeys(self.stepped, 0)
         self.live = self._start_live(self.bag.typestore)
         # Subscribed last, once the bag is open. No publisher sends before these readers are matched
         # (docs/architecture.md, "Start-up"). A run of N steps has N + 1 messages on every
         # lock-stepped topic: every node answers every state.
-        for topic in contract.RECORDED:
+        for topic in recorded:
             self.create_subscription(message_class(topic), topic.name,
                                      lambda data, topic=topic: self._on_message(topic, data), GRAPH_QOS, raw=True)
-        self.get_logger().info(f'recording {len(contract.RECORDED)} topics into {path}')
+        self.get_logger().info(f'recording {len(recorded)} topics into {path}')
 
     def _start_live(self, store: Any) -> live.LiveView | None:
         self.declare_parameter('live_port', 0, ParameterDescriptor(
@@ -127,7 +133,7 @@ class RecorderNode(Node):
 
     @property
     def complete(self) -> bool:
-        return self.steps > 0 and all(self.counts[topic] > self.steps for topic in contract.LOCK_STEPPED)
+        return self.steps > 0 and all(self.counts[topic] > self.steps for topic in self.stepped)
 
     def destroy_node(self) -> None:
         # However the node ends, the bag is closed: metadata.yaml and the MCAP summary written.

@@ -1,0 +1,74 @@
+"""The standard_topics node: the run's standard ROS 2 messages, live (`uam run --standard`).
+
+It watches the lock-step without taking part in it: from each step's state, reference, thrust
+and disturbance it publishes joint_states, uam/ee_pose, uam/ee_pose_reference and uam/ee_wrench
+stamped with the step (uam_sim.recording.standard, the builder `uam export` uses, so the bytes
+are those of an export). Nothing waits for its output; the publishers of its inputs wait for its
+subscriptions at start-up (uam_sim.topics.ENDPOINTS, OBSERVER), and it subscribes once the
+recorder has its outputs matched. /tf is not published: tf2_msgs has no wheel on PyPI.
+"""
+
+from __future__ import annotations
+
+import sys
+
+from rclpy.node import Node
+from rclpy.serialization import deserialize_message
+
+from uam_sim import topics as contract
+from uam_sim.nodes.messages import message_class
+from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
+from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
+from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.params import UamParams
+from uam_sim.recording.bag import header_stamp_ns, message_dir, project_typestore
+from uam_sim.recording.standard import StandardMessages, StepValues
+
+
+class StandardTopicsNode(Node):
+
+    def __init__(self) -> None:
+        super().__init__(contract.OBSERVER)
+        self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
+        declare_section(self, UamParams, 'plant')
+        self.build = StandardMessages(project_typestore(message_dir()), read_section(self, UamParams, 'plant'))
+        self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
+                            for topic in contract.STANDARD_STEPPED}
+        counts = declare_subscriber_counts(self, contract.STANDARD_STEPPED)
+        self._pending: dict[int, dict[contract.Topic, bytes]] = {}
+        self._next = 0
+        self._before: tuple[float, float, float, object] | None = None   # u1, u2, pitch, wind of the last step
+        subscribe_when_matched(self, self.publishers_, counts, self._subscribe)
+
+    def _subscribe(self) -> None:
+        for topic in contract.OBSERVED:
+            self.create_subscription(message_class(topic), topic.name,
+                                     lambda data, topic=topic: self._on_input(topic, data), GRAPH_QOS, raw=True)
+
+    def _on_input(self, topic: contract.Topic, data: bytes) -> None:
+        """Collect by step (the inputs of a step come from three nodes, in any order); publish each
+        step once it is whole, in step order."""
+        self._pending.setdefault(header_stamp_ns(data) // self.dt_ns, {})[topic] = data
+        while len(self._pending.get(self._next, ())) == len(contract.OBSERVED):
+            self._publish(self._next, self._pending.pop(self._next))
+            self._next += 1
+
+    def _publish(self, step: int, raw: dict[contract.Topic, bytes]) -> None:
+        state, reference, thrust, disturbance = (deserialize_message(raw[topic], message_class(topic))
+                                                 for topic in contract.OBSERVED)
+        now = (thrust.u1, thrust.u2, float(state.base_pose[2]), disturbance.wind_force)
+        # The thrust and wind of the interval that ends at the state: the last step's (at t = 0, this one's).
+        u1, u2, pitch, wind = self._before or now
+        self._before = now
+        values = StepValues(state.base_pose, state.base_twist, state.q, state.dq, state.tau, state.ee_position,
+                            reference.position, disturbance.ee_force, u1, u2, pitch, wind)
+        for topic, data in self.build.step(step * self.dt_ns, values):
+            self.publishers_[topic].publish(data)
+
+
+def main() -> int:
+    return run_node(StandardTopicsNode, contract.OBSERVER)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,116 @@
+"""The standard ROS 2 messages of a run (uam_sim.topics: STANDARD), serialized to CDR: one builder
+for `uam export` (from a recorded run) and for the standard_topics node (live), so a bag gets the
+same bytes either way (docs/viewing.md).
+
+Per step, from the state, the reference, and the thrust and wind of the interval that ends at
+the state (as UamState.tau is):
+
+- `joint_states`: the URDF's joints (base_x, base_z, base_pitch, joint_1 ..), positions and
+  velocities of the true state; efforts: the force and moment applied to the base in the world
+  frame, (-U1 sin pitch + F_wx, U1 cos pitch + F_wz, U2) with the pitch at the interval's start,
+  and the arm's torques;
+- `uam/ee_pose`, `uam/ee_pose_reference` (frame `world`): the end-effector and its reference at
+  (x, 0, z), both with the last link's orientation (the reference has none of its own), so that a
+  pose error is the position error;
+- `uam/ee_wrench` (frame `world`): the impulse force on the end-effector.
+
+And `/tf`, every transform of the URDF tree (uam_sim.model.frames), and the URDF itself.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+from rosbags.typesys.store import Typestore
+
+from uam_sim import topics as contract
+from uam_sim.model.frames import FrameTrack, end_effector_angle, frame_tracks, plane_quaternion
+from uam_sim.model.urdf import WORLD, joint_names
+from uam_sim.params import UamParams
+from uam_sim.vectors import Vector
+
+# The inputs of a step's messages, and the messages every step has.
+INPUTS = (contract.STATE, contract.EE_REFERENCE, contract.THRUST, contract.DISTURBANCE)
+PER_STEP = (contract.JOINT_STATES, contract.EE_POSE, contract.EE_POSE_REFERENCE, contract.EE_WRENCH)
+
+
+@dataclasses.dataclass(frozen=True)
+class StepValues:
+    """What a step's standard messages are made of (SI units; see the module docstring)."""
+
+    base_pose: np.ndarray        # (3,) of the state
+    base_twist: np.ndarray       # (3,)
+    q: np.ndarray                # (n,)
+    dq: np.ndarray               # (n,)
+    tau: np.ndarray              # (n,) over the interval that ends at the state
+    ee_position: np.ndarray      # (2,)
+    reference: np.ndarray        # (2,) the reference position of the step
+    ee_force: np.ndarray         # (2,) on the end-effector
+    u1: float                    # thrust of the interval that ends at the state [N]
+    u2: float                    # [N m]
+    thrust_pitch: float          # the pitch at that interval's start [rad]
+    wind_force: np.ndarray       # (2,) on the base over that interval [N]
+
+
+class StandardMessages:
+    """Builds the standard messages of one plant with a typestore that knows their types."""
+
+    def __init__(self, store: Typestore, params: UamParams) -> None:
+        self.store, self.types, self.params = store, store.types, params
+        self.names = list(joint_names(params.arm.n))
+
+    def serialize(self, message: Any, topic: contract.Topic) -> bytes:
+        data = bytes(self.store.serialize_cdr(message, topic.msgtype))
+        return data + bytes(-len(data) % 4)    # rclpy pads a message to 4 bytes; so do we, for equal bytes
+
+    def header(self, stamp_ns: int, frame: str) -> Any:
+        seconds, nanoseconds = divmod(stamp_ns, 1_000_000_000)
+        time = self.types['builtin_interfaces/msg/Time'](sec=seconds, nanosec=nanoseconds)
+        return self.types['std_msgs/msg/Header'](stamp=time, frame_id=frame)
+
+    def vector(self, xyz: Vector) -> Any:
+        return self.types['geometry_msgs/msg/Vector3'](x=float(xyz[0]), y=float(xyz[1]), z=float(xyz[2]))
+
+    def quaternion(self, xyzw: Vector) -> Any:
+        return self.types['geometry_msgs/msg/Quaternion'](x=float(xyzw[0]), y=float(xyzw[1]), z=float(xyzw[2]),
+                                                          w=float(xyzw[3]))
+
+    def _pose(self, stamp_ns: int, position: np.ndarray, rotation: np.ndarray) -> Any:
+        point = self.types['geometry_msgs/msg/Point'](x=float(position[0]), y=0.0, z=float(position[1]))
+        pose = self.types['geometry_msgs/msg/Pose'](position=point, orientation=self.quaternion(rotation))
+        return self.types[contract.EE_POSE.msgtype](header=self.header(stamp_ns, WORLD), pose=pose)
+
+    def step(self, stamp_ns: int, v: StepValues) -> list[tuple[contract.Topic, bytes]]:
+        """The messages of PER_STEP of one step, in that order."""
+        base_force = (-v.u1 * math.sin(v.thrust_pitch) + v.wind_force[0],
+                      v.u1 * math.cos(v.thrust_pitch) + v.wind_force[1], v.u2)
+        joints = self.types[contract.JOINT_STATES.msgtype](
+            header=self.header(stamp_ns, ''), name=self.names,
+            position=np.concatenate([v.base_pose, v.q]).astype(np.float64),
+            velocity=np.concatenate([v.base_twist, v.dq]).astype(np.float64),
+            effort=np.concatenate([base_force, v.tau]).astype(np.float64))
+        rotation = plane_quaternion(end_effector_angle(np.asarray(v.base_pose)[None], np.asarray(v.q)[None]))[0]
+        wrench = self.types['geometry_msgs/msg/Wrench'](force=self.vector((v.ee_force[0], 0.0, v.ee_force[1])),
+                                                        torque=self.vector((0.0, 0.0, 0.0)))
+        messages = (joints, self._pose(stamp_ns, v.ee_position, rotation), self._pose(stamp_ns, v.reference, rotation),
+                    self.types[contract.EE_WRENCH.msgtype](header=self.header(stamp_ns, WORLD), wrench=wrench))
+        return [(topic, self.serialize(message, topic)) for topic, message in zip(PER_STEP, messages)]
+
+    def tf(self, stamp_ns: int, base_pose: Vector, q: Vector) -> bytes:
+        """/tf with every transform of the URDF tree in one state."""
+        tracks = frame_tracks(self.params, np.asarray(base_pose, dtype=float)[None], np.asarray(q, dtype=float)[None])
+        message = self.types[contract.TF.msgtype](transforms=[self._transform(stamp_ns, t) for t in tracks])
+        return self.serialize(message, contract.TF)
+
+    def _transform(self, stamp_ns: int, track: FrameTrack) -> Any:
+        transform = self.types['geometry_msgs/msg/Transform'](translation=self.vector(track.translation[0]),
+                                                              rotation=self.quaternion(track.rotation[0]))
+        return self.types['geometry_msgs/msg/TransformStamped'](header=self.header(stamp_ns, track.parent),
+                                                                 child_frame_id=track.child, transform=transform)
+
+    def description(self, urdf: str) -> bytes:
+        message = self.types[contract.ROBOT_DESCRIPTION.msgtype](data=urdf)
+        return self.serialize(message, contract.ROBOT_DESCRIPTION)
