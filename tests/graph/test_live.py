@@ -78,11 +78,13 @@ def test_the_live_view_serves_the_run_and_takes_an_impulse(tmp_path):
         run.kill()
     assert run.returncode == 0, out + err
     by_topic = {channel['topic']: channel for channel in channels.values()}
-    assert {'/uam/state', '/uam/ee_reference', '/uam/clik_status', '/tf', '/robot_description'} <= set(by_topic)
+    assert {'/uam/state', '/uam/ee_reference', '/uam/clik_status', '/tf', '/robot_description',
+            '/uam/markers'} <= set(by_topic)
     assert by_topic['/uam/state']['encoding'] == 'cdr' and by_topic['/uam/state']['schemaEncoding'] == 'ros2msg'
     assert by_topic['/tf']['schemaName'] == 'foxglove.FrameTransforms'
     assert received['/tf'] > 100 and received['/uam/state'] > 100 and received['/robot_description'] >= 1
     assert b'end_effector' in payloads['/tf'] and b'<robot name="uam">' in payloads['/robot_description']
+    assert received['/uam/markers'] >= 10 and b'end-effector trace' in payloads['/uam/markers']
     applied = read_recording(bag).topics['uam/impulse_applied']
     assert len(applied['step']) == 1 and applied['peak'][0] == 5.0
 

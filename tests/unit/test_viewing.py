@@ -114,6 +114,12 @@ def test_the_export_holds_the_run_and_its_standard_topics(exported):
     wrench = [store.deserialize_cdr(data, contract.EE_WRENCH.msgtype).wrench.force for _, data in new['/uam/ee_wrench']]
     np.testing.assert_array_equal([(f.x, f.z) for f in wrench], record.topics[contract.DISTURBANCE.name]['ee_force'])
     assert max(abs(f.x) for f in wrench) == pytest.approx(12.0, rel=1e-3)
+    markers = [store.deserialize_cdr(data, contract.MARKERS.msgtype).markers for _, data in new['/uam/markers']]
+    assert len(markers) == (steps - 1) // 100 + 1                        # 10 Hz
+    path, trace = markers[-1]
+    reference = record.topics[contract.EE_REFERENCE.name]['position']
+    np.testing.assert_array_equal([(p.x, p.z) for p in path.points], reference[::10])
+    np.testing.assert_array_equal([(p.x, p.z) for p in trace.points], state['ee_position'][::10])
     tf = store.deserialize_cdr(new['/tf'][3][1], contract.TF.msgtype)
     assert [(t.header.frame_id, t.child_frame_id) for t in tf.transforms][-1] == ('link_2', 'end_effector')
     assert tf.transforms[0].header.stamp.nanosec == 30_000_000

@@ -2,9 +2,10 @@
 (`foxglove.layouts`, the SDK's generated model of Foxglove's layout format), for a bag from
 `uam export` and for a live run (`uam run --live`; docs/viewing.md).
 
-Left: a 3D panel in `world` with the robot (its URDF from /robot_description, placed by /tf) and
-the end-effector's pose and reference. Right, stacked: the end-effector error, the thrust, the
-arm's joint angles, and a Publish panel that pushes the end-effector (/uam/impulse, live only).
+Left: a 3D panel in `world` with the robot (its URDF from /robot_description, placed by /tf), the
+end-effector's pose and reference, and the desired path and trace (uam/markers). Right, stacked:
+the end-effector error, the thrust, the arm's joint angles, and a Publish panel that pushes the
+end-effector (/uam/impulse, live only).
 `uam layout` prints it; a test keeps the shipped file equal to it.
 """
 
@@ -35,7 +36,8 @@ def layout() -> fl.Layout:
     poses: dict[str, fl.BaseRendererTopicSettings] = {
         contract.EE_POSE.bag_name: fl.BaseRendererPoseTopicSettings(visible=True, type='axis', axis_scale=0.05),
         contract.EE_POSE_REFERENCE.bag_name: fl.BaseRendererPoseTopicSettings(visible=True, type='arrow',
-                                                                              color='#1ea7fd')}
+                                                                              color='#1ea7fd'),
+        contract.MARKERS.bag_name: fl.BaseRendererRosMarkerTopicSettings(visible=True)}
     scene = fl.ThreeDeePanel(title='x-z plane', config=fl.ThreeDeeConfig(
         follow_tf=WORLD, fixed_frame=WORLD, layers={ROBOT_LAYER: robot}, topics=poses))
     state, status, thrust = contract.STATE.bag_name, contract.CLIK_STATUS.bag_name, contract.THRUST.bag_name

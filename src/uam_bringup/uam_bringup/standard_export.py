@@ -3,8 +3,8 @@ STANDARD; docs/viewing.md), so that evo, Foxglove and RViz read it.
 
 The new bag holds every message of the recording as it was and, on the same simulated stamps,
 `robot_description` (the URDF, at t = 0), per step `joint_states`, `uam/ee_pose`,
-`uam/ee_pose_reference` and `uam/ee_wrench`, and `/tf` at `tf_rate`: the messages of
-uam_sim.recording.standard, which says what each holds.
+`uam/ee_pose_reference` and `uam/ee_wrench`, `/tf` at `tf_rate` and `uam/markers` at a tenth of
+it: the messages of uam_sim.recording.standard, which says what each holds.
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
 from uam_sim.recording.standard import INPUTS, StandardMessages, StepValues
 
 TF_RATE = 100.0          # [Hz] what a viewer needs; crazyswarm2 settled on the same
+MARKER_EVERY = 10        # /tf messages between two of uam/markers (10 Hz at the default rate)
 
 Message = tuple[int, str, bytes]    # (stamp [ns], bag topic name, CDR)
 
@@ -64,8 +65,12 @@ def standard_messages(recording: Recording, store: Typestore, tf_rate: float = T
         for topic, data in build.step(stamp, values):
             yield stamp, topic.bag_name, data
     every = max(1, int(round(1.0 / (tf_rate * scenario.dt))))
-    for i in range(0, len(stamps), every):
+    path = reference['position'][::every]        # the whole desired path, known from the start
+    for n, i in enumerate(range(0, len(stamps), every)):
         yield stamps[i], contract.TF.bag_name, build.tf(stamps[i], state['base_pose'][i], state['q'][i])
+        if n % MARKER_EVERY == 0:
+            yield stamps[i], contract.MARKERS.bag_name, build.markers(stamps[i], path,
+                                                                      state['ee_position'][:i + 1:every])
 
 
 def export(bag: Path, out: Path, tf_rate: float = TF_RATE) -> Path:

@@ -91,7 +91,9 @@ EE_POSE = Topic('uam/ee_pose', 'geometry_msgs/msg/PoseStamped')
 EE_POSE_REFERENCE = Topic('uam/ee_pose_reference', 'geometry_msgs/msg/PoseStamped')
 EE_WRENCH = Topic('uam/ee_wrench', 'geometry_msgs/msg/WrenchStamped')
 TF = Topic('/tf', 'tf2_msgs/msg/TFMessage')
-STANDARD = (ROBOT_DESCRIPTION, JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH, TF)
+# The desired path and the end-effector's trace so far, as two line strips (exports, the live view).
+MARKERS = Topic('uam/markers', 'visualization_msgs/msg/MarkerArray')
+STANDARD = (ROBOT_DESCRIPTION, JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH, TF, MARKERS)
 # The node that publishes them live watches the lock-step without taking part in it: it is
 # started on request, and the publishers of its inputs then wait for it too (ENDPOINTS).
 OBSERVER = 'standard_topics'

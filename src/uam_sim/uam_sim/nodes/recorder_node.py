@@ -129,7 +129,9 @@ class RecorderNode(Node):
             self.live.forward(topic, stamp, data)
             if topic is contract.STATE:
                 state = deserialize_message(data, message_class(contract.STATE))
-                self.live.state(stamp, state.base_pose, state.q)
+                self.live.state(stamp, state.base_pose, state.q, state.ee_position)
+            elif topic is contract.EE_REFERENCE:
+                self.live.reference(deserialize_message(data, message_class(contract.EE_REFERENCE)).position)
 
     @property
     def complete(self) -> bool:

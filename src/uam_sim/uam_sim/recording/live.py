@@ -4,7 +4,8 @@ Foxglove WebSocket server (foxglove-sdk) on 127.0.0.1, fed by the recorder with 
 
 Every `every`-th step of the forwarded topics goes out as it is (CDR, schema `ros2msg`, the
 message definitions of the bag), so Foxglove decodes them as it decodes the bag; `/tf` carries
-the URDF's frames of that step's state (uam_sim.model.frames) as foxglove FrameTransforms, and
+the URDF's frames of that step's state (uam_sim.model.frames) as foxglove FrameTransforms,
+`uam/markers` the desired path and the end-effector's trace so far (every tenth such step), and
 `/robot_description` the URDF (the plant's, relayed), sent again to each client that subscribes. The server
 broadcasts the simulated time. A client may publish impulse requests on `/uam/impulse` (JSON with
 the fields of uam_interfaces/ImpulseRequest); they are handed to `on_impulse`.
@@ -27,11 +28,13 @@ from rosbags.typesys.store import Typestore
 from uam_sim import topics as contract
 from uam_sim.model.frames import FrameTrack, frame_tracks
 from uam_sim.params import UamParams
+from uam_sim.recording.standard import StandardMessages
 
 PORT = 8765               # Foxglove's default
 HOST = '127.0.0.1'        # this host only, as the graph's DDS traffic
 FORWARDED = (contract.STATE, contract.EE_REFERENCE, contract.CLIK_STATUS, contract.THRUST, contract.DISTURBANCE)
 IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction', 'profile')
+MARKER_EVERY = 10         # shown states between two updates of the path and trace
 
 
 def _timestamp(stamp_ns: int) -> Timestamp:
@@ -84,6 +87,10 @@ class LiveView:
         self.description_channel = self._raw_channel(contract.ROBOT_DESCRIPTION.bag_name,
                                                      contract.ROBOT_DESCRIPTION.msgtype, store)
         self.tf = FrameTransformsChannel(contract.TF.bag_name)
+        self.markers = self._raw_channel(contract.MARKERS.bag_name, contract.MARKERS.msgtype, store)
+        self._build = StandardMessages(store, params)
+        self._path: list[np.ndarray] = []
+        self._trace: list[np.ndarray] = []
         self._string = store.types[contract.ROBOT_DESCRIPTION.msgtype]
         self._store = store
         self.server = foxglove.start_server(name='uam', host=HOST, port=port, server_listener=_Listener(self),
@@ -107,8 +114,16 @@ class LiveView:
         """A recorded message of a FORWARDED topic, as it is."""
         self.channels[topic].log(bytes(data), log_time=stamp_ns)
 
-    def state(self, stamp_ns: int, base_pose: np.ndarray, q: np.ndarray) -> None:
-        """The frames of one state on /tf, and the simulated time."""
+    def reference(self, position: np.ndarray) -> None:
+        """The reference of a shown step: the desired path so far."""
+        self._path.append(np.asarray(position, dtype=float))
+
+    def state(self, stamp_ns: int, base_pose: np.ndarray, q: np.ndarray, ee_position: np.ndarray) -> None:
+        """The frames of one state on /tf, the simulated time, and now and then the path and trace."""
+        self._trace.append(np.asarray(ee_position, dtype=float))
+        if len(self._trace) % MARKER_EVERY == 1:
+            path, trace = np.array(self._path).reshape(-1, 2), np.array(self._trace)
+            self.markers.log(self._build.markers(stamp_ns, path, trace), log_time=stamp_ns)
         stamp = _timestamp(stamp_ns)
         tracks = frame_tracks(self.params, np.asarray(base_pose)[None], np.asarray(q)[None])
         transforms = [_frame_transform(stamp, track) for track in tracks]

@@ -14,7 +14,8 @@ the state (as UamState.tau is):
   pose error is the position error;
 - `uam/ee_wrench` (frame `world`): the impulse force on the end-effector.
 
-And `/tf`, every transform of the URDF tree (uam_sim.model.frames), and the URDF itself.
+And `/tf`, every transform of the URDF tree (uam_sim.model.frames), the URDF itself, and
+`uam/markers`: the desired path and the end-effector's trace as two line strips in `world`.
 """
 
 from __future__ import annotations
@@ -31,6 +32,9 @@ from uam_sim.model.frames import FrameTrack, end_effector_angle, frame_tracks, p
 from uam_sim.model.urdf import WORLD, joint_names
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
+
+MARKER_LINE = 0.004                           # [m] width of the drawn path and trace
+MARKER_COLORS = {'desired path': (0.2, 0.75, 0.9), 'end-effector trace': (0.1, 0.3, 0.8)}
 
 # The inputs of a step's messages, and the messages every step has.
 INPUTS = (contract.STATE, contract.EE_REFERENCE, contract.THRUST, contract.DISTURBANCE)
@@ -110,6 +114,29 @@ class StandardMessages:
                                                               rotation=self.quaternion(track.rotation[0]))
         return self.types['geometry_msgs/msg/TransformStamped'](header=self.header(stamp_ns, track.parent),
                                                                  child_frame_id=track.child, transform=transform)
+
+    def markers(self, stamp_ns: int, path: np.ndarray, trace: np.ndarray) -> bytes:
+        """uam/markers: the desired path and the end-effector trace ((K, 2) points in the plane each)."""
+        types = self.types
+        marker: Any = types['visualization_msgs/msg/Marker']     # its constants are class attributes
+        identity = types['geometry_msgs/msg/Pose'](position=types['geometry_msgs/msg/Point'](x=0.0, y=0.0, z=0.0),
+                                                   orientation=self.quaternion((0.0, 0.0, 0.0, 1.0)))
+        strips = []
+        for i, (name, points) in enumerate(zip(MARKER_COLORS, (path, trace))):
+            strips.append(marker(
+                header=self.header(stamp_ns, WORLD), ns=name, id=i, type=marker.LINE_STRIP, action=marker.ADD,
+                pose=identity, scale=self.vector((MARKER_LINE, 0.0, 0.0)),
+                color=types['std_msgs/msg/ColorRGBA'](r=MARKER_COLORS[name][0], g=MARKER_COLORS[name][1],
+                                                      b=MARKER_COLORS[name][2], a=1.0),
+                lifetime=types['builtin_interfaces/msg/Duration'](sec=0, nanosec=0), frame_locked=False,
+                points=[types['geometry_msgs/msg/Point'](x=float(x), y=0.0, z=float(z)) for x, z in points],
+                colors=[], texture_resource='',
+                texture=types['sensor_msgs/msg/CompressedImage'](header=self.header(0, ''), format='',
+                                                                 data=np.zeros(0, np.uint8)),
+                uv_coordinates=[], text='', mesh_resource='',
+                mesh_file=types['visualization_msgs/msg/MeshFile'](filename='', data=np.zeros(0, np.uint8)),
+                mesh_use_embedded_materials=False))
+        return self.serialize(types[contract.MARKERS.msgtype](markers=strips), contract.MARKERS)
 
     def description(self, urdf: str) -> bytes:
         message = self.types[contract.ROBOT_DESCRIPTION.msgtype](data=urdf)
