@@ -5,7 +5,9 @@ and disturbance it publishes joint_states, uam/ee_pose, uam/ee_pose_reference an
 stamped with the step (uam_sim.recording.standard, the builder `uam export` uses, so the bytes
 are those of an export). Nothing waits for its output; the publishers of its inputs wait for its
 subscriptions at start-up (uam_sim.topics.ENDPOINTS, OBSERVER), and it subscribes once the
-recorder has its outputs matched. /tf is not published: tf2_msgs has no wheel on PyPI.
+recorder has its outputs matched. Where tf2_msgs is installed (a full ROS 2 install; it has no
+wheel on PyPI) it also publishes /tf at TF_RATE, for RViz and robot-state tools; not recorded,
+and not exercised by the tests here.
 """
 
 from __future__ import annotations
@@ -24,6 +26,8 @@ from uam_sim.params import UamParams
 from uam_sim.recording.bag import header_stamp_ns, message_dir, project_typestore
 from uam_sim.recording.standard import StandardMessages, StepValues
 
+TF_RATE = 100.0    # [Hz]
+
 
 class StandardTopicsNode(Node):
 
@@ -35,6 +39,11 @@ class StandardTopicsNode(Node):
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in contract.STANDARD_STEPPED}
         counts = declare_subscriber_counts(self, contract.STANDARD_STEPPED)
+        try:
+            self.tf = self.create_publisher(message_class(contract.TF), contract.TF.name, GRAPH_QOS)
+        except ImportError:
+            self.tf = None
+        self.tf_every = max(1, round(1e9 / (TF_RATE * self.dt_ns)))
         self._pending: dict[int, dict[contract.Topic, bytes]] = {}
         self._next = 0
         self._before: tuple[float, float, float, object] | None = None   # u1, u2, pitch, wind of the last step
@@ -64,6 +73,8 @@ class StandardTopicsNode(Node):
                             reference.position, disturbance.ee_force, u1, u2, pitch, wind)
         for topic, data in self.build.step(step * self.dt_ns, values):
             self.publishers_[topic].publish(data)
+        if self.tf is not None and step % self.tf_every == 0:
+            self.tf.publish(self.build.tf(step * self.dt_ns, state.base_pose, state.q))
 
 
 def main() -> int:
