@@ -109,3 +109,15 @@ def test_the_standard_topics_live_are_those_of_an_export(tmp_path):
     for topic in STANDARD_STEPPED:
         assert len(recorded[topic.bag_name]) == 501, topic.name
         assert recorded[topic.bag_name] == derived[topic.bag_name], topic.name
+
+
+def test_a_taken_live_port_is_named_before_anything_starts(tmp_path):
+    with socket.socket() as taken:
+        taken.bind(('127.0.0.1', 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig12_acc', '--live', str(port),
+                                 '--out', str(tmp_path / 'bag')], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 2
+    assert f'--live: port {port} on 127.0.0.1 is taken' in result.stderr
+    assert not (tmp_path / 'bag').exists()

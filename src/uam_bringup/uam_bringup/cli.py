@@ -6,6 +6,7 @@ import argparse
 import dataclasses
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -90,8 +91,8 @@ def run(args: argparse.Namespace) -> int:
     run_name = f'{scenario.name}_{time.strftime("%Y%m%d-%H%M%S")}_{scenario.clik.algorithm}_s{scenario.seed}'
     bag = Path(args.out) if args.out else repository_root() / 'bags' / run_name
     check_number('--command-timeout', args.command_timeout, 0.01, 3600.0)
-    if args.live is not None and (args.in_process or not 1 <= args.live <= 65535):
-        raise ParameterError('--live: a port in [1, 65535], for a run through the graph (not --in-process)')
+    if args.live is not None:
+        _check_live_port(args.live, args.in_process)
     if args.standard and args.in_process:
         raise ParameterError('--standard: the standard topics are published by a node of the graph; for an '
                              'in-process run, uam export BAG writes them')
@@ -130,6 +131,18 @@ def replayed(args: argparse.Namespace) -> Scenario:
 def logs_of(bag: Path) -> Path:
     """Where a graph run keeps its node logs and parameter files: beside its bag."""
     return bag.with_name(bag.name + '.logs')
+
+
+def _check_live_port(port: int, in_process: bool) -> None:
+    """--live: a port in range that nothing on this host listens on, for a graph run."""
+    if in_process or not 1 <= port <= 65535:
+        raise ParameterError('--live: a port in [1, 65535], for a run through the graph (not --in-process)')
+    with socket.socket() as probe:
+        try:
+            probe.bind(('127.0.0.1', port))
+        except OSError as error:
+            raise ParameterError(f'--live: port {port} on 127.0.0.1 is taken ({error.strerror}); '
+                                 'give another, e.g. --live 8766') from None
 
 
 def _check_out(bag: Path) -> None:
