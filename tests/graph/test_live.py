@@ -23,7 +23,8 @@ from uam_sim.topics import STANDARD_STEPPED
 
 websockets = pytest.importorskip('websockets.sync.client')
 
-IMPULSE = {'start': 0.0, 'duration': 0.1, 'peak': 5.0, 'direction': 3.141592653589793, 'profile': 'triangular'}
+# As a user types it in Foxglove's Publish panel: integers where they are whole.
+IMPULSE = {'start': 0, 'duration': 0.1, 'peak': 5, 'direction': 3.141592653589793, 'profile': 'triangular'}
 SERVER_MESSAGE, CLIENT_MESSAGE = 1, 1     # binary opcodes: server message data, client message data
 
 

@@ -68,9 +68,11 @@ class _Listener(foxglove.ServerListener):
             return
         try:
             request = json.loads(data)
-            fields = {name: request[name] for name in IMPULSE_FIELDS if name in request}
-        except (ValueError, TypeError) as error:
-            logging.getLogger(__name__).warning('impulse request from Foxglove is not JSON: %s', error)
+            # JSON has one number type; the message's numbers are float64 (`12` means 12.0).
+            fields = {name: str(request[name]) if name == 'profile' else float(request[name])
+                      for name in IMPULSE_FIELDS if name in request}
+        except (ValueError, TypeError, AttributeError) as error:
+            logging.getLogger(__name__).warning('impulse request from Foxglove refused: %s', error)
             return
         self.view.on_impulse(fields)
 
