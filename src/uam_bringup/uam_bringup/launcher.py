@@ -60,7 +60,9 @@ def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path, co
     seeds = scenario.seeds
     # Every node that needs the posture is handed the one solved here, so none solves it again.
     start = dataclasses.replace(scenario.initial, base_pose=tuple(initial.base_pose), q=tuple(initial.q))
-    common = {'use_sim_time': True, 'dt': scenario.dt}
+    # No node needs /clock as its time source: each takes a step's time from its messages' stamps,
+    # and a time source is one more 1 kHz subscription per node (docs/architecture.md).
+    common = {'use_sim_time': False, 'dt': scenario.dt}
     posture = {**flat_parameters(scenario.plant, 'plant'), **flat_parameters(start, 'initial')}
     plant = {**common, 'steps': scenario.steps, 'wind_seed': seeds.wind, 'command_timeout_s': command_timeout_s,
              **posture, **flat_parameters(scenario.wind, 'wind')}
