@@ -75,7 +75,7 @@ def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path, co
             **flat_parameters(scenario.trajectory, 'trajectory')}
     sensor = {**common, 'noise_seed': seeds.noise, **flat_parameters(scenario.noise, 'noise')}
     recorder = {**common, 'bag_path': str(bag), 'steps': scenario.steps, 'live_port': live_port,
-                **flat_parameters(scenario.plant, 'plant')}
+                **(flat_parameters(scenario.plant, 'plant') if live_port else {})}
     parameters = {'plant': plant, 'pid_hover': pid, 'clik': clik, 'sensor': sensor, 'recorder': recorder}
     if standard:
         # The observer's subscriptions are awaited like the graph's own before the first message.

@@ -57,11 +57,9 @@ def standard_messages(recording: Recording, store: Typestore, tf_rate: float = T
     thrust, disturbance = tables[contract.THRUST.name], tables[contract.DISTURBANCE.name]
     yield 0, contract.ROBOT_DESCRIPTION.bag_name, build.description(urdf(scenario.plant, scenario.wind))
     for i, stamp in enumerate(stamps):
-        before = max(i - 1, 0)     # the interval that ends at the state; at t = 0 the first step's
         values = StepValues(state['base_pose'][i], state['base_twist'][i], state['q'][i], state['dq'][i],
                             state['tau'][i], state['ee_position'][i], reference['position'][i],
-                            disturbance['ee_force'][i], float(thrust['u1'][before]), float(thrust['u2'][before]),
-                            float(state['base_pose'][before][2]), disturbance['wind_force'][before])
+                            disturbance['ee_force'][i], thrust['u1'][i], thrust['u2'][i], disturbance['wind_force'][i])
         for topic, data in build.step(stamp, values):
             yield stamp, topic.bag_name, data
     every = max(1, int(round(1.0 / (tf_rate * scenario.dt))))

@@ -40,6 +40,7 @@ from uam_sim.params import JointLimits
 
 LIMIT_BITS = {'position': POSITION, 'velocity': VELOCITY, 'acceleration': ACCELERATION, 'torque': TORQUE}
 
+
 def limits_array(limits: JointLimits, n: int) -> np.ndarray:
     """(n, 5): lower, upper [rad], velocity [rad/s], acceleration [rad/s^2], torque [N m]; inf for none."""
     table = np.empty((n, 5))

@@ -85,10 +85,10 @@ class RecorderNode(Node):
         self.declare_parameter('live_every', 10, ParameterDescriptor(
             description='steps between the states the live view shows',
             integer_range=[IntegerRange(from_value=1, to_value=100_000, step=1)]))
-        declare_section(self, UamParams, 'plant')
         port = self.get_parameter('live_port').value
         if not port:
             return None
+        declare_section(self, UamParams, 'plant')     # the live view draws the plant's frames
         self._requests: queue.SimpleQueue[dict[str, Any]] = queue.SimpleQueue()
         self._impulses = self.create_publisher(message_class(contract.IMPULSE), contract.IMPULSE.name, GRAPH_QOS)
         self.create_timer(LIVE_IMPULSE_POLL_S, self._publish_impulses, clock=Clock(clock_type=ClockType.STEADY_TIME))

@@ -46,7 +46,6 @@ class StandardTopicsNode(Node):
         self.tf_every = max(1, round(1e9 / (TF_RATE * self.dt_ns)))
         self._pending: dict[int, dict[contract.Topic, bytes]] = {}
         self._next = 0
-        self._before: tuple[float, float, float, object] | None = None   # u1, u2, pitch, wind of the last step
         subscribe_when_matched(self, self.publishers_, counts, self._subscribe)
 
     def _subscribe(self) -> None:
@@ -65,12 +64,8 @@ class StandardTopicsNode(Node):
     def _publish(self, step: int, raw: dict[contract.Topic, bytes]) -> None:
         state, reference, thrust, disturbance = (deserialize_message(raw[topic], message_class(topic))
                                                  for topic in contract.OBSERVED)
-        now = (thrust.u1, thrust.u2, float(state.base_pose[2]), disturbance.wind_force)
-        # The thrust and wind of the interval that ends at the state: the last step's (at t = 0, this one's).
-        u1, u2, pitch, wind = self._before or now
-        self._before = now
         values = StepValues(state.base_pose, state.base_twist, state.q, state.dq, state.tau, state.ee_position,
-                            reference.position, disturbance.ee_force, u1, u2, pitch, wind)
+                            reference.position, disturbance.ee_force, thrust.u1, thrust.u2, disturbance.wind_force)
         for topic, data in self.build.step(step * self.dt_ns, values):
             self.publishers_[topic].publish(data)
         if self.tf is not None and step % self.tf_every == 0:

@@ -6,8 +6,8 @@ Every `every`-th step of the forwarded topics goes out as it is (CDR, schema `ro
 message definitions of the bag), so Foxglove decodes them as it decodes the bag; `/tf` carries
 the URDF's frames of that step's state (uam_sim.model.frames) as foxglove FrameTransforms,
 `uam/markers` the desired path and the end-effector's trace so far (every tenth such step), and
-`/robot_description` the URDF (the plant's, relayed), sent again to each client that subscribes. The server
-broadcasts the simulated time. A client may publish impulse requests on `/uam/impulse` (JSON with
+`/robot_description` the URDF (the plant's, relayed), sent again to each client that subscribes.
+The server broadcasts the simulated time. A client may publish impulse requests on `/uam/impulse` (JSON with
 the fields of uam_interfaces/ImpulseRequest); they are handed to `on_impulse`.
 """
 
@@ -84,7 +84,6 @@ class LiveView:
                  every: int, on_impulse: Callable[[dict[str, Any]], None]) -> None:
         self.params, self.every, self.on_impulse = params, every, on_impulse
         self._description = ''
-
         self.channels = {topic: self._raw_channel(names[topic], topic.msgtype, store) for topic in FORWARDED}
         self.description_channel = self._raw_channel(contract.ROBOT_DESCRIPTION.bag_name,
                                                      contract.ROBOT_DESCRIPTION.msgtype, store)
@@ -93,8 +92,6 @@ class LiveView:
         self._build = StandardMessages(store, params)
         self._path: list[np.ndarray] = []
         self._trace: list[np.ndarray] = []
-        self._string = store.types[contract.ROBOT_DESCRIPTION.msgtype]
-        self._store = store
         self.server = foxglove.start_server(name='uam', host=HOST, port=port, server_listener=_Listener(self),
                                             capabilities=[Capability.ClientPublish, Capability.Time],
                                             supported_encodings=['json'])
@@ -139,8 +136,7 @@ class LiveView:
     def send_description(self) -> None:
         if not self._description:
             return
-        message = self._string(data=self._description)
-        self.description_channel.log(bytes(self._store.serialize_cdr(message, contract.ROBOT_DESCRIPTION.msgtype)))
+        self.description_channel.log(self._build.description(self._description))
 
     def close(self) -> None:
         self.server.stop()

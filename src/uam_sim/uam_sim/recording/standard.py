@@ -53,18 +53,20 @@ class StepValues:
     ee_position: np.ndarray      # (2,)
     reference: np.ndarray        # (2,) the reference position of the step
     ee_force: np.ndarray         # (2,) on the end-effector
-    u1: float                    # thrust of the interval that ends at the state [N]
+    u1: float                    # the step's thrust command, acting over [t_k, t_k+1) [N]
     u2: float                    # [N m]
-    thrust_pitch: float          # the pitch at that interval's start [rad]
-    wind_force: np.ndarray       # (2,) on the base over that interval [N]
+    wind_force: np.ndarray       # (2,) the step's wind force on the base, over [t_k, t_k+1) [N]
 
 
 class StandardMessages:
-    """Builds the standard messages of one plant with a typestore that knows their types."""
+    """Builds the standard messages of one run's plant with a typestore that knows their types.
+    `step` is called once per step, in step order: a step's efforts are the thrust and wind of the
+    step before (at t = 0, its own), which it keeps."""
 
     def __init__(self, store: Typestore, params: UamParams) -> None:
         self.store, self.types, self.params = store, store.types, params
         self.names = list(joint_names(params.arm.n))
+        self._before: tuple[float, float, float, np.ndarray] | None = None   # u1, u2, pitch, wind
 
     def serialize(self, message: Any, topic: contract.Topic) -> bytes:
         data = bytes(self.store.serialize_cdr(message, topic.msgtype))
@@ -89,8 +91,10 @@ class StandardMessages:
 
     def step(self, stamp_ns: int, v: StepValues) -> list[tuple[contract.Topic, bytes]]:
         """The messages of PER_STEP of one step, in that order."""
-        base_force = (-v.u1 * math.sin(v.thrust_pitch) + v.wind_force[0],
-                      v.u1 * math.cos(v.thrust_pitch) + v.wind_force[1], v.u2)
+        now = (float(v.u1), float(v.u2), float(v.base_pose[2]), np.asarray(v.wind_force, dtype=float))
+        u1, u2, pitch, wind = self._before or now
+        self._before = now
+        base_force = (-u1 * math.sin(pitch) + wind[0], u1 * math.cos(pitch) + wind[1], u2)
         joints = self.types[contract.JOINT_STATES.msgtype](
             header=self.header(stamp_ns, ''), name=self.names,
             position=np.concatenate([v.base_pose, v.q]).astype(np.float64),
@@ -139,5 +143,6 @@ class StandardMessages:
         return self.serialize(types[contract.MARKERS.msgtype](markers=strips), contract.MARKERS)
 
     def description(self, urdf: str) -> bytes:
+        """robot_description: the URDF text as a std_msgs/String."""
         message = self.types[contract.ROBOT_DESCRIPTION.msgtype](data=urdf)
         return self.serialize(message, contract.ROBOT_DESCRIPTION)
