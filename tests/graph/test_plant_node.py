@@ -11,6 +11,7 @@ import pytest
 import rclpy
 from builtin_interfaces.msg import Time
 from rclpy.executors import SingleThreadedExecutor
+from rclpy.serialization import serialize_message
 
 from uam_interfaces.msg import ImpulseRequest, JointCommand, ThrustCommand
 from uam_sim.model.urdf import urdf
@@ -48,9 +49,9 @@ def test_injected_impulse_acts_from_the_next_step(plant):
     hover.header.stamp = _stamp(0)
     hold = JointCommand(ddq=[0.0, 0.0])
     hold.header.stamp = _stamp(0)
-    plant._on_command(THRUST, hover)
+    plant._on_command(THRUST, serialize_message(hover))
     assert plant.simulation.step == 0, 'one command alone must not advance the plant'
-    plant._on_command(JOINT_COMMAND, hold)
+    plant._on_command(JOINT_COMMAND, serialize_message(hold))
     assert plant.simulation.step == 1
     np.testing.assert_allclose(plant.simulation.sample().disturbance.ee_force, [-10.0, 0.0], atol=1e-12)
 
@@ -59,7 +60,7 @@ def test_watchdog_names_the_missing_topic(plant):
     plant.start()
     hover = ThrustCommand(u1=47.088)
     hover.header.stamp = _stamp(0)
-    plant._on_command(THRUST, hover)
+    plant._on_command(THRUST, serialize_message(hover))
     plant._waiting_since -= 1.0
     assert plant.poll()
     assert plant.failure == 'no /uam/joint_command for step 0 (t = 0.000 s) within 0.05 s'

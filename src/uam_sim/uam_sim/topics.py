@@ -47,9 +47,17 @@ def sources_of(topic: Topic, *sources: object) -> tuple[int, ...]:
     return tuple(indices)
 
 
+# Which source holds which field, by the topic and the sources' types: found on their first message.
+_PLANS: dict[tuple[Topic, tuple[type, ...]], tuple[tuple[str, int], ...]] = {}
+
+
 def values(topic: Topic, *sources: object) -> dict[str, Any]:
     """The topic's fields, each taken from the first source that has an attribute of its name."""
-    return {field: getattr(sources[i], field) for field, i in zip(topic.fields, sources_of(topic, *sources))}
+    key = (topic, tuple(map(type, sources)))
+    plan = _PLANS.get(key)
+    if plan is None:
+        plan = _PLANS[key] = tuple(zip(topic.fields, sources_of(topic, *sources)))
+    return {field: getattr(sources[i], field) for field, i in plan}
 
 
 CLOCK = Topic('/clock', 'rosgraph_msgs/msg/Clock')

@@ -20,10 +20,10 @@ from uam_sim import topics as contract
 from uam_sim.control.pid_hover import Thrust
 from uam_sim.model.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
-from uam_sim.nodes.messages import fill, message_class
+from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
-from uam_sim.nodes.stamps import dt_nanoseconds, stamp
+from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ModelErrorParams
 from uam_sim.sensors.noise import BaseState
@@ -63,29 +63,27 @@ class ClikNode(Node):
     def _subscribe(self) -> None:
         for topic in INPUTS:
             self.create_subscription(message_class(topic), topic.name,
-                                     lambda message, topic=topic: self._on_input(topic, message), GRAPH_QOS)
+                                     lambda data, topic=topic: self._on_input(topic, data), GRAPH_QOS, raw=True)
 
-    def _on_input(self, topic: contract.Topic, message) -> None:
+    def _on_input(self, topic: contract.Topic, data: bytes) -> None:
         step = self.inputs.step
-        self.inputs.add(topic, message)
+        self.inputs.add(topic, data)
         inputs = self.inputs.take()
         if inputs is not None:
-            measured, thrust = inputs
-            self._compute(step, BaseState(measured.base_pose, measured.base_twist), Thrust(thrust.u1, thrust.u2))
+            measured, thrust = (topic_codec(topic).decode(data) for topic, data in zip(INPUTS, inputs))
+            self._compute(step, BaseState(measured['base_pose'], measured['base_twist']),
+                          Thrust(thrust['u1'], thrust['u2']))
 
     def _compute(self, step: int, measured: BaseState, thrust: Thrust) -> None:
         reference = self.trajectory(step * self.dt)
         out = self.controller.step(measured, thrust, reference)
-        t = stamp(step, self.dt_ns)
+        header = header_fields(step, self.dt_ns)
         # The joint command first: the plant waits for it; the rest is for the recorder.
-        for topic, source in ((contract.JOINT_COMMAND, out), (contract.EE_REFERENCE, reference),
-                              (contract.CLIK_STATUS, out)):
-            message = fill(message_class(topic)(), contract.values(topic, source))
-            message.header.stamp = t
-            message.header.frame_id = 'world'
-            if topic is contract.CLIK_STATUS:
-                message.algorithm = self.controller.algorithm
-            self.publishers_[topic].publish(message)
+        for topic, fields in ((contract.JOINT_COMMAND, contract.values(contract.JOINT_COMMAND, out)),
+                              (contract.EE_REFERENCE, contract.values(contract.EE_REFERENCE, reference)),
+                              (contract.CLIK_STATUS, {**contract.values(contract.CLIK_STATUS, out),
+                                                      'algorithm': self.controller.algorithm})):
+            self.publishers_[topic].publish(topic_codec(topic).encode({**header, **fields}))
 
 
 def main() -> int:

@@ -1,4 +1,5 @@
-"""Messages of the graph's contract (uam_sim.topics) as rclpy objects."""
+"""Messages of the graph's contract (uam_sim.topics): their rclpy classes, and the codec of their
+CDR bytes the 1 kHz topics go through (uam_sim.nodes.cdr)."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from uam_sim.nodes.cdr import Codec, codec
 from uam_sim.topics import Topic
 
 
@@ -16,6 +18,11 @@ def message_class(topic: Topic) -> type:
     """The rclpy class of the topic's message type ('pkg/msg/Name' -> pkg.msg.Name)."""
     package, _, name = topic.msgtype.split('/')
     return getattr(importlib.import_module(f'{package}.msg'), name)
+
+
+def topic_codec(topic: Topic) -> Codec:
+    """The codec of the topic's message type."""
+    return codec(message_class(topic))
 
 
 def fill(message: Any, values: dict[str, Any]) -> Any:

@@ -16,10 +16,10 @@ from rclpy.node import Node
 from uam_sim import topics as contract
 from uam_sim.control.pid_hover import PidGains, PidHover
 from uam_sim.nodes.initial import declare_initial, read_initial
-from uam_sim.nodes.messages import fill, message_class
+from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
-from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError
 
@@ -33,7 +33,7 @@ class PidHoverNode(Node):
         self.declare_parameter('input_topic', contract.STATE.name, ParameterDescriptor(
             description=f"base state to hold: {' or '.join(INPUTS)}"))
         self.dt = declare_dt(self, 'step of the integrals [s]')
-        dt_ns = dt_nanoseconds(self.dt)
+        self.dt_ns = dt_nanoseconds(self.dt)
         declare_initial(self)
         declare_section(self, PidGains, 'pid')
         name = self.get_parameter('input_topic').value
@@ -41,10 +41,9 @@ class PidHoverNode(Node):
             raise ParameterError(f"input_topic: {name!r} is not one of {', '.join(INPUTS)}")
         self.input = INPUTS[name]
         # A state out of step ends the node (nodes/step_inputs.py): it would corrupt the integrals.
-        self.states = StepInputs((self.input,), dt_ns)
+        self.states = StepInputs((self.input,), self.dt_ns)
         # The publisher before the slow set-up (the posture): discovery runs meanwhile.
-        self.message = message_class(contract.THRUST)
-        self.publisher = self.create_publisher(self.message, contract.THRUST.name, GRAPH_QOS)
+        self.publisher = self.create_publisher(message_class(contract.THRUST), contract.THRUST.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.THRUST: self.publisher},
                                declare_subscriber_counts(self, (contract.THRUST,)), self._subscribe)
         _, _, initial = read_initial(self)
@@ -53,15 +52,16 @@ class PidHoverNode(Node):
                             x_ref=float(initial.base_pose[0]))
 
     def _subscribe(self) -> None:
-        self.create_subscription(message_class(self.input), self.input.name, self._on_state, GRAPH_QOS)
+        self.create_subscription(message_class(self.input), self.input.name, self._on_state, GRAPH_QOS, raw=True)
 
-    def _on_state(self, state) -> None:
-        self.states.add(self.input, state)   # one input: the step is complete at once
+    def _on_state(self, data: bytes) -> None:
+        step = self.states.step
+        self.states.add(self.input, data)   # one input: the step is complete at once
         self.states.take()
-        thrust = self.pid.update(state.base_pose, state.base_twist, self.dt)
-        message = fill(self.message(), contract.values(contract.THRUST, thrust))
-        message.header = state.header
-        self.publisher.publish(message)
+        state = topic_codec(self.input).decode(data)
+        thrust = self.pid.update(state['base_pose'], state['base_twist'], self.dt)
+        self.publisher.publish(topic_codec(contract.THRUST).encode(
+            {**header_fields(step, self.dt_ns), **contract.values(contract.THRUST, thrust)}))
 
 
 def main() -> int:

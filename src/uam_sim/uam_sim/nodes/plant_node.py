@@ -25,9 +25,9 @@ from rclpy.parameter import Parameter
 from uam_sim import progress, topics as contract
 from uam_sim.disturbances.impulse import Impulse
 from uam_sim.model.plant import PlantState
-from uam_sim.model.urdf import urdf
+from uam_sim.model.urdf import WORLD, urdf
 from uam_sim.nodes.initial import declare_initial, read_initial
-from uam_sim.nodes.messages import fill, message_class
+from uam_sim.nodes.messages import fill, message_class, topic_codec
 from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import (
     DESCRIPTION_QOS,
@@ -37,7 +37,7 @@ from uam_sim.nodes.runtime import (
     run_node,
     unmatched,
 )
-from uam_sim.nodes.stamps import dt_nanoseconds, stamp
+from uam_sim.nodes.stamps import dt_nanoseconds, header_fields, stamp, time_fields
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError, WindParams
 from uam_sim.simulation import PlantSample, PlantSimulation
@@ -86,8 +86,8 @@ class PlantNode(Node):
                             for topic in OUTPUTS}
         self.commands = StepInputs(contract.PLANT_COMMANDS, self.dt_ns)
         self._command_subscriptions = {topic: self.create_subscription(
-            message_class(topic), topic.name, lambda message, topic=topic: self._on_command(topic, message),
-            GRAPH_QOS) for topic in contract.PLANT_COMMANDS}
+            message_class(topic), topic.name, lambda data, topic=topic: self._on_command(topic, data),
+            GRAPH_QOS, raw=True) for topic in contract.PLANT_COMMANDS}
         self.create_subscription(message_class(contract.IMPULSE), contract.IMPULSE.name, self._on_impulse, GRAPH_QOS)
         self.impulse_publisher = self.create_publisher(message_class(contract.IMPULSE_APPLIED),
                                                        contract.IMPULSE_APPLIED.name, GRAPH_QOS)
@@ -126,20 +126,17 @@ class PlantNode(Node):
     def _publish(self, sample: PlantSample) -> None:
         # The state first: the sensor and the PID wait for it; clock and disturbance are
         # for the time sources and the recorder, off the step's critical path.
-        t = stamp(sample.step, self.dt_ns)
-        state = fill(message_class(contract.STATE)(),
-                     contract.values(contract.STATE, sample.state, sample.inputs, sample.observation, sample))
-        state.header.stamp, state.header.frame_id, state.step = t, 'world', sample.step
-        self.publishers_[contract.STATE].publish(state)
-        self.publishers_[contract.CLOCK].publish(message_class(contract.CLOCK)(clock=t))
-        disturbance = fill(message_class(contract.DISTURBANCE)(),
-                           contract.values(contract.DISTURBANCE, sample.disturbance))
-        disturbance.header.stamp, disturbance.header.frame_id = t, 'world'
-        self.publishers_[contract.DISTURBANCE].publish(disturbance)
+        header = header_fields(sample.step, self.dt_ns)
+        for topic, fields in (
+                (contract.STATE, {**header, 'step': sample.step, **contract.values(
+                    contract.STATE, sample.state, sample.inputs, sample.observation, sample)}),
+                (contract.CLOCK, time_fields(sample.step, self.dt_ns, 'clock')),
+                (contract.DISTURBANCE, {**header, **contract.values(contract.DISTURBANCE, sample.disturbance)})):
+            self.publishers_[topic].publish(topic_codec(topic).encode(fields))
         self._waiting_since = time.monotonic()
 
-    def _on_command(self, topic: contract.Topic, message) -> None:
-        self.commands.add(topic, message)
+    def _on_command(self, topic: contract.Topic, data: bytes) -> None:
+        self.commands.add(topic, data)
         self._advance_if_ready()
 
     def _on_impulse(self, message) -> None:
@@ -154,7 +151,7 @@ class PlantNode(Node):
             return
         self.simulation.impulses = self.simulation.impulses + (impulse,)
         applied = fill(message_class(contract.IMPULSE_APPLIED)(), contract.values(contract.IMPULSE_APPLIED, impulse))
-        applied.header.stamp, applied.header.frame_id = stamp(self.simulation.step, self.dt_ns), 'world'
+        applied.header.stamp, applied.header.frame_id = stamp(self.simulation.step, self.dt_ns), WORLD
         self.impulse_publisher.publish(applied)
         self.get_logger().info(f'impulse added at step {self.simulation.step}: {impulse}')
 
@@ -164,8 +161,8 @@ class PlantNode(Node):
         commands = self.commands.take()
         if commands is None:
             return
-        thrust, joint = commands
-        self.simulation.advance(thrust.u1, thrust.u2, np.asarray(joint.ddq))
+        thrust, joint = (topic_codec(topic).decode(data) for topic, data in zip(contract.PLANT_COMMANDS, commands))
+        self.simulation.advance(thrust['u1'], thrust['u2'], joint['ddq'])
         sample = self.simulation.sample()
         self._publish(sample)
         if not np.all(np.isfinite(sample.state.base_pose)):

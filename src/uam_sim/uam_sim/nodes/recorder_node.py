@@ -14,6 +14,7 @@ viewer, which it publishes on uam/impulse.
 
 from __future__ import annotations
 
+import dataclasses
 import queue
 import sys
 from pathlib import Path
@@ -25,15 +26,27 @@ from rclpy.node import Node
 from rclpy.serialization import deserialize_message
 
 from uam_sim import topics as contract
+from uam_sim.nodes.cdr import stamp_ns
 from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds
 from uam_sim.params import ParameterError, UamParams
 from uam_sim.recording import live
-from uam_sim.recording.bag import BagWriter, header_stamp_ns, message_dir, project_typestore
+from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
 
 LIVE_IMPULSE_POLL_S = 0.05   # [s] steady time between hand-overs of the viewer's impulse requests
+
+
+@dataclasses.dataclass
+class Channel:
+    """A recorded topic: its name in the bag, and what of it is recorded so far."""
+
+    topic: contract.Topic
+    name: str             # resolved: a namespaced graph keeps its namespace
+    stepped: bool         # one message per step, checked one step at a time
+    count: int = 0
+    next_step: int = 0    # of a stepped topic
 
 
 class RecorderNode(Node):
@@ -57,26 +70,24 @@ class RecorderNode(Node):
         self.declare_parameter('standard', False, ParameterDescriptor(
             description='also record the standard topics of the standard_topics node (uam run --standard)'))
         standard = contract.STANDARD_STEPPED if self.get_parameter('standard').value else ()
-        # Checked one step at a time like the lock-stepped topics, and awaited before the end.
-        self.stepped = (*contract.LOCK_STEPPED, *standard)
-        recorded = (*contract.RECORDED, *standard)
-        # Recorded under their resolved names, so a namespaced graph keeps its namespace.
-        self.names = {topic: self.resolve_topic_name(topic.name) for topic in recorded}
-        self.bag = BagWriter(Path(path), {self.names[topic]: topic.msgtype for topic in recorded},
+        stepped = (*contract.LOCK_STEPPED, *standard)
+        self.channels = [Channel(topic, self.resolve_topic_name(topic.name), topic in stepped)
+                         for topic in (*contract.RECORDED, *standard)]
+        self.bag = BagWriter(Path(path), {channel.name: channel.topic.msgtype for channel in self.channels},
                              project_typestore(message_dir()), {'run_info': run_info} if run_info else {})
         if run_info:
             self.bag.write_run_info(run_info)
-        self.counts = dict.fromkeys(recorded, 0)
         self.failure: str | None = None
-        self._next_step = dict.fromkeys(self.stepped, 0)
+        self._unfinished = sum(channel.stepped for channel in self.channels)   # stepped topics not yet whole
         self.live = self._start_live(self.bag.typestore)
         # Subscribed last, once the bag is open. No publisher sends before these readers are matched
         # (docs/architecture.md, "Start-up"). A run of N steps has N + 1 messages on every
         # lock-stepped topic: every node answers every state.
-        for topic in recorded:
-            self.create_subscription(message_class(topic), topic.name,
-                                     lambda data, topic=topic: self._on_message(topic, data), GRAPH_QOS, raw=True)
-        self.get_logger().info(f'recording {len(recorded)} topics into {path}')
+        for channel in self.channels:
+            self.create_subscription(message_class(channel.topic), channel.topic.name,
+                                     lambda data, channel=channel: self._on_message(channel, data), GRAPH_QOS,
+                                     raw=True)
+        self.get_logger().info(f'recording {len(self.channels)} topics into {path}')
 
     def _start_live(self, store: Any) -> live.LiveView | None:
         self.declare_parameter('live_port', 0, ParameterDescriptor(
@@ -92,7 +103,8 @@ class RecorderNode(Node):
         self._requests: queue.SimpleQueue[dict[str, Any]] = queue.SimpleQueue()
         self._impulses = self.create_publisher(message_class(contract.IMPULSE), contract.IMPULSE.name, GRAPH_QOS)
         self.create_timer(LIVE_IMPULSE_POLL_S, self._publish_impulses, clock=Clock(clock_type=ClockType.STEADY_TIME))
-        view = live.LiveView(port, store, self.names, read_section(self, UamParams, 'plant'),
+        names = {channel.topic: channel.name for channel in self.channels}
+        view = live.LiveView(port, store, names, read_section(self, UamParams, 'plant'),
                              self.get_parameter('live_every').value, self._requests.put)
         self.create_subscription(message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name,
                                  lambda message: view.set_description(message.data), DESCRIPTION_QOS)
@@ -110,21 +122,24 @@ class RecorderNode(Node):
                 continue
             self._impulses.publish(message)
 
-    def _on_message(self, topic: contract.Topic, data: bytes) -> None:
-        stamp = header_stamp_ns(data)
-        if topic not in contract.EVENTS:
+    def _on_message(self, channel: Channel, data: bytes) -> None:
+        stamp = stamp_ns(data)
+        if channel.stepped:
             step = stamp // self.dt_ns
-            expected = self._next_step[topic]
-            if step != expected:
+            if step != channel.next_step:
                 # Outside the lock-step the recorder can fall behind; it never goes on with a hole.
+                expected = channel.next_step
                 what = (f'{step - expected} messages lost, or this one is not from the graph' if step > expected
                         else 'a repeated or out-of-order message')
-                self.failure = f'{topic.name}: step {step} arrived where step {expected} was due ({what})'
+                self.failure = f'{channel.topic.name}: step {step} arrived where step {expected} was due ({what})'
                 self.get_logger().error(self.failure)
                 return
-            self._next_step[topic] = step + 1
-        self.bag.write(self.names[topic], stamp, data)
-        self.counts[topic] += 1
+            channel.next_step = step + 1
+        self.bag.write(channel.name, stamp, data)
+        channel.count += 1
+        if channel.stepped and channel.count == self.steps + 1:
+            self._unfinished -= 1
+        topic = channel.topic
         if self.live and topic in live.FORWARDED and self.live.due(stamp // self.dt_ns):
             self.live.forward(topic, stamp, data)
             if topic is contract.STATE:
@@ -135,14 +150,14 @@ class RecorderNode(Node):
 
     @property
     def complete(self) -> bool:
-        return self.steps > 0 and all(self.counts[topic] > self.steps for topic in self.stepped)
+        return self.steps > 0 and self._unfinished == 0
 
     def destroy_node(self) -> None:
         # However the node ends, the bag is closed: metadata.yaml and the MCAP summary written.
         self.bag.close()
         if self.live:
             self.live.close()
-        summary = ', '.join(f'{topic.name} {count}' for topic, count in self.counts.items())
+        summary = ', '.join(f'{channel.topic.name} {channel.count}' for channel in self.channels)
         self.get_logger().info(f'closed {self.bag.path}: {summary}')
         super().destroy_node()
 

@@ -13,10 +13,10 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from uam_sim import topics as contract
-from uam_sim.nodes.messages import fill, message_class
+from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
-from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import NoiseParams
 from uam_sim.sensors.noise import BaseSensor
@@ -27,24 +27,26 @@ class SensorNode(Node):
     def __init__(self) -> None:
         super().__init__('sensor')
         self.declare_parameter('noise_seed', 0, ParameterDescriptor(description='seed of the noise streams'))
-        self.states = StepInputs((contract.STATE,), dt_nanoseconds(declare_dt(self, 'simulation step [s]')))
+        self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
+        self.states = StepInputs((contract.STATE,), self.dt_ns)
         declare_section(self, NoiseParams, 'noise')
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value)
-        self.message = message_class(contract.MEASURED)
-        self.publisher = self.create_publisher(self.message, contract.MEASURED.name, GRAPH_QOS)
+        self.publisher = self.create_publisher(message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.MEASURED: self.publisher},
                                declare_subscriber_counts(self, (contract.MEASURED,)), self._subscribe)
 
     def _subscribe(self) -> None:
-        self.create_subscription(message_class(contract.STATE), contract.STATE.name, self._on_state, GRAPH_QOS)
+        self.create_subscription(message_class(contract.STATE), contract.STATE.name, self._on_state, GRAPH_QOS,
+                                 raw=True)
 
-    def _on_state(self, state) -> None:
-        self.states.add(contract.STATE, state)   # one input: the step is complete at once
+    def _on_state(self, data: bytes) -> None:
+        step = self.states.step
+        self.states.add(contract.STATE, data)   # one input: the step is complete at once
         self.states.take()
-        measured = self.sensor.measure(state.base_pose, state.base_twist)
-        message = fill(self.message(), contract.values(contract.MEASURED, measured))
-        message.header = state.header
-        self.publisher.publish(message)
+        state = topic_codec(contract.STATE).decode(data)
+        measured = self.sensor.measure(state['base_pose'], state['base_twist'])
+        self.publisher.publish(topic_codec(contract.MEASURED).encode(
+            {**header_fields(step, self.dt_ns), **contract.values(contract.MEASURED, measured)}))
 
 
 def main() -> int:

@@ -18,12 +18,13 @@ from rclpy.node import Node
 from rclpy.serialization import deserialize_message
 
 from uam_sim import topics as contract
+from uam_sim.nodes.cdr import stamp_ns
 from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds
 from uam_sim.params import UamParams
-from uam_sim.recording.bag import header_stamp_ns, message_dir, project_typestore
+from uam_sim.recording.bag import message_dir, project_typestore
 from uam_sim.recording.standard import StandardMessages, StepValues
 
 TF_RATE = 100.0    # [Hz]
@@ -56,7 +57,7 @@ class StandardTopicsNode(Node):
     def _on_input(self, topic: contract.Topic, data: bytes) -> None:
         """Collect by step (the inputs of a step come from three nodes, in any order); publish each
         step once it is whole, in step order."""
-        self._pending.setdefault(header_stamp_ns(data) // self.dt_ns, {})[topic] = data
+        self._pending.setdefault(stamp_ns(data) // self.dt_ns, {})[topic] = data
         while len(self._pending.get(self._next, ())) == len(contract.OBSERVED):
             self._publish(self._next, self._pending.pop(self._next))
             self._next += 1

@@ -5,13 +5,12 @@ lock-step no input of step k + 1 can exist before the node has answered step k, 
 time exactly one step is due: a message stamped for another step, or a second message for
 the due step, cannot come from the graph's own nodes and ends the run at once
 (`LockStepError`, naming what arrived). Messages are keyed by their own stamps, never by
-arrival order.
+arrival order. The gate holds serialized messages: it reads only their stamps.
 """
 
 from __future__ import annotations
 
-from typing import Any
-
+from uam_sim.nodes.cdr import stamp_ns
 from uam_sim.nodes.stamps import step_of
 from uam_sim.topics import Topic
 
@@ -26,10 +25,10 @@ class StepInputs:
         self.topics = topics
         self.dt_ns = dt_ns
         self.step = 0            # the step due
-        self._pending: dict[Topic, Any] = {}
+        self._pending: dict[Topic, bytes] = {}
 
-    def add(self, topic: Topic, message: Any) -> None:
-        step = step_of(message.header.stamp, self.dt_ns)
+    def add(self, topic: Topic, message: bytes) -> None:
+        step = step_of(stamp_ns(message), self.dt_ns)
         if step != self.step:
             raise LockStepError(f'{topic.name}: a message stamped for step {step} arrived while step {self.step} '
                                 f'is due (not from this graph\'s lock-step)')
@@ -37,7 +36,7 @@ class StepInputs:
             raise LockStepError(f'{topic.name}: a second message for step {step} (one per step is allowed)')
         self._pending[topic] = message
 
-    def take(self) -> tuple[Any, ...] | None:
+    def take(self) -> tuple[bytes, ...] | None:
         """The messages of the step due, one per topic in the order of `topics`, once all are
         there; the next step is due then."""
         if len(self._pending) < len(self.topics):

@@ -9,7 +9,6 @@ The message timestamps are the messages' own stamps: simulated time.
 
 from __future__ import annotations
 
-import struct
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -46,12 +45,6 @@ def project_typestore(msg_dir: Path) -> Typestore:
         types.update(get_types_from_msg(path.read_text(), f'uam_interfaces/msg/{path.stem}'))
     store.register(types)
     return store
-
-
-def header_stamp_ns(data: bytes | memoryview) -> int:
-    """Stamp of a CDR message that starts with a Time (std_msgs/Header or rosgraph_msgs/Clock)."""
-    sec, nanosec = struct.unpack_from('<iI', data, 4)
-    return sec * 1_000_000_000 + nanosec
 
 
 class BagWriter:
