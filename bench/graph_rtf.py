@@ -1,5 +1,6 @@
 """Benchmark of the node graph: real-time factor (simulated s / wall s while stepping) of a
-scenario run through the graph with recording, median of several runs.
+scenario run through the graph with recording, and its start-up (launch to the graph
+connected), median of several runs.
 
 Run: tools/in-env python bench/graph_rtf.py [--scenario fig12_acc] [--runs 3] [--standard]
 (--standard: with the standard_topics node publishing and the recorder recording its topics)
@@ -25,7 +26,7 @@ def main() -> None:
     parser.add_argument('--standard', action='store_true', help='run the graph with the standard_topics node')
     args = parser.parse_args()
     scenario = load_scenario(scenario_path(args.scenario))
-    factors = []
+    factors, startups = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(args.runs):
             bag = Path(tmp) / f'run{i}'
@@ -34,10 +35,12 @@ def main() -> None:
             if not result.completed:
                 raise SystemExit(f'run {i} failed: {result.reason}')
             factors.append(result.real_time_factor)
+            startups.append(result.startup_time)
             print(f'run {i}: {scenario.duration:g} s simulated in {result.stepping_time:.2f} s stepping '
                   f'(real-time factor {result.real_time_factor:.3f}, {result.stepping_time / scenario.steps * 1e3:.2f} '
-                  f'ms per step; {result.wall_time:.1f} s with start-up)', flush=True)
-    print(f'{args.scenario}: median real-time factor {statistics.median(factors):.3f} over {args.runs} runs')
+                  f'ms per step; start-up {result.startup_time:.2f} s; {result.wall_time:.1f} s in all)', flush=True)
+    print(f'{args.scenario}: median real-time factor {statistics.median(factors):.3f}, median start-up '
+          f'{statistics.median(startups):.2f} s over {args.runs} runs')
 
 
 if __name__ == '__main__':

@@ -105,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
                        progress=lambda line: print(f'  {line}', flush=True), command_timeout_s=args.command_timeout,
                        live_port=args.live or 0, standard=args.standard)
     print(f'uam run: bag {result.bag} (real-time factor {result.real_time_factor:.2f} while stepping; '
-          f'{result.wall_time:.1f} s wall with start-up)')
+          f'{result.wall_time:.1f} s wall, of which start-up {result.startup_time:.1f} s)')
     if not result.completed:
         print(f'uam run: FAILED: {result.reason}', file=sys.stderr)
         return 1

@@ -36,6 +36,9 @@ NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'
          ('plant', 'uam_sim'))
 OBSERVER_NODE = (contract.OBSERVER, 'uam_sim')   # started with `standard`
 STOP_TIMEOUT_S = 10.0
+# Fast DDS announces each participant every 0.25 s instead of 3 s: discovery of nodes started
+# together takes that long at most (the file says why).
+FASTDDS_PROFILE = Path('config/fastdds/graph.xml')
 
 
 @dataclasses.dataclass
@@ -45,6 +48,7 @@ class GraphRun:
     completed: bool
     reason: str
     wall_time: float          # [s] the whole run, process start-up included
+    startup_time: float       # [s] from the launch to the graph connecting (processes up, discovery)
     stepping_time: float      # [s] from the graph connecting to the last step
     simulated_time: float     # [s]
 
@@ -154,6 +158,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
     with reserved_domain_id() as reservation, _signals_stop_the_run():
         env = dict(os.environ, ROS_DOMAIN_ID=str(reservation.domain_id))
         env.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+        env.setdefault('FASTDDS_DEFAULT_PROFILES_FILE', str(root / FASTDDS_PROFILE))
         progress(f'ROS_DOMAIN_ID={reservation.domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}, '
                  f'logs in {logs}')
         try:
@@ -165,18 +170,22 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
                         [str(find_executable(package, node)), '--ros-args', '--params-file', str(params_path)],
                         env=env, stdout=log, stderr=subprocess.STDOUT, pass_fds=(reservation.lock_fd,),
                         preexec_fn=_die_with(os.getpid()))
-            completed, reason, steps, stepping = _supervise(processes, logs, scenario, progress, stall_timeout_s)
+            completed, reason, steps, connected, stepping = _supervise(processes, logs, scenario, progress,
+                                                                       stall_timeout_s)
         finally:
             _stop_all(processes)
     wall = time.monotonic() - start
-    return GraphRun(bag, logs, completed, reason, wall, stepping, steps * scenario.dt)
+    startup = connected - start if connected is not None else wall
+    return GraphRun(bag, logs, completed, reason, wall, startup, stepping, steps * scenario.dt)
 
 
 def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenario: Scenario,
-               progress: Callable[[str], None], stall_timeout_s: float) -> tuple[bool, str, int, float]:
+               progress: Callable[[str], None], stall_timeout_s: float
+               ) -> tuple[bool, str, int, float | None, float]:
     """Follow the run until the plant and the recorder are done, or something fails.
 
-    Returns (completed, reason, steps reached, wall seconds spent stepping).
+    Returns (completed, reason, steps reached, monotonic time the graph connected (None: never),
+    wall seconds spent stepping).
     """
     plant_log = logs / 'plant.log'
     follower = _LogFollower(plant_log)
@@ -209,15 +218,15 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenar
             if code is None or node == 'plant' or (node == 'recorder' and code == 0):
                 continue
             reason = f'node {node} exited with code {code} during the run:\n{_tail(logs / f"{node}.log")}'
-            return False, reason, steps, stepping
+            return False, reason, steps, t0, stepping
         if plant_code is not None:
             if plant_code != 0:
-                return False, f'node plant exited with code {plant_code}:\n{_tail(plant_log)}', steps, stepping
+                return False, f'node plant exited with code {plant_code}:\n{_tail(plant_log)}', steps, t0, stepping
             completed, reason = _wait_for_recorder(processes['recorder'], logs)
-            return completed, reason, steps, stepping
+            return completed, reason, steps, t0, stepping
         if now - last_change > stall_timeout_s:
             reason = f'no progress for {stall_timeout_s:g} s (stuck at step {steps}):\n{_tail(plant_log)}'
-            return False, reason, steps, stepping
+            return False, reason, steps, t0, stepping
 
 
 class _LogFollower:

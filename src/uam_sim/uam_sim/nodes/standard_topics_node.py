@@ -15,11 +15,10 @@ from __future__ import annotations
 import sys
 
 from rclpy.node import Node
-from rclpy.serialization import deserialize_message
 
 from uam_sim import topics as contract
 from uam_sim.nodes.cdr import stamp_ns
-from uam_sim.nodes.messages import message_class
+from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds
@@ -63,14 +62,14 @@ class StandardTopicsNode(Node):
             self._next += 1
 
     def _publish(self, step: int, raw: dict[contract.Topic, bytes]) -> None:
-        state, reference, thrust, disturbance = (deserialize_message(raw[topic], message_class(topic))
-                                                 for topic in contract.OBSERVED)
-        values = StepValues(state.base_pose, state.base_twist, state.q, state.dq, state.tau, state.ee_position,
-                            reference.position, disturbance.ee_force, thrust.u1, thrust.u2, disturbance.wind_force)
+        state, reference, thrust, disturbance = (topic_codec(topic).decode(raw[topic]) for topic in contract.OBSERVED)
+        values = StepValues(state['base_pose'], state['base_twist'], state['q'], state['dq'], state['tau'],
+                            state['ee_position'], reference['position'], disturbance['ee_force'], thrust['u1'],
+                            thrust['u2'], disturbance['wind_force'])
         for topic, data in self.build.step(step * self.dt_ns, values):
             self.publishers_[topic].publish(data)
         if self.tf is not None and step % self.tf_every == 0:
-            self.tf.publish(self.build.tf(step * self.dt_ns, state.base_pose, state.q))
+            self.tf.publish(self.build.tf(step * self.dt_ns, state['base_pose'], state['q']))
 
 
 def main() -> int:
