@@ -36,6 +36,9 @@ NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'
          ('plant', 'uam_sim'))
 OBSERVER_NODE = (contract.OBSERVER, 'uam_sim')   # started with `standard`
 STOP_TIMEOUT_S = 10.0
+# The nodes nothing in the lock-step waits for yield the cores to those on its critical path;
+# they catch up in its gaps, with a second of QoS history as slack (docs/architecture.md).
+NICENESS = {'recorder': 10, contract.OBSERVER: 10}
 # Fast DDS announces each participant every 0.25 s instead of 3 s: discovery of nodes started
 # together takes that long at most (the file says why).
 FASTDDS_PROFILE = Path('config/fastdds/graph.xml')
@@ -118,13 +121,15 @@ def _signals_stop_the_run() -> Iterator[None]:
 PR_SET_PDEATHSIG = 1   # linux/prctl.h
 
 
-def _die_with(launcher: int) -> Callable[[], None]:
-    """In a node's process, before exec: SIGTERM when the launcher dies, however it dies (even SIGKILL)."""
-    def set_death_signal() -> None:
+def _before_exec(launcher: int, niceness: int) -> Callable[[], None]:
+    """In a node's process, before exec: SIGTERM when the launcher dies, however it dies (even
+    SIGKILL); then its niceness."""
+    def prepare() -> None:
         ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
         if os.getppid() != launcher:   # the launcher died before the request took effect
             os.kill(os.getpid(), signal.SIGTERM)
-    return set_death_signal
+        os.nice(niceness)
+    return prepare
 
 
 def _params_file(path: Path, node: str, parameters: dict[str, Any]) -> None:
@@ -169,7 +174,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
                     processes[node] = subprocess.Popen(
                         [str(find_executable(package, node)), '--ros-args', '--params-file', str(params_path)],
                         env=env, stdout=log, stderr=subprocess.STDOUT, pass_fds=(reservation.lock_fd,),
-                        preexec_fn=_die_with(os.getpid()))
+                        preexec_fn=_before_exec(os.getpid(), NICENESS.get(node, 0)))
             completed, reason, steps, connected, stepping = _supervise(processes, logs, scenario, progress,
                                                                        stall_timeout_s)
         finally:
