@@ -9,7 +9,6 @@ import dataclasses
 import math
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from uam_sim.model.newton_euler import inverse_dynamics, positions, system_cog
 from uam_sim.model.snapshot import snapshot
@@ -97,6 +96,10 @@ def solve_initial_condition(params: UamParams, start: Vector,
     SINGULAR_MANIPULABILITY) and returns the best aligned, then the best
     conditioned. Raises InitialConditionError saying why when none is admissible.
     """
+    # Imported here: every node imports this module, and one handed its posture by the launcher
+    # never solves, so it need not pay for scipy.optimize (0.3 s of start-up per process).
+    from scipy.optimize import least_squares
+
     start = np.asarray(start, float)
     pose = np.asarray(base_pose, float)
     n = params.arm.n
