@@ -1,4 +1,4 @@
-"""The CDR codec (uam_sim.nodes.cdr) against rclpy's own serializer, for every message type the
+"""The CDR codec (uam_sim.cdr) against rclpy's own serializer, for every message type the
 graph sends through it, with random values and edge cases; and against rosbags' serializer, a
 second implementation that writes padding as zeros, byte for byte."""
 
@@ -11,7 +11,7 @@ import pytest
 from rclpy.serialization import deserialize_message, serialize_message
 
 from uam_sim import topics as contract
-from uam_sim.nodes.cdr import SCALAR, SEQUENCE, STRING, codec, fields_of, stamp_ns
+from uam_sim.cdr import SCALAR, SEQUENCE, STRING, codec, fields_in_store, fields_of, stamp_ns
 from uam_sim.nodes.messages import message_class
 from uam_sim.recording.bag import message_dir, project_typestore
 
@@ -200,3 +200,10 @@ def test_every_primitive_against_rosbags(length, seed):
     for path, value in codec(AllPrimitives).decode(data).items():
         _assert_equal(value, values[path], path)
     assert (message.j, message.n, message.header.frame_id) == (values['j'], values['n'], values['header.frame_id'])
+    assert fields_in_store(store, 'test_msgs/msg/AllPrimitives') == fields_of(AllPrimitives)
+
+
+@pytest.mark.parametrize('msgtype', TYPES)
+def test_a_bags_definitions_give_the_fields_of_rclpys(msgtype):
+    """What the offline reader knows from a bag's schemas (rosbags) is what the nodes know from rclpy."""
+    assert fields_in_store(project_typestore(message_dir()), msgtype) == fields_of(_class(msgtype))

@@ -254,6 +254,29 @@ def test_in_process_run_needs_no_ros(tmp_path):
     np.testing.assert_array_equal(recording.topics['uam/state']['step'], np.arange(401))
 
 
+def test_a_run_read_at_once_equals_one_message_at_a_time(tmp_path, monkeypatch):
+    """The bag reader's batch decoding (one numpy record per topic, uam_sim.cdr) gives every
+    array, with its dtype and shape, of rosbags' decoding one message at a time, on a real run."""
+    from uam_bringup.runner import run_scenario
+    from uam_bringup.scenario import load_scenario
+    from uam_bringup.scoring import bag_reader
+    path = Path(__file__).resolve().parents[2] / 'config' / 'scenarios' / 'fig13_acc_3dof.yaml'
+    scenario = load_scenario(path, ['trajectory.t_path=0.2', 'trajectory.t_post=0.05'])
+    bag = write_bag(tmp_path / 'bag', run_scenario(scenario).topics, RunInfo(scenario))
+    at_once = read_recording(bag).topics
+    decode = bag_reader._decode
+    monkeypatch.setattr(bag_reader, '_decode', lambda *args: decode(*args, batch=False))
+    one_by_one = read_recording(bag).topics
+    assert at_once.keys() == one_by_one.keys()
+    for topic, columns in one_by_one.items():
+        assert columns.keys() == at_once[topic].keys()
+        for name, expected in columns.items():
+            got = at_once[topic][name]
+            assert (got.dtype, got.shape) == (expected.dtype, expected.shape), (topic, name)
+            np.testing.assert_array_equal(got, expected, err_msg=f'{topic}.{name}')
+    assert at_once['uam/state']['q'].shape == (251, 3)
+
+
 def _damaged(topics, topic: str, keep: np.ndarray) -> dict:
     """`topics` with the messages of `topic` reduced (or repeated) to the rows `keep`."""
     topics[topic] = {name: values[keep] for name, values in topics[topic].items()}

@@ -36,6 +36,7 @@ NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'
          ('plant', 'uam_sim'))
 OBSERVER_NODE = (contract.OBSERVER, 'uam_sim')   # started with `standard`
 STOP_TIMEOUT_S = 10.0
+POLL_S = 0.05   # [s] between looks at the plant's progress and the processes
 # The nodes nothing in the lock-step waits for yield the cores to those on its critical path;
 # they catch up in its gaps, with a second of QoS history as slack (docs/architecture.md).
 NICENESS = {'recorder': 10, contract.OBSERVER: 10}
@@ -198,7 +199,7 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenar
     t0: float | None = None
     stepped_in: float | None = None
     while True:
-        time.sleep(0.2)
+        time.sleep(POLL_S)
         # Poll before reading the log, so that the lines of a plant that has just exited are all read.
         plant_code = processes['plant'].poll()
         for event in filter(None, map(status.parse, follower.new_lines())):

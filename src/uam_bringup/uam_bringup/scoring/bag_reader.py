@@ -27,6 +27,7 @@ from rosbags.typesys.store import Typestore
 from uam_bringup.run_info import RunInfo
 from uam_bringup.scoring.metrics import Topics
 from uam_sim import topics as contract
+from uam_sim.cdr import Codec, fields_in_store
 from uam_sim.disturbances.impulse import Impulse
 from uam_sim.params import DT
 
@@ -175,21 +176,38 @@ def _sequence_damage(topics: Topics) -> str | None:
 
 
 def _decode(store: Typestore, raw: dict[contract.Topic, list[tuple[int, bytes]]],
-            types: dict[contract.Topic, str], dt: float) -> Topics:
+            types: dict[contract.Topic, str], dt: float, batch: bool = True) -> Topics:
+    """Each topic's fields as arrays. A topic whose messages all have one layout (a run's do) is
+    read in one numpy call per topic (uam_sim.cdr); any other one message at a time by rosbags,
+    which `batch=False` asks for every topic (the test that both agree)."""
     dt_ns = int(round(dt * 1e9))
     topics: Topics = {}
     for topic, messages in raw.items():
-        columns: dict[str, list[Any]] = {name: [] for name in topic.fields}
-        steps = []
-        for timestamp, data in messages:
-            message = store.deserialize_cdr(data, types[topic])
-            steps.append(int(round(timestamp / dt_ns)))
-            for name in topic.fields:
-                # A bag of an older message definition lacks the fields added since: NaN.
-                columns[name].append(getattr(message, name, np.nan))
-        topics[topic.name] = {'step': np.array(steps, dtype=int),
-                              **{name: np.array(values) for name, values in columns.items()}}
+        steps = np.array([int(round(timestamp / dt_ns)) for timestamp, _ in messages], dtype=int)
+        data = [data for _, data in messages]
+        fields = _decode_batch(store, data, types[topic]) if batch and data else None
+        if fields is None or not set(topic.fields) <= fields.keys():
+            fields = _decode_each(store, data, types.get(topic, ''), topic.fields)
+        topics[topic.name] = {'step': steps, **{name: fields[name] for name in topic.fields}}
     return topics
+
+
+def _decode_batch(store: Typestore, messages: list[bytes], msgtype: str) -> dict[str, np.ndarray] | None:
+    try:
+        return Codec(msgtype, fields_in_store(store, msgtype)).decode_all(messages)
+    except ValueError:   # a damaged message: rosbags, one at a time, says which
+        return None
+
+
+def _decode_each(store: Typestore, messages: list[bytes], msgtype: str, names: tuple[str, ...]
+                 ) -> dict[str, np.ndarray]:
+    columns: dict[str, list[Any]] = {name: [] for name in names}
+    for data in messages:
+        message = store.deserialize_cdr(data, msgtype)
+        for name in names:
+            # A bag of an older message definition lacks the fields added since: NaN.
+            columns[name].append(getattr(message, name, np.nan))
+    return {name: np.array(values) for name, values in columns.items()}
 
 
 def read_topics(path: str | Path) -> Topics:

@@ -1,5 +1,5 @@
 """Messages of the graph's contract (uam_sim.topics): their rclpy classes, and the codec of their
-CDR bytes the 1 kHz topics go through (uam_sim.nodes.cdr)."""
+CDR bytes the 1 kHz topics go through (uam_sim.cdr)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from uam_sim.nodes.cdr import Codec, codec
+from uam_sim.cdr import Codec, codec
 from uam_sim.topics import Topic
 
 

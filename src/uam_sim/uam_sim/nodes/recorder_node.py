@@ -26,7 +26,7 @@ from rclpy.node import Node
 from rclpy.serialization import deserialize_message
 
 from uam_sim import topics as contract
-from uam_sim.nodes.cdr import stamp_ns
+from uam_sim.cdr import stamp_ns
 from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, run_node

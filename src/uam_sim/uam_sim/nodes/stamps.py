@@ -23,7 +23,7 @@ def step_of(stamp_ns: int, dt_ns: int) -> int:
 
 
 def time_fields(step: int, dt_ns: int, prefix: str) -> dict[str, int]:
-    """A builtin_interfaces/Time at step k as codec fields under `prefix` (uam_sim.nodes.cdr)."""
+    """A builtin_interfaces/Time at step k as codec fields under `prefix` (uam_sim.cdr)."""
     sec, nanosec = divmod(step * dt_ns, 1_000_000_000)
     return {f'{prefix}.sec': sec, f'{prefix}.nanosec': nanosec}
 

@@ -17,7 +17,7 @@ import sys
 from rclpy.node import Node
 
 from uam_sim import topics as contract
-from uam_sim.nodes.cdr import stamp_ns
+from uam_sim.cdr import stamp_ns
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched

@@ -10,7 +10,7 @@ arrival order. The gate holds serialized messages: it reads only their stamps.
 
 from __future__ import annotations
 
-from uam_sim.nodes.cdr import stamp_ns
+from uam_sim.cdr import stamp_ns
 from uam_sim.nodes.stamps import step_of
 from uam_sim.topics import Topic
 

@@ -21,7 +21,7 @@ import dataclasses
 import functools
 import importlib
 import struct
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -53,16 +53,13 @@ class Field:
         return min(np.dtype(self.dtype).itemsize, 8)
 
 
-def _message_class(type_name: str) -> type:
-    """'std_msgs/Header' or 'std_msgs/msg/Header' -> std_msgs.msg.Header."""
-    package, *_, name = type_name.split('/')
-    return getattr(importlib.import_module(f'{package}.msg'), name)
+FieldTypes = Callable[[str], dict[str, str]]   # a type's name -> its fields' rosidl types, in order
 
 
-def fields_of(cls: type, prefix: str = '') -> tuple[Field, ...]:
-    """The fields of an rclpy message class in CDR order, nested messages flattened to paths."""
+def _fields(types_of: FieldTypes, type_name: str, prefix: str = '') -> tuple[Field, ...]:
+    """The fields of a message type in CDR order, nested messages flattened to paths."""
     fields: list[Field] = []
-    for name, kind in cls.get_fields_and_field_types().items():
+    for name, kind in types_of(type_name).items():
         path = f'{prefix}{name}'
         element = kind[len('sequence<'):-1].split(',')[0] if kind.startswith('sequence<') else kind.split('[')[0]
         if kind in PRIMITIVES:
@@ -74,10 +71,46 @@ def fields_of(cls: type, prefix: str = '') -> tuple[Field, ...]:
         elif kind.endswith(']') and element in PRIMITIVES:
             fields.append(Field(path, ARRAY, *PRIMITIVES[element], int(kind[len(element) + 1:-1])))
         elif '/' in kind and not kind.endswith(']') and not kind.startswith('sequence<'):
-            fields.extend(fields_of(_message_class(kind), f'{path}.'))
+            fields.extend(_fields(types_of, kind, f'{path}.'))
         else:
-            raise TypeError(f'{cls.__name__}.{name}: field type {kind} is not supported by the CDR codec')
+            raise TypeError(f'{type_name.rsplit("/", 1)[-1]}.{name}: field type {kind} is not supported by the '
+                            'CDR codec')
     return tuple(fields)
+
+
+def _rclpy_types(type_name: str) -> dict[str, str]:
+    """'std_msgs/Header' or 'std_msgs/msg/Header': the field types of its rclpy class."""
+    package, *_, name = type_name.split('/')
+    fields: dict[str, str] = getattr(importlib.import_module(f'{package}.msg'), name).get_fields_and_field_types()
+    return fields
+
+
+def fields_of(cls: Any) -> tuple[Field, ...]:
+    """The fields of an rclpy message class (it needs only get_fields_and_field_types)."""
+    return _fields(lambda name: cls.get_fields_and_field_types() if name == cls.__name__ else _rclpy_types(name),
+                   cls.__name__)
+
+
+# rosbags' names of the primitives that rosidl names otherwise
+_ROSBAGS_NAMES = {'bool': 'boolean', 'byte': 'octet', 'float32': 'float', 'float64': 'double'}
+
+
+def fields_in_store(store: Any, type_name: str) -> tuple[Field, ...]:
+    """The fields of a type of a rosbags Typestore (e.g. one built from a bag's own schemas), as
+    the offline tools read them without ROS."""
+    def rosidl(node: tuple[Any, Any]) -> str:
+        kind, detail = node
+        if kind.name == 'BASE':
+            name, bound = detail
+            return f'string<{bound}>' if name == 'string' and bound else _ROSBAGS_NAMES.get(name, name)
+        if kind.name == 'NAME':
+            return str(detail)
+        element, size = detail
+        if kind.name == 'ARRAY':
+            return f'{rosidl(element)}[{size}]'
+        return f'sequence<{rosidl(element)}, {size}>' if size else f'sequence<{rosidl(element)}>'
+
+    return _fields(lambda name: {field: rosidl(node) for field, node in store.fielddefs[name][1]}, type_name)
 
 
 def _padding(offset: int, align: int) -> int:
@@ -90,6 +123,7 @@ class Layout:
 
     lengths: tuple[int, ...]    # elements of each sequence, bytes of each string with its NUL, in field order
     size: int                   # bytes, encapsulation included
+    columns: tuple[tuple[str, Any, int], ...]   # each field's path, numpy format and offset
     record: np.dtype            # the whole message as one numpy record: decoding is one frombuffer
     packer: struct.Struct       # the whole message, padding included: encoding is one pack
     prefixes: struct.Struct     # reads the length prefixes, to tell whether a message has this layout
@@ -123,7 +157,7 @@ def layout(fields: tuple[Field, ...], lengths: tuple[int, ...]) -> Layout:
     placed, size = _place(fields, lambda i, offset: lengths[i])
     packing, packed = ['<4s'], _ORIGIN     # the format so far, and the bytes it covers
     checking, checked = ['<'], 0
-    names, formats, offsets = [], [], []
+    columns = []
     for field, (prefix, offset, count) in zip(fields, placed):
         if prefix is not None:
             packing.append(f'{prefix - packed}xI')
@@ -131,12 +165,17 @@ def layout(fields: tuple[Field, ...], lengths: tuple[int, ...]) -> Layout:
             packed = checked = prefix + 4
         packing.append(f'{offset - packed}x{count}{field.char}')
         packed = offset + count * np.dtype(field.dtype).itemsize
-        names.append(field.path)
-        offsets.append(offset)
-        formats.append(f'S{count}' if field.kind == STRING else
-                       field.dtype if field.kind == SCALAR else (field.dtype, (count,)))
-    record = np.dtype({'names': names, 'formats': formats, 'offsets': offsets, 'itemsize': size})
-    return Layout(lengths, size, record, struct.Struct(''.join(packing)), struct.Struct(''.join(checking)))
+        columns.append((field.path, f'S{count}' if field.kind == STRING else
+                        field.dtype if field.kind == SCALAR else (field.dtype, (count,)), offset))
+    return Layout(lengths, size, tuple(columns), record(columns, size), struct.Struct(''.join(packing)),
+                  struct.Struct(''.join(checking)))
+
+
+def record(columns: Sequence[tuple[str, Any, int]], itemsize: int) -> np.dtype:
+    """A numpy record of these (path, format, offset) columns, `itemsize` bytes long."""
+    names, formats, offsets = zip(*columns) if columns else ((), (), ())
+    spec: Any = {'names': list(names), 'formats': list(formats), 'offsets': list(offsets), 'itemsize': itemsize}
+    return np.dtype(spec)
 
 
 class Decoded(Mapping[str, Any]):
@@ -163,16 +202,17 @@ class Decoded(Mapping[str, Any]):
 
 
 class Codec:
-    """Encode and decode one message type's CDR bytes (its rclpy class, e.g. uam_interfaces.msg.UamState).
+    """Encode and decode one message type's CDR bytes, its fields given by `fields_of` (an rclpy
+    class) or `fields_in_store` (a rosbags typestore).
 
     A layout is built for each combination of sequence and string lengths met, once; a graph
     run meets one per type, so after its first message a message costs one struct pack to
     write and one numpy frombuffer to read.
     """
 
-    def __init__(self, cls: type) -> None:
-        self.name = cls.__name__
-        self.fields = fields_of(cls)
+    def __init__(self, name: str, fields: tuple[Field, ...]) -> None:
+        self.name = name.rsplit('/', 1)[-1]
+        self.fields = fields
         self.paths = frozenset(field.path for field in self.fields)
         self._kinds = {field.path: field.kind for field in self.fields}
         self._layouts: dict[tuple[int, ...], Layout] = {}
@@ -198,13 +238,31 @@ class Codec:
                 raise ValueError(f'{self.name}: message cut short ({len(data)} of {found.size} bytes)')
         return Decoded(np.frombuffer(data, found.record, 1)[0], self._kinds)
 
+    def decode_all(self, messages: Sequence[bytes]) -> dict[str, np.ndarray] | None:
+        """Every numeric field of many messages of one layout as one array each, a row per
+        message (strings are left out); None when they do not all share the first one's layout
+        (then decode them one by one)."""
+        if not messages:
+            return None
+        found = self._layout(self._lengths(messages[0]))
+        size = len(messages[0])
+        if size < found.size or any(len(data) != size or data[:2] != ENCAPSULATION[:2]
+                                    or found.prefixes.unpack_from(data) != found.lengths for data in messages):
+            return None
+        # Messages may carry bytes past their end (as rclpy's do): the rows are that much longer.
+        rows: Any = np.frombuffer(b''.join(messages), record(found.columns, size))
+        return {field.path: rows[field.path].copy() for field in self.fields if field.kind != STRING}
+
     def _lengths(self, data: bytes) -> tuple[int, ...]:
-        def length_of(i: int, offset: int) -> int:
+        """The lengths of the message's sequences and strings, read from their prefixes."""
+        lengths: list[int] = []
+
+        def read(i: int, offset: int) -> int:
             if offset + 4 > len(data):
                 raise ValueError(f'{self.name}: message cut short ({len(data)} bytes, a length at byte {offset})')
-            return _LENGTH.unpack_from(data, offset)[0]
-        lengths = []
-        _place(self.fields, lambda i, offset: lengths.append(length_of(i, offset)) or lengths[-1])
+            lengths.append(_LENGTH.unpack_from(data, offset)[0])
+            return lengths[-1]
+        _place(self.fields, read)
         return tuple(lengths)
 
     def encode(self, values: Mapping[str, Any]) -> bytes:
@@ -246,5 +304,5 @@ def stamp_ns(data: bytes) -> int:
 
 @functools.cache
 def codec(cls: type) -> Codec:
-    """The codec of a message class, built once per process."""
-    return Codec(cls)
+    """The codec of an rclpy message class, built once per process."""
+    return Codec(cls.__name__, fields_of(cls))
