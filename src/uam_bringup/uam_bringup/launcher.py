@@ -198,6 +198,7 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenar
     steps, last_change, last_report = 0, time.monotonic(), 0.0
     t0: float | None = None
     stepped_in: float | None = None
+    released: set[str] = set()    # asked to stop once the bag held the whole run
     while True:
         time.sleep(POLL_S)
         # Poll before reading the log, so that the lines of a plant that has just exited are all read.
@@ -221,10 +222,15 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenar
         for node, process in processes.items():
             code = process.poll()
             # The recorder exits 0 once it holds the whole run, possibly before the plant has exited.
-            if code is None or node == 'plant' or (node == 'recorder' and code == 0):
+            if code is None or node == 'plant' or (node == 'recorder' and code == 0) or node in released:
                 continue
             reason = f'node {node} exited with code {code} during the run:\n{_tail(logs / f"{node}.log")}'
             return False, reason, steps, t0, stepping
+        if stepped_in is not None and not released and processes['recorder'].poll() == 0:
+            # The bag holds the whole run: the other nodes stop while the plant exits, not after.
+            released = set(processes) - {'plant', 'recorder'}
+            for node in released:
+                processes[node].send_signal(signal.SIGTERM)
         if plant_code is not None:
             if plant_code != 0:
                 return False, f'node plant exited with code {plant_code}:\n{_tail(plant_log)}', steps, t0, stepping

@@ -12,15 +12,18 @@ contract name) a dict of numpy arrays, one per field, plus `step` (stamp / dt).
 from __future__ import annotations
 
 import dataclasses
+import io
 import struct
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any, BinaryIO
 
 import numpy as np
+from mcap.data_stream import ReadDataStream
 from mcap.exceptions import McapError
+from mcap.opcode import Opcode
 from mcap.records import Channel, Chunk, Footer, Message, Schema
-from mcap.stream_reader import StreamReader, breakup_chunk
+from mcap.stream_reader import StreamReader, get_chunk_data_stream
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
@@ -137,11 +140,16 @@ MAX_CHUNK = 64 * 2**20   # [bytes] uncompressed; rosbags writes chunks of about 
 
 class _StrictReader(StreamReader):
     """mcap's sequential reader, refusing the record opcodes the MCAP spec reserves: zeros read
-    as opcode 0 records of length 0, which the reader would otherwise skip nine bytes at a time."""
+    as opcode 0 records of length 0, which the reader would otherwise skip nine bytes at a time.
+    Message indexes it skips unread: every message is read anyway (they cost a third of reading
+    a run's bag)."""
 
     def _read_record(self, opcode: int, length: int) -> Any:
         if opcode == 0 or 0x10 <= opcode < 0x80:
             raise McapError(f'invalid record opcode {opcode:#04x}')
+        if opcode == Opcode.MESSAGE_INDEX:
+            self._stream.read(length)
+            return None
         return super()._read_record(opcode, length)
 
 
@@ -153,9 +161,36 @@ def _records(handle: BinaryIO, size: int) -> Iterator[Any]:
         if isinstance(record, Chunk):
             if record.uncompressed_size > MAX_CHUNK:
                 raise McapError(f'a chunk claims {record.uncompressed_size} bytes uncompressed')
-            yield from breakup_chunk(record)
+            yield from _chunk_records(record)
         else:
             yield record
+
+
+_RECORD_START = struct.Struct('<BQ')       # opcode, length
+_MESSAGE_START = struct.Struct('<HIQQ')    # channel id, sequence, log time, publish time
+
+
+def _chunk_records(chunk: Chunk) -> Iterator[Any]:
+    """The records of a chunk, its messages read here with one struct call each (mcap's reader
+    reads each of their fields by itself: 7 µs a message, most of reading a bag), any other
+    record by mcap; a record that runs past its chunk raises McapError."""
+    stream, size = get_chunk_data_stream(chunk)
+    data = stream.read(size)
+    offset = 0
+    while offset < len(data):
+        opcode, length = _RECORD_START.unpack_from(data, offset)
+        start, offset = offset + _RECORD_START.size, offset + _RECORD_START.size + length
+        if offset > len(data):
+            raise McapError(f'a record of {length} bytes runs past the end of its chunk')
+        if opcode == Opcode.MESSAGE:
+            if length < _MESSAGE_START.size:
+                raise McapError(f'a message record of {length} bytes')
+            channel_id, sequence, log_time, publish_time = _MESSAGE_START.unpack_from(data, start)
+            yield Message(channel_id=channel_id, log_time=log_time, data=data[start + _MESSAGE_START.size:offset],
+                          publish_time=publish_time, sequence=sequence)
+        elif opcode in (Opcode.CHANNEL, Opcode.SCHEMA):
+            record = ReadDataStream(io.BytesIO(data[start:offset]))
+            yield Channel.read(record) if opcode == Opcode.CHANNEL else Schema.read(record)
 
 
 def _sequence_damage(topics: Topics) -> str | None:
