@@ -50,7 +50,8 @@ class ClikNode(Node):
         self.inputs = StepInputs(INPUTS, self.dt_ns)
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in OUTPUTS}
-        subscribe_when_matched(self, self.publishers_, declare_subscriber_counts(self, OUTPUTS), self._subscribe)
+        subscribe_when_matched(self, self.publishers_, declare_subscriber_counts(self, OUTPUTS), INPUTS,
+                               self._subscribe)
         plant, start, initial = read_initial(self)
         params = read_section(self, ClikParams, 'clik')
         model = controller_model(plant, read_section(self, ModelErrorParams, 'model_error'),

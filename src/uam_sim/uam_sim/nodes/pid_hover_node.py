@@ -45,7 +45,7 @@ class PidHoverNode(Node):
         # The publisher before the slow set-up (the posture): discovery runs meanwhile.
         self.publisher = self.create_publisher(message_class(contract.THRUST), contract.THRUST.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.THRUST: self.publisher},
-                               declare_subscriber_counts(self, (contract.THRUST,)), self._subscribe)
+                               declare_subscriber_counts(self, (contract.THRUST,)), (self.input,), self._subscribe)
         _, _, initial = read_initial(self)
         self.pid = PidHover(read_section(self, PidGains, 'pid'), initial.u1, initial.u2,
                             z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]),

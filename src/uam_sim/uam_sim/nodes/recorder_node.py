@@ -29,7 +29,7 @@ from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
 from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, run_node
+from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, MATCH_POLL_S, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds
 from uam_sim.params import ParameterError, UamParams
 from uam_sim.recording import live
@@ -80,14 +80,29 @@ class RecorderNode(Node):
         self.failure: str | None = None
         self._unfinished = sum(channel.stepped for channel in self.channels)   # stepped topics not yet whole
         self.live = self._start_live(self.bag.typestore)
-        # Subscribed last, once the bag is open. No publisher sends before these readers are matched
-        # (docs/architecture.md, "Start-up"). A run of N steps has N + 1 messages on every
-        # lock-stepped topic: every node answers every state.
+        # Subscribed last, once the bag is open. No publisher sends before these readers are matched,
+        # and each stepped topic is subscribed once its publisher is known, so its reader matches
+        # the writer at once (docs/architecture.md, "Start-up"). A run of N steps has N + 1
+        # messages on every lock-stepped topic: every node answers every state.
+        self._unsubscribed = [channel for channel in self.channels if channel.stepped]
         for channel in self.channels:
-            self.create_subscription(message_class(channel.topic), channel.topic.name,
-                                     lambda data, channel=channel: self._on_message(channel, data), GRAPH_QOS,
-                                     raw=True)
+            if not channel.stepped:
+                self._subscribe(channel)
+        self._subscriber = self.create_timer(MATCH_POLL_S, self._subscribe_known,
+                                             clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f'recording {len(self.channels)} topics into {path}')
+
+    def _subscribe(self, channel: Channel) -> None:
+        self.create_subscription(message_class(channel.topic), channel.topic.name,
+                                 lambda data: self._on_message(channel, data), GRAPH_QOS, raw=True)
+
+    def _subscribe_known(self) -> None:
+        """Subscribe each stepped topic whose publisher has been discovered since the last look."""
+        for channel in [channel for channel in self._unsubscribed if self.count_publishers(channel.name)]:
+            self._subscribe(channel)
+            self._unsubscribed.remove(channel)
+        if not self._unsubscribed:
+            self.destroy_timer(self._subscriber)
 
     def _start_live(self, store: Any) -> live.LiveView | None:
         self.declare_parameter('live_port', 0, ParameterDescriptor(

@@ -66,19 +66,28 @@ def unmatched(publishers: Mapping[Topic, Publisher], counts: Mapping[Topic, int]
             for topic, count in counts.items() if publishers[topic].get_subscription_count() < count]
 
 
+def unpublished(node: Node, topics: tuple[Topic, ...]) -> list[str]:
+    """The topics no publisher of which `node` has discovered yet, in words."""
+    names = [node.resolve_topic_name(topic.name) for topic in topics]
+    return [f'{name} has no publisher yet' for name in names if node.count_publishers(name) == 0]
+
+
 def subscribe_when_matched(node: Node, publishers: Mapping[Topic, Publisher], counts: Mapping[Topic, int],
-                           subscribe: Callable[[], None]) -> None:
-    """Call `subscribe()` once every publisher has its subscribers matched.
+                           inputs: tuple[Topic, ...], subscribe: Callable[[], None]) -> None:
+    """Call `subscribe()` once every publisher has its subscribers matched and a publisher of
+    every input is known.
 
     A node creates the subscriptions that trigger its messages only then, so each of its
-    messages goes out to readers already matched. On a steady-clock timer: simulated time
-    does not run before the plant starts.
+    messages goes out to readers already matched; and each of its readers, created when its
+    writer is known, matches it at once, before the writer matches the reader
+    (docs/architecture.md, "Start-up"). On a steady-clock timer: simulated time does not run
+    before the plant starts.
     """
     started = last_log = time.monotonic()
 
     def check() -> None:
         nonlocal last_log
-        missing = unmatched(publishers, counts)
+        missing = unmatched(publishers, counts) + unpublished(node, inputs)
         if not missing:
             node.destroy_timer(timer)
             subscribe()

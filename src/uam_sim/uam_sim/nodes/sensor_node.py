@@ -33,7 +33,8 @@ class SensorNode(Node):
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value)
         self.publisher = self.create_publisher(message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.MEASURED: self.publisher},
-                               declare_subscriber_counts(self, (contract.MEASURED,)), self._subscribe)
+                               declare_subscriber_counts(self, (contract.MEASURED,)), (contract.STATE,),
+                               self._subscribe)
 
     def _subscribe(self) -> None:
         self.create_subscription(message_class(contract.STATE), contract.STATE.name, self._on_state, GRAPH_QOS,

@@ -46,7 +46,7 @@ class StandardTopicsNode(Node):
         self.tf_every = max(1, round(1e9 / (TF_RATE * self.dt_ns)))
         self._pending: dict[int, dict[contract.Topic, bytes]] = {}
         self._next = 0
-        subscribe_when_matched(self, self.publishers_, counts, self._subscribe)
+        subscribe_when_matched(self, self.publishers_, counts, contract.OBSERVED, self._subscribe)
 
     def _subscribe(self) -> None:
         for topic in contract.OBSERVED:
