@@ -12,7 +12,8 @@ finds them, so bytes are compared field by field, never whole (tests/graph/test_
 A message is a flat mapping of its fields by path ('header.stamp.sec', 'q'): numbers as
 Python scalars, arrays and sequences of numbers as numpy arrays, strings as str. Supported
 field types: the numeric primitives and bool, strings, fixed arrays and sequences of numbers,
-nested messages; others raise TypeError when the codec is built.
+nested messages; others raise TypeError when the codec is built. The bounds of bounded strings
+and sequences are not checked (the contract's types have none).
 """
 
 from __future__ import annotations
