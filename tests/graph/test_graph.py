@@ -343,16 +343,17 @@ def test_a_stray_publisher_fails_the_run_at_once(tmp_path, name, step, reason):
 
 def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_path):
     # The recorder is outside the lock-step: stalled for seconds, it falls more than the QoS depth
-    # behind. It must stop at the first hole with a reason, not time out later or record past it.
+    # (1 s) behind. It must stop at the first hole with a reason, not time out later or record past
+    # it; whether the plant has finished by then (the launcher's words differ) depends on the pace.
     run, bag, logs = _running_graph(tmp_path)
     recorder = _node_pid(logs, 'recorder')
     os.kill(recorder, signal.SIGSTOP)
-    time.sleep(5.0)
+    time.sleep(2.5)
     os.kill(recorder, signal.SIGCONT)
     start = time.monotonic()
     _, err = run.communicate(timeout=60)
     assert time.monotonic() - start < 10, 'the loss was not reported at once'
-    assert run.returncode == 1 and 'node recorder exited with code 1' in err
+    assert run.returncode == 1 and 'recorder exited with code 1' in err
     assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost', err), err
     assert not _nodes_alive(logs)
 

@@ -37,8 +37,9 @@ NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'
 OBSERVER_NODE = (contract.OBSERVER, 'uam_sim')   # started with `standard`
 STOP_TIMEOUT_S = 10.0
 POLL_S = 0.05   # [s] between looks at the plant's progress and the processes
-# The nodes nothing in the lock-step waits for yield the cores to those on its critical path;
-# they catch up in its gaps, with a second of QoS history as slack (docs/architecture.md).
+# Once the graph is connected, the nodes nothing in the lock-step waits for yield the cores to
+# those on its critical path; they catch up in its gaps, with a second of QoS history as slack
+# (docs/architecture.md). Not before: at start-up they would come up last.
 NICENESS = {'recorder': 10, contract.OBSERVER: 10}
 # Fast DDS announces each participant every 0.25 s instead of 3 s: discovery of nodes started
 # together takes that long at most (the file says why).
@@ -122,15 +123,21 @@ def _signals_stop_the_run() -> Iterator[None]:
 PR_SET_PDEATHSIG = 1   # linux/prctl.h
 
 
-def _before_exec(launcher: int, niceness: int) -> Callable[[], None]:
-    """In a node's process, before exec: SIGTERM when the launcher dies, however it dies (even
-    SIGKILL); then its niceness."""
-    def prepare() -> None:
+def _die_with(launcher: int) -> Callable[[], None]:
+    """In a node's process, before exec: SIGTERM when the launcher dies, however it dies (even SIGKILL)."""
+    def set_death_signal() -> None:
         ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
         if os.getppid() != launcher:   # the launcher died before the request took effect
             os.kill(os.getpid(), signal.SIGTERM)
-        os.nice(niceness)
-    return prepare
+    return set_death_signal
+
+
+def _renice(pid: int, niceness: int) -> None:
+    """Set the niceness of every thread of a process: Linux keeps one per thread, and the DDS
+    threads of a node are already running."""
+    for thread in Path(f'/proc/{pid}/task').iterdir():
+        with contextlib.suppress(ProcessLookupError):   # a thread that has just ended
+            os.setpriority(os.PRIO_PROCESS, int(thread.name), niceness)
 
 
 def _params_file(path: Path, node: str, parameters: dict[str, Any]) -> None:
@@ -175,7 +182,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
                     processes[node] = subprocess.Popen(
                         [str(find_executable(package, node)), '--ros-args', '--params-file', str(params_path)],
                         env=env, stdout=log, stderr=subprocess.STDOUT, pass_fds=(reservation.lock_fd,),
-                        preexec_fn=_before_exec(os.getpid(), NICENESS.get(node, 0)))
+                        preexec_fn=_die_with(os.getpid()))
             completed, reason, steps, connected, stepping = _supervise(processes, logs, scenario, progress,
                                                                        stall_timeout_s)
         finally:
@@ -210,6 +217,9 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenar
             elif isinstance(event, status.Connected):
                 t0 = time.monotonic()
                 progress('graph connected')
+                for node, niceness in NICENESS.items():
+                    if node in processes:
+                        _renice(processes[node].pid, niceness)
             elif isinstance(event, status.Stepped):
                 steps, stepped_in = event.steps, event.seconds
         now = time.monotonic()
