@@ -136,12 +136,12 @@ def test_plant_alone_says_what_is_missing(ros_env):
     assert '/uam/thrust has no publisher' in result.stderr
 
 
-def _running_graph(tmp_path: Path) -> tuple[subprocess.Popen, Path, Path]:
-    """`uam run fig12_acc` started and stepping past its first bag chunk; (run, bag, logs)."""
+def _running_graph(tmp_path: Path, *options: str) -> tuple[subprocess.Popen, Path, Path]:
+    """`uam run fig12_acc [options]` started and stepping past its first bag chunk; (run, bag, logs)."""
     bag, logs = tmp_path / 'bag', tmp_path / 'bag.logs'
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
-    run = subprocess.Popen([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig12_acc', '--out', str(bag)], env=env,
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    run = subprocess.Popen([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig12_acc', '--out', str(bag), *options],
+                           env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
         time.sleep(0.5)
@@ -344,8 +344,9 @@ def test_a_stray_publisher_fails_the_run_at_once(tmp_path, name, step, reason):
 def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_path):
     # The recorder is outside the lock-step: stalled for seconds, it falls more than the QoS depth
     # (1 s) behind. It must stop at the first hole with a reason, not time out later or record past
-    # it; whether the plant has finished by then (the launcher's words differ) depends on the pace.
-    run, bag, logs = _running_graph(tmp_path)
+    # it. The run is made long enough to go on after the stall: once the writers stop sending, a
+    # resumed reader learns what it missed only from their heartbeats, seconds apart.
+    run, bag, logs = _running_graph(tmp_path, '--set', 'trajectory.t_post=16.0')
     recorder = _node_pid(logs, 'recorder')
     os.kill(recorder, signal.SIGSTOP)
     time.sleep(2.5)
@@ -353,7 +354,7 @@ def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_pat
     start = time.monotonic()
     _, err = run.communicate(timeout=60)
     assert time.monotonic() - start < 10, 'the loss was not reported at once'
-    assert run.returncode == 1 and 'recorder exited with code 1' in err
+    assert run.returncode == 1 and 'node recorder exited with code 1' in err
     assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost', err), err
     assert not _nodes_alive(logs)
 
@@ -366,7 +367,7 @@ from uam_sim.nodes.runtime import GRAPH_QOS
 rclpy.init()
 node = Node('experimenter')
 publisher = node.create_publisher(ImpulseRequest, 'uam/impulse', GRAPH_QOS)
-while not publisher.get_subscription_count():
+while publisher.get_subscription_count() < 2:   # the plant and the recorder
     time.sleep(0.01)
 publisher.publish(ImpulseRequest(start=0.0, duration=0.2, peak=12.0, direction=3.14159, profile='triangular'))
 publisher.wait_for_all_acked(rclpy.duration.Duration(seconds=5.0))

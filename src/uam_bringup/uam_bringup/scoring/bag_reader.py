@@ -230,7 +230,9 @@ def _decode(store: Typestore, raw: dict[contract.Topic, list[tuple[int, bytes]]]
 def _decode_batch(store: Typestore, messages: list[bytes], msgtype: str) -> dict[str, np.ndarray] | None:
     try:
         return Codec(msgtype, fields_in_store(store, msgtype)).decode_all(messages)
-    except ValueError:   # a damaged message: rosbags, one at a time, says which
+    except (TypeError, ValueError):
+        # A type the codec does not read, or a damaged message: rosbags, one message at a time,
+        # reads it or says which.
         return None
 
 

@@ -161,7 +161,8 @@ class PlantNode(Node):
         commands = self.commands.take()
         if commands is None:
             return
-        thrust, joint = (topic_codec(topic).decode(data) for topic, data in zip(contract.PLANT_COMMANDS, commands))
+        thrust, joint = (topic_codec(topic).decode(message)
+                         for topic, message in zip(contract.PLANT_COMMANDS, commands))
         self.simulation.advance(thrust['u1'], thrust['u2'], joint['ddq'])
         sample = self.simulation.sample()
         self._publish(sample)

@@ -15,7 +15,6 @@ from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.node import Node
 from rclpy.publisher import Publisher
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.task import Future
 
 from uam_sim.nodes.step_inputs import LockStepError
 from uam_sim.params import ParameterError
@@ -39,9 +38,7 @@ DESCRIPTION_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliabili
 # so the loop always waits with a finite timeout and rechecks rclpy.ok(). The
 # EventsExecutor dispatches without rebuilding a wait set per callback, which the
 # SingleThreadedExecutor does at ~0.4 ms a call (bench/round_trip.py, docs/architecture.md).
-# It dispatches for this long in its own C++ loop between two looks at done() and rclpy.ok():
-# a return to Python per event (spin_once) cost a tenth of the graph's speed.
-SPIN_TIMEOUT_S = 0.02
+SPIN_TIMEOUT_S = 0.1
 
 
 UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'   # what the graph says of an endpoint whose node is not discovered yet
@@ -130,8 +127,7 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
         while not done():
             if not rclpy.ok():
                 return True
-            # A future nothing completes: the executor spins until the timeout, whatever comes.
-            executor.spin_until_future_complete(Future(), timeout_sec=SPIN_TIMEOUT_S)
+            executor.spin_once(timeout_sec=SPIN_TIMEOUT_S)
     except (KeyboardInterrupt, ExternalShutdownException):
         return True
     except _rclpy.RCLError:
