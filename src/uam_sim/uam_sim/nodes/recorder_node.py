@@ -23,11 +23,10 @@ from typing import Any
 from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.serialization import deserialize_message
 
 from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
-from uam_sim.nodes.messages import message_class
+from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, MATCH_POLL_S, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds
@@ -158,10 +157,10 @@ class RecorderNode(Node):
         if self.live and topic in live.FORWARDED and self.live.due(stamp // self.dt_ns):
             self.live.forward(topic, stamp, data)
             if topic is contract.STATE:
-                state = deserialize_message(data, message_class(contract.STATE))
-                self.live.state(stamp, state.base_pose, state.q, state.ee_position)
+                state = topic_codec(contract.STATE).decode(data)
+                self.live.state(stamp, state['base_pose'], state['q'], state['ee_position'])
             elif topic is contract.EE_REFERENCE:
-                self.live.reference(deserialize_message(data, message_class(contract.EE_REFERENCE)).position)
+                self.live.reference(topic_codec(contract.EE_REFERENCE).decode(data)['position'])
 
     @property
     def complete(self) -> bool:
