@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import sys
 
+import numpy as np
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
@@ -57,8 +58,15 @@ class ClikNode(Node):
         model = controller_model(plant, read_section(self, ModelErrorParams, 'model_error'),
                                  self.get_parameter('model_error_seed').value)
         self.trajectory = Trajectory(read_section(self, TrajectoryParams, 'trajectory'), start.ee_start)
-        self.controller = make_clik(params, model, plant if params.gravity_masses == 'true' else model,
-                                    initial.q, self.dt)
+        gravity = plant if params.gravity_masses == 'true' else model
+        self.controller = make_clik(params, model, gravity, initial.q, self.dt)
+        # A throwaway controller takes one step now, so its kernels are compiled (or loaded from
+        # numba's cache) before the graph connects: a first compile, on a fresh checkout or after a
+        # kernel changed, takes 10-20 s on two cores, and the plant waits command_timeout_s (10 s)
+        # for step 0's command.
+        make_clik(params, model, gravity, initial.q, self.dt).step(
+            BaseState(np.array(initial.base_pose, dtype=float), np.zeros(3)), Thrust(initial.u1, initial.u2),
+            self.trajectory(0.0))
         self.get_logger().info(f'{params.algorithm}-level CLIK, start q = {initial.q.round(4).tolist()}')
 
     def _subscribe(self) -> None:
