@@ -4,6 +4,7 @@ run with a clear reason, and parallel runs never see each other."""
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
 import os
 import re
@@ -342,20 +343,26 @@ def test_a_stray_publisher_fails_the_run_at_once(tmp_path, name, step, reason):
 
 
 def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_path):
-    # The recorder is outside the lock-step: stalled for seconds, it falls more than the QoS depth
-    # (1 s) behind. It must stop at the first hole with a reason, not time out later or record past
-    # it. The run is made long enough to go on after the stall: once the writers stop sending, a
-    # resumed reader learns what it missed only from their heartbeats, seconds apart.
+    # The recorder is outside the lock-step: slowed down, it falls more than the QoS depth behind
+    # and its reader drops the oldest messages it has not taken. It must stop at the first hole with
+    # a reason, not time out later or record past it. It is slowed, not frozen: stopped for 10 ms of
+    # every 12, its DDS threads still drain what arrives. (A frozen reader makes Fast DDS's shared
+    # memory transport block the writers, docs/architecture.md, "A frozen reader".) The run is
+    # long enough that the hole comes well before its end.
     run, bag, logs = _running_graph(tmp_path, '--set', 'trajectory.t_post=16.0')
     recorder = _node_pid(logs, 'recorder')
-    os.kill(recorder, signal.SIGSTOP)
-    time.sleep(2.5)
-    os.kill(recorder, signal.SIGCONT)
     start = time.monotonic()
+    with contextlib.suppress(ProcessLookupError):   # the recorder has exited
+        while run.poll() is None and time.monotonic() - start < 60:
+            os.kill(recorder, signal.SIGSTOP)
+            time.sleep(0.010)
+            os.kill(recorder, signal.SIGCONT)
+            time.sleep(0.002)
     _, err = run.communicate(timeout=60)
-    assert time.monotonic() - start < 10, 'the loss was not reported at once'
-    assert run.returncode == 1 and 'node recorder exited with code 1' in err
+    assert run.returncode == 1 and 'node recorder exited with code 1' in err, err
     assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost', err), err
+    assert not re.search(r'finished \d+ steps', (logs / 'plant.log').read_text()), 'the run went on to its end'
+    assert time.monotonic() - start < 15, 'the loss was not reported at once'
     assert not _nodes_alive(logs)
 
 
