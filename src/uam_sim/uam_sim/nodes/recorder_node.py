@@ -30,6 +30,7 @@ from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, MATCH_POLL_S, run_node
 from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.nodes.step_inputs import LockStepError
 from uam_sim.params import ParameterError, UamParams
 from uam_sim.recording import live
 from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
@@ -76,7 +77,6 @@ class RecorderNode(Node):
                              project_typestore(message_dir()), {'run_info': run_info} if run_info else {})
         if run_info:
             self.bag.write_run_info(run_info)
-        self.failure: str | None = None
         self._unfinished = sum(channel.stepped for channel in self.channels)   # stepped topics not yet whole
         self.live = self._start_live(self.bag.typestore)
         # Subscribed last, once the bag is open. No publisher sends before these readers are matched,
@@ -145,9 +145,8 @@ class RecorderNode(Node):
                 expected = channel.next_step
                 what = (f'{step - expected} messages lost, or this one is not from the graph' if step > expected
                         else 'a repeated or out-of-order message')
-                self.failure = f'{channel.topic.name}: step {step} arrived where step {expected} was due ({what})'
-                self.get_logger().error(self.failure)
-                return
+                raise LockStepError(f'{channel.topic.name}: step {step} arrived where step {expected} was due '
+                                    f'({what}); the bag holds everything before')
             channel.next_step = step + 1
         self.bag.write(channel.name, stamp, data)
         channel.count += 1
@@ -176,16 +175,8 @@ class RecorderNode(Node):
         super().destroy_node()
 
 
-def _finish(node: RecorderNode, interrupted: bool) -> int:
-    if node.failure:
-        print(f'recorder: {node.failure}; the bag holds everything before', file=sys.stderr)
-        return 1
-    return 0
-
-
 def main() -> int:
-    return run_node(RecorderNode, 'recorder', done=lambda node: node.complete or node.failure is not None,
-                    finish=_finish)
+    return run_node(RecorderNode, 'recorder', done=lambda node: node.complete)
 
 
 if __name__ == '__main__':

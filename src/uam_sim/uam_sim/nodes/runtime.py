@@ -39,6 +39,9 @@ DESCRIPTION_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliabili
 # EventsExecutor dispatches without rebuilding a wait set per callback, which the
 # SingleThreadedExecutor does at ~0.4 ms a call (bench/round_trip.py, docs/architecture.md).
 SPIN_TIMEOUT_S = 0.1
+# [s] steady time between looks at whether a node is done. A look waits its turn behind the
+# messages queued before it: what must end a spin at once raises in its callback instead.
+DONE_POLL_S = 0.02
 
 
 UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'   # what the graph says of an endpoint whose node is not discovered yet
@@ -123,11 +126,20 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
     """
     executor = EventsExecutor()
     executor.add_node(node)
+    finished = executor.create_future()
+
+    def look() -> None:
+        if done() and not finished.done():
+            finished.set_result(True)
+
+    # The executor dispatches in its own loop, not returning to Python after each event (that
+    # cost ~230 µs of CPU per step, docs/architecture.md "Executors and cost").
+    timer = node.create_timer(DONE_POLL_S, look, clock=Clock(clock_type=ClockType.STEADY_TIME))
     try:
-        while not done():
+        while not finished.done():
             if not rclpy.ok():
                 return True
-            executor.spin_once(timeout_sec=SPIN_TIMEOUT_S)
+            executor.spin_until_future_complete(finished, timeout_sec=SPIN_TIMEOUT_S)
     except (KeyboardInterrupt, ExternalShutdownException):
         return True
     except _rclpy.RCLError:
@@ -136,6 +148,7 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
             raise
         return True
     finally:
+        node.destroy_timer(timer)
         executor.remove_node(node)
     return False
 
