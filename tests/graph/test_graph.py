@@ -347,8 +347,8 @@ def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_pat
     # and its reader drops the oldest messages it has not taken. It must stop at the first hole with
     # a reason, not time out later or record past it. It is slowed, not frozen: stopped for 10 ms of
     # every 12, its DDS threads still drain what arrives. (A frozen reader makes Fast DDS's shared
-    # memory transport block the writers, docs/architecture.md, "A frozen reader".) The run is
-    # long enough that the hole comes well before its end.
+    # memory transport block the writers: docs/architecture.md, "A slow reader and a frozen one".)
+    # The run is long enough that the hole comes well before its end.
     run, bag, logs = _running_graph(tmp_path, '--set', 'trajectory.t_post=16.0')
     recorder = _node_pid(logs, 'recorder')
     start = time.monotonic()
