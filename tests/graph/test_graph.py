@@ -364,6 +364,10 @@ def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_pat
     assert not re.search(r'finished \d+ steps', (logs / 'plant.log').read_text()), 'the run went on to its end'
     assert time.monotonic() - start < 15, 'the loss was not reported at once'
     assert not _nodes_alive(logs)
+    # The bag is closed and holds every step before the hole, in order.
+    steps = read_recording(bag).topics['uam/state']['step']
+    assert (bag / 'metadata.yaml').exists() and len(steps) > 1000
+    assert np.array_equal(steps, np.arange(len(steps)))
 
 
 IMPULSE = '''
