@@ -24,7 +24,7 @@ from rclpy.parameter import Parameter
 
 from uam_sim import progress, topics as contract
 from uam_sim.disturbances.impulse import Impulse
-from uam_sim.model.plant import PlantState
+from uam_sim.model.plant import PlantInputs, PlantState
 from uam_sim.model.urdf import WORLD, urdf
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class, topic_codec
@@ -81,6 +81,7 @@ class PlantNode(Node):
         self.simulation = PlantSimulation(params, wind, self.get_parameter('wind_seed').value, self._impulses(),
                                           PlantState.at_rest(initial.base_pose, initial.q),
                                           (initial.u1, initial.u2), self.dt)
+        self._compile_kernels(initial.u1, initial.u2, len(initial.q))
 
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in OUTPUTS}
@@ -99,6 +100,17 @@ class PlantNode(Node):
         self.started_at = 0.0
         self.finished = False
         self.failure: str | None = None
+
+    def _compile_kernels(self, u1: float, u2: float, n: int) -> None:
+        """Two throwaway steps of the plant model, so that its kernels are compiled (or loaded from
+        numba's cache) before the graph connects, as in the CLIK node. With no cache yet (a fresh
+        checkout) the compile otherwise fell into the run's first steps: real-time factor 0.60
+        instead of 1.04. Two: numba types the initial state's arrays apart from a stepped one's."""
+        plant, state = self.simulation.plant, self.simulation.state
+        inputs = PlantInputs(u1, u2, np.zeros(n))
+        for _ in range(2):
+            plant.observe(state, inputs)
+            state = plant.step(state, inputs, self.dt)
 
     def _impulses(self) -> tuple[Impulse, ...]:
         columns = {name: array_value(self, f'impulses.{name}') for name in IMPULSE_FIELDS}
