@@ -102,15 +102,14 @@ class PlantNode(Node):
         self.failure: str | None = None
 
     def _compile_kernels(self, u1: float, u2: float, n: int) -> None:
-        """Two throwaway steps of the plant model, so that its kernels are compiled (or loaded from
-        numba's cache) before the graph connects, as in the CLIK node. With no cache yet (a fresh
-        checkout) the compile otherwise fell into the run's first steps: real-time factor 0.60
-        instead of 1.04. Two: numba types the initial state's arrays apart from a stepped one's."""
-        plant, state = self.simulation.plant, self.simulation.state
+        """A throwaway step of the plant's own model (its arrays typed as in the run), so that its
+        kernels are compiled (or loaded from numba's cache) before the graph connects, as in the
+        CLIK node. With no cache yet (a fresh checkout) the compile otherwise fell into the run's
+        first steps: real-time factor 0.60 instead of 1.04."""
         inputs = PlantInputs(u1, u2, np.zeros(n))
-        for _ in range(2):
-            plant.observe(state, inputs)
-            state = plant.step(state, inputs, self.dt)
+        plant, state = self.simulation.plant, self.simulation.state
+        plant.observe(state, inputs)
+        plant.step(state, inputs, self.dt)
 
     def _impulses(self) -> tuple[Impulse, ...]:
         columns = {name: array_value(self, f'impulses.{name}') for name in IMPULSE_FIELDS}
