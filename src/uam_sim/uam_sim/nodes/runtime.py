@@ -133,7 +133,7 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
             finished.set_result(True)
 
     # The executor dispatches in its own loop, not returning to Python after each event (that
-    # cost ~230 µs of CPU per step, docs/architecture.md "Executors and cost").
+    # cost ~160 µs of CPU per step, docs/architecture.md "Executors and cost").
     timer = node.create_timer(DONE_POLL_S, look, clock=Clock(clock_type=ClockType.STEADY_TIME))
     try:
         while not finished.done():
