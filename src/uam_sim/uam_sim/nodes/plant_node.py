@@ -81,7 +81,6 @@ class PlantNode(Node):
         self.simulation = PlantSimulation(params, wind, self.get_parameter('wind_seed').value, self._impulses(),
                                           PlantState.at_rest(initial.base_pose, initial.q),
                                           (initial.u1, initial.u2), self.dt)
-        self._compile_kernels(initial.u1, initial.u2, len(initial.q))
 
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in OUTPUTS}
@@ -95,6 +94,8 @@ class PlantNode(Node):
         self.description_publisher = self.create_publisher(
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
         self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=urdf(params, wind)))
+        # After the endpoints, as in the CLIK node: discovery runs while the kernels load or compile.
+        self._compile_kernels(initial.u1, initial.u2, len(initial.q))
         self._waiting_since = self._checked_at = time.monotonic()
         self.started = False
         self.started_at = 0.0
