@@ -3,7 +3,9 @@ scenario run through the graph with recording, and its start-up (launch to the g
 connected), median of several runs.
 
 Run: tools/in-env python bench/graph_rtf.py [--scenario fig12_acc] [--runs 3] [--standard]
-(--standard: with the standard_topics node publishing and the recorder recording its topics)
+[--process-per-node] (--standard: with the standard_topics node publishing and the recorder
+recording its topics; --process-per-node: every node in its own process, not the lock-step
+loop's four in one)
 Prints each run's figure and the median; nothing is asserted.
 """
 
@@ -24,6 +26,7 @@ def main() -> None:
     parser.add_argument('--scenario', default='fig12_acc')
     parser.add_argument('--runs', type=int, default=3)
     parser.add_argument('--standard', action='store_true', help='run the graph with the standard_topics node')
+    parser.add_argument('--process-per-node', action='store_true', help='every node in a process of its own')
     args = parser.parse_args()
     scenario = load_scenario(scenario_path(args.scenario))
     factors, startups = [], []
@@ -31,7 +34,8 @@ def main() -> None:
         for i in range(args.runs):
             bag = Path(tmp) / f'run{i}'
             result = run_graph(scenario, bag, logs_of(bag), repository_root(),
-                               progress=lambda line: None, standard=args.standard)
+                               progress=lambda line: None, standard=args.standard,
+                               process_per_node=args.process_per_node)
             if not result.completed:
                 raise SystemExit(f'run {i} failed: {result.reason}')
             factors.append(result.real_time_factor)

@@ -19,6 +19,7 @@ setup(
     entry_points={
         'console_scripts': [
             'uam = uam_bringup.cli:main',
+            'container = uam_bringup.container:main',
         ],
     },
 )

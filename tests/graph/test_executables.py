@@ -5,6 +5,8 @@ closing a readable bag)."""
 from __future__ import annotations
 
 import signal
+import subprocess
+import sys
 import time
 
 import pytest
@@ -14,8 +16,9 @@ from uam_bringup.executables import executable_dir, find_executable, list_execut
 EXPECTED = {
     'uam_sim': ['state_talker', 'plant', 'sensor', 'pid_hover', 'recorder'],
     'uam_clik': ['state_listener', 'clik'],
+    'uam_bringup': ['container'],
 }
-ALL = [(package, name) for package, names in EXPECTED.items() for name in names]
+NODES = [(package, name) for package, names in EXPECTED.items() for name in names if package != 'uam_bringup']
 
 
 @pytest.mark.parametrize('package', sorted(EXPECTED))
@@ -44,7 +47,7 @@ def test_state_crosses_processes(start_node):
     assert talker.returncode == 0, talker.stderr.read()
 
 
-@pytest.mark.parametrize('package,name', ALL)
+@pytest.mark.parametrize('package,name', NODES)
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
 def test_clean_shutdown(start_node, tmp_path, package, name, sig):
     args = ('-p', f'bag_path:={tmp_path / "bag"}') if name == 'recorder' else ()
@@ -67,3 +70,36 @@ def test_nodes_talk_inside_a_namespace(start_node):
     out, err = listener.communicate(timeout=60)
     assert listener.returncode == 0, err
     assert 'received 20 /robot1/uam/state messages' in out
+
+
+LOOK = """
+import time, rclpy
+rclpy.init()
+node = rclpy.create_node('looker')
+deadline = time.monotonic() + 30
+while {'sensor', 'pid_hover'} - set(node.get_node_names()) and time.monotonic() < deadline:
+    time.sleep(0.1)
+print(' '.join(sorted(node.get_node_names())))
+"""
+
+
+def test_a_container_runs_its_nodes_and_stops_cleanly(ros_env):
+    # The sensor and the PID in one process: both nodes are in the graph, and SIGTERM stops both.
+    container = subprocess.Popen([str(find_executable('uam_bringup', 'container')), 'sensor', 'pid_hover'],
+                                 env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        seen = subprocess.run([sys.executable, '-c', LOOK], env=ros_env, capture_output=True, text=True, timeout=60)
+        assert {'sensor', 'pid_hover'} <= set(seen.stdout.split()), seen.stdout + seen.stderr
+        assert container.poll() is None
+    finally:
+        container.send_signal(signal.SIGTERM)
+        _, err = container.communicate(timeout=20)
+    assert container.returncode in (0, -signal.SIGTERM) and 'Traceback' not in err, err
+
+
+@pytest.mark.parametrize('names', [[], ['sensor', 'nope'], ['sensor', 'sensor']])
+def test_a_container_names_the_nodes_it_can_run(ros_env, names):
+    result = subprocess.run([str(find_executable('uam_bringup', 'container')), *names, '--ros-args'], env=ros_env,
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2
+    assert 'name each node once, from: plant, sensor, pid_hover, clik, recorder, standard_topics' in result.stderr

@@ -1,6 +1,7 @@
-"""The node graph: a recorded run through separate processes equals the in-process
-runner, the bag is complete and decodable, bad parameters and dying nodes end the
-run with a clear reason, and parallel runs never see each other."""
+"""The node graph: a recorded run through separate processes (the lock-step loop's nodes in one,
+or every node in its own) equals the in-process runner, the bag is complete and decodable, bad
+parameters and dying nodes end the run with a clear reason, and parallel runs never see each
+other."""
 
 from __future__ import annotations
 
@@ -21,6 +22,7 @@ from rosbags.rosbag2 import Reader
 
 from uam_bringup.domain_id import lock_path
 from uam_bringup.executables import find_executable
+from uam_bringup.launcher import CONTROL_LOOP
 from uam_bringup.runner import run_scenario
 from uam_bringup.scoring.bag_reader import read_recording, read_topics
 from uam_bringup.scoring.metrics import ee_error
@@ -50,17 +52,17 @@ def assert_equal_to_in_process(bag: Path) -> None:
                                        err_msg=f'{topic}.{name}')
 
 
-@pytest.mark.parametrize('scenario, extra', [
+@pytest.mark.parametrize('scenario, extra, layout', [
     # acceleration CLIK, all disturbances; an integer for a double; a null-space task (a string parameter)
-    ('fig12_acc', ['--set', 'clik.kd=20', '--set', 'clik.null_space=manipulability']),
+    ('fig12_acc', ['--set', 'clik.kd=20', '--set', 'clik.null_space=manipulability'], []),
     # velocity CLIK, an impulse, the base position loop, a torque limit that acts in the push (74
-    # steps) given as a list with a null
+    # steps) given as a list with a null; every node in its own process
     ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]', '--set', 'pid.control_x=true',
-                           '--set', 'plant.joint_limits.torque=[3.0, null]']),
+                           '--set', 'plant.joint_limits.torque=[3.0, null]'], ['--process-per-node']),
 ])
-def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra):
+def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra, layout):
     bag = tmp_path / 'bag'
-    result = uam('run', scenario, *SHORT, *extra, '--out', str(bag))
+    result = uam('run', scenario, *SHORT, *extra, *layout, '--out', str(bag))
     assert result.returncode == 0, result.stdout + result.stderr
     assert 'graph connected' in result.stdout and 'real-time factor' in result.stdout
     assert f'bag {bag}' in result.stdout and 'end-effector error [mm]' in result.stdout
@@ -137,6 +139,11 @@ def test_plant_alone_says_what_is_missing(ros_env):
     assert '/uam/thrust has no publisher' in result.stderr
 
 
+def _plant_log(logs: Path, options: tuple[str, ...] = ()) -> Path:
+    """The log of the plant's process."""
+    return logs / ('plant.log' if '--process-per-node' in options else f'{CONTROL_LOOP}.log')
+
+
 def _running_graph(tmp_path: Path, *options: str) -> tuple[subprocess.Popen, Path, Path]:
     """`uam run fig12_acc [options]` started and stepping past its first bag chunk; (run, bag, logs)."""
     bag, logs = tmp_path / 'bag', tmp_path / 'bag.logs'
@@ -146,7 +153,7 @@ def _running_graph(tmp_path: Path, *options: str) -> tuple[subprocess.Popen, Pat
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
         time.sleep(0.5)
-        plant_log = logs / 'plant.log'
+        plant_log = _plant_log(logs, options)
         # Past the first 1 MiB chunk of the bag (about 0.7 s simulated).
         if plant_log.exists() and 'progress 1500 ' in plant_log.read_text():
             return run, bag, logs
@@ -169,9 +176,10 @@ def _nodes_alive(logs: Path) -> bool:
     return subprocess.run(['pgrep', '-f', '--', str(logs)], capture_output=True, text=True).stdout.strip() != ''
 
 
-def _kill_mid_run(tmp_path: Path, node: str) -> tuple[subprocess.Popen, str, Path]:
-    """Start `uam run fig12_acc`, SIGKILL `node` once the plant is stepping; (run, stderr, bag)."""
-    run, bag, logs = _running_graph(tmp_path)
+def _kill_mid_run(tmp_path: Path, node: str, *options: str) -> tuple[subprocess.Popen, str, Path]:
+    """Start `uam run fig12_acc [options]`, SIGKILL the process of `node` once the plant is stepping;
+    (run, stderr, bag)."""
+    run, bag, logs = _running_graph(tmp_path, *options)
     try:
         os.kill(_node_pid(logs, node), signal.SIGKILL)
         _, err = run.communicate(timeout=120)
@@ -214,10 +222,14 @@ def test_a_killed_launcher_takes_its_nodes_and_holds_their_domain(tmp_path):
         time.sleep(0.05)
 
 
-def test_killed_node_ends_the_run_and_leaves_a_readable_bag(tmp_path):
-    run, err, bag = _kill_mid_run(tmp_path, 'clik')
+@pytest.mark.parametrize('options, reason', [
+    ((), f'process {CONTROL_LOOP} (nodes plant, sensor, pid_hover, clik) exited with code -9'),
+    (('--process-per-node',), 'node clik exited with code -9 during the run'),
+])
+def test_killed_node_ends_the_run_and_leaves_a_readable_bag(tmp_path, options, reason):
+    run, err, bag = _kill_mid_run(tmp_path, 'clik', *options)
     assert run.returncode == 1
-    assert 'node clik exited with code -9 during the run' in err
+    assert reason in err
     recording = read_recording(bag)
     assert 0 < len(recording.topics['uam/state']['step']) < 8001
     assert recording.partial is not None and 'of 8000 steps recorded' in recording.partial
@@ -283,7 +295,8 @@ def test_a_plant_stopped_mid_run_is_named_at_once(tmp_path):
     start = time.monotonic()
     _, err = run.communicate(timeout=60)
     assert time.monotonic() - start < 10, 'the launcher took too long to name the plant'
-    assert run.returncode == 1 and 'node plant exited with code 1' in err
+    assert run.returncode == 1, err
+    assert f'process {CONTROL_LOOP} (nodes plant, sensor, pid_hover, clik) exited with code 1' in err
     assert 'plant: stopped by a signal at step' in err
     assert not _nodes_alive(logs)
 
@@ -361,7 +374,7 @@ def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_pat
     _, err = run.communicate(timeout=60)
     assert run.returncode == 1 and 'node recorder exited with code 1' in err, err
     assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost', err), err
-    assert not re.search(r'finished \d+ steps', (logs / 'plant.log').read_text()), 'the run went on to its end'
+    assert not re.search(r'finished \d+ steps', _plant_log(logs).read_text()), 'the run went on to its end'
     assert time.monotonic() - start < 15, 'the loss was not reported at once'
     assert not _nodes_alive(logs)
     # The bag is closed and holds every step before the hole, in order.

@@ -93,6 +93,8 @@ def run(args: argparse.Namespace) -> int:
     check_number('--command-timeout', args.command_timeout, 0.01, 3600.0)
     if args.live is not None:
         _check_live_port(args.live, args.in_process)
+    if args.process_per_node and args.in_process:
+        raise ParameterError('--process-per-node: an in-process run has no node processes')
     if args.standard and args.in_process:
         raise ParameterError('--standard: the standard topics are published by a node of the graph; for an '
                              'in-process run, uam export BAG writes them')
@@ -103,7 +105,7 @@ def run(args: argparse.Namespace) -> int:
     from uam_bringup.launcher import run_graph
     result = run_graph(scenario, bag, logs_of(bag), repository_root(),
                        progress=lambda line: print(f'  {line}', flush=True), command_timeout_s=args.command_timeout,
-                       live_port=args.live or 0, standard=args.standard)
+                       live_port=args.live or 0, standard=args.standard, process_per_node=args.process_per_node)
     print(f'uam run: bag {result.bag} (real-time factor {result.real_time_factor:.2f} while stepping; '
           f'{result.wall_time:.1f} s wall, of which start-up {result.startup_time:.1f} s)')
     if not result.completed:
@@ -402,6 +404,9 @@ def main(argv: list[str] | None = None) -> int:
     run_parser.add_argument('--seed', type=int)
     run_parser.add_argument('--standard', action='store_true',
                             help='also publish and record joint_states, end-effector poses, wrench (docs/viewing.md)')
+    run_parser.add_argument('--process-per-node', action='store_true',
+                            help='every node in a process of its own, as `ros2 run` starts them (default: the '
+                            'plant, sensor, PID and CLIK share one; docs/architecture.md)')
     run_parser.add_argument('--live', type=int, nargs='?', const=8765, metavar='PORT',
                             help='serve the run to Foxglove on ws://127.0.0.1:PORT while it goes (default 8765)')
     run_parser.add_argument('--replay', metavar='BAG', help='run again the run recorded in BAG (its scenario, seed '

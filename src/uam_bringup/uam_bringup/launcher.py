@@ -1,11 +1,12 @@
-"""Running a scenario through the node graph: every node its own process, the same
-executables `ros2 run` starts, in a DDS domain of the run's own.
+"""Running a scenario through the node graph, in a DDS domain of the run's own: the nodes of
+the lock-step loop (plant, sensor, PID, CLIK) in one process (uam_bringup.container), the
+recorder in its own; or, with `process_per_node`, every node its own process, the same
+executables `ros2 run` starts.
 
 The launcher derives each node's parameters from the validated scenario and its
 initial condition, solved once here (written as ROS 2 parameter files, passed with
---params-file), starts the recorder, sensor, PID, CLIK and plant, follows the
-plant's progress events (uam_sim.progress), and stops every process when the run
-ends, fails, or stops answering.
+--params-file), starts the processes, follows the plant's progress events
+(uam_sim.progress), and stops every process when the run ends, fails, or stops answering.
 """
 
 from __future__ import annotations
@@ -32,9 +33,17 @@ from uam_sim.model.initial_condition import InitialCondition, initial_condition
 from uam_sim.params import ParameterError, flat_parameters, unflatten
 from uam_sim.topics import subscribers_parameter
 
+# In the order they start: the plant last, so that the others are up when it looks for them.
 NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'), ('clik', 'uam_clik'),
          ('plant', 'uam_sim'))
 OBSERVER_NODE = (contract.OBSERVER, 'uam_sim')   # started with `standard`
+# The lock-step loop's nodes take turns, so one process runs them as fast as four, and their
+# messages to each other skip the inter-process transport: real-time factor 1.2-1.4 against
+# 1.05-1.25 (docs/architecture.md, "Processes"). The recorder and the observer keep processes of
+# their own, on the other core.
+CONTROL_LOOP = 'control_loop'
+LOOP_NODES = ('plant', 'sensor', 'pid_hover', 'clik')
+CONTAINER = ('uam_bringup', 'container')
 STOP_TIMEOUT_S = 10.0
 POLL_S = 0.05   # [s] between looks at the plant's progress and the processes
 # Once the graph is connected, the nodes nothing in the lock-step waits for yield the cores to
@@ -151,13 +160,36 @@ def _tail(path: Path, lines: int = 8) -> str:
         return ''
 
 
+def processes_of(standard: bool = False, process_per_node: bool = False) -> dict[str, tuple[str, ...]]:
+    """The run's processes by name, each with the nodes it runs, in the order they start; each
+    logs to `<name>.log` in the run's log folder."""
+    nodes = [node for node, _ in NODES + ((OBSERVER_NODE,) if standard else ())]
+    if process_per_node:
+        return {node: (node,) for node in nodes}
+    return {**{node: (node,) for node in nodes if node not in LOOP_NODES}, CONTROL_LOOP: LOOP_NODES}
+
+
+def _command(nodes: tuple[str, ...], params: Callable[[str], Path]) -> list[str]:
+    """The command line of a process running `nodes`, each node's parameters in its own file."""
+    files = [arg for node in nodes for arg in ('--params-file', str(params(node)))]
+    if len(nodes) == 1:
+        package = dict(NODES + (OBSERVER_NODE,))[nodes[0]]
+        return [str(find_executable(package, nodes[0])), '--ros-args', *files]
+    return [str(find_executable(*CONTAINER)), *nodes, '--ros-args', *files]
+
+
+def _what(process: str, nodes: tuple[str, ...]) -> str:
+    """A process in words, as the run's failures name it."""
+    return f'node {process}' if nodes == (process,) else f'process {process} (nodes {", ".join(nodes)})'
+
+
 def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: Callable[[str], None] = print,
               command_timeout_s: float = 10.0, stall_timeout_s: float = 60.0, live_port: int = 0,
-              standard: bool = False) -> GraphRun:
+              standard: bool = False, process_per_node: bool = False) -> GraphRun:
     """Run `scenario` through the node graph, recording into the new directory `bag`; with a
     `live_port`, the recorder serves the run to Foxglove there; with `standard`, the
     standard_topics node publishes the standard ROS 2 messages and the bag holds them
-    (docs/viewing.md)."""
+    (docs/viewing.md); with `process_per_node`, every node runs in a process of its own."""
     try:
         logs.mkdir(parents=True)
     except FileExistsError:
@@ -167,6 +199,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
     parameters = node_parameters(scenario, initial_condition(scenario.plant, scenario.initial), bag,
                                  command_timeout_s, live_port, standard)
     parameters['recorder']['run_info'] = RunInfo(scenario, git_revision(root), parameters).to_yaml()
+    layout = processes_of(standard, process_per_node)
     processes: dict[str, subprocess.Popen[bytes]] = {}
     with reserved_domain_id() as reservation, _signals_stop_the_run():
         env = dict(os.environ, ROS_DOMAIN_ID=str(reservation.domain_id))
@@ -175,15 +208,15 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
         progress(f'ROS_DOMAIN_ID={reservation.domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}, '
                  f'logs in {logs}')
         try:
-            for node, package in NODES + ((OBSERVER_NODE,) if standard else ()):
-                params_path = logs / f'{node}.params.yaml'
-                _params_file(params_path, node, parameters[node])
-                with open(logs / f'{node}.log', 'w') as log:
-                    processes[node] = subprocess.Popen(
-                        [str(find_executable(package, node)), '--ros-args', '--params-file', str(params_path)],
+            for node in parameters:
+                _params_file(logs / f'{node}.params.yaml', node, parameters[node])
+            for process, nodes in layout.items():
+                with open(logs / f'{process}.log', 'w') as log:
+                    processes[process] = subprocess.Popen(
+                        _command(nodes, lambda node: logs / f'{node}.params.yaml'),
                         env=env, stdout=log, stderr=subprocess.STDOUT, pass_fds=(reservation.lock_fd,),
                         preexec_fn=_die_with(os.getpid()))
-            completed, reason, steps, connected, stepping = _supervise(processes, logs, scenario, progress,
+            completed, reason, steps, connected, stepping = _supervise(processes, layout, logs, scenario, progress,
                                                                        stall_timeout_s)
         finally:
             _stop_all(processes)
@@ -192,15 +225,16 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
     return GraphRun(bag, logs, completed, reason, wall, startup, stepping, steps * scenario.dt)
 
 
-def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenario: Scenario,
-               progress: Callable[[str], None], stall_timeout_s: float
+def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, tuple[str, ...]], logs: Path,
+               scenario: Scenario, progress: Callable[[str], None], stall_timeout_s: float
                ) -> tuple[bool, str, int, float | None, float]:
     """Follow the run until the plant and the recorder are done, or something fails.
 
     Returns (completed, reason, steps reached, monotonic time the graph connected (None: never),
     wall seconds spent stepping).
     """
-    plant_log = logs / 'plant.log'
+    plant = next(process for process, nodes in layout.items() if 'plant' in nodes)
+    plant_log = logs / f'{plant}.log'
     follower = _LogFollower(plant_log)
     steps, last_change, last_report = 0, time.monotonic(), 0.0
     t0: float | None = None
@@ -209,7 +243,7 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenar
     while True:
         time.sleep(POLL_S)
         # Poll before reading the log, so that the lines of a plant that has just exited are all read.
-        plant_code = processes['plant'].poll()
+        plant_code = processes[plant].poll()
         for event in filter(None, map(status.parse, follower.new_lines())):
             if isinstance(event, status.Progress):
                 steps = event.step
@@ -229,21 +263,23 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], logs: Path, scenar
                      f'real-time factor {steps * scenario.dt / (now - t0):.2f}')
         # The plant's own measure once it has finished, the launcher's estimate until then.
         stepping = stepped_in if stepped_in is not None else (now - t0 if t0 is not None else 0.0)
-        for node, process in processes.items():
+        for name, process in processes.items():
             code = process.poll()
             # The recorder exits 0 once it holds the whole run, possibly before the plant has exited.
-            if code is None or node == 'plant' or (node == 'recorder' and code == 0) or node in released:
+            if code is None or name == plant or (name == 'recorder' and code == 0) or name in released:
                 continue
-            reason = f'node {node} exited with code {code} during the run:\n{_tail(logs / f"{node}.log")}'
+            log = _tail(logs / f'{name}.log')
+            reason = f'{_what(name, layout[name])} exited with code {code} during the run:\n{log}'
             return False, reason, steps, t0, stepping
         if stepped_in is not None and not released and processes['recorder'].poll() == 0:
-            # The bag holds the whole run: the other nodes stop while the plant exits, not after.
-            released = set(processes) - {'plant', 'recorder'}
-            for node in released:
-                processes[node].send_signal(signal.SIGTERM)
+            # The bag holds the whole run: the other processes stop while the plant's exits, not after.
+            released = set(processes) - {plant, 'recorder'}
+            for name in released:
+                processes[name].send_signal(signal.SIGTERM)
         if plant_code is not None:
             if plant_code != 0:
-                return False, f'node plant exited with code {plant_code}:\n{_tail(plant_log)}', steps, t0, stepping
+                reason = f'{_what(plant, layout[plant])} exited with code {plant_code}:\n{_tail(plant_log)}'
+                return False, reason, steps, t0, stepping
             completed, reason = _wait_for_recorder(processes['recorder'], logs)
             return completed, reason, steps, t0, stepping
         if now - last_change > stall_timeout_s:

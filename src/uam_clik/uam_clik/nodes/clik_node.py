@@ -23,7 +23,7 @@ from uam_sim.model.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
+from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ModelErrorParams
@@ -48,7 +48,7 @@ class ClikNode(Node):
 
         self.dt_ns = dt_nanoseconds(self.dt)
         # The publishers before the slow set-up (the model, the compiled kernels): discovery runs meanwhile.
-        self.inputs = StepInputs(INPUTS, self.dt_ns)
+        self.inputs = StepInputs(self.get_name(), INPUTS, self.dt_ns)
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in OUTPUTS}
         subscribe_when_matched(self, self.publishers_, declare_subscriber_counts(self, OUTPUTS), INPUTS,
@@ -95,8 +95,11 @@ class ClikNode(Node):
             self.publishers_[topic].publish(topic_codec(topic).encode({**header, **fields}))
 
 
+MAIN = NodeMain('clik', ClikNode)
+
+
 def main() -> int:
-    return run_node(ClikNode, 'clik')
+    return run_nodes((MAIN,))
 
 
 if __name__ == '__main__':

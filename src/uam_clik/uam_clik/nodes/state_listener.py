@@ -46,7 +46,7 @@ def main(args=None) -> int:
     node = StateListener()
     deadline = time.monotonic() + node.timeout_s
     try:
-        if spin_until_shutdown(node, done=lambda: node.finished or time.monotonic() > deadline):
+        if spin_until_shutdown([node], done=lambda: node.finished or time.monotonic() > deadline):
             # Stopped by SIGINT or SIGTERM: a requested stop, not a failure.
             print(f'state_listener: stopped after {len(node.steps)} of {node.expected} messages')
             return 0

@@ -18,7 +18,7 @@ from uam_sim.control.pid_hover import PidGains, PidHover
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
+from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError
@@ -41,7 +41,7 @@ class PidHoverNode(Node):
             raise ParameterError(f"input_topic: {name!r} is not one of {', '.join(INPUTS)}")
         self.input = INPUTS[name]
         # A state out of step ends the node (nodes/step_inputs.py): it would corrupt the integrals.
-        self.states = StepInputs((self.input,), self.dt_ns)
+        self.states = StepInputs(self.get_name(), (self.input,), self.dt_ns)
         # The publisher before the slow set-up (the posture): discovery runs meanwhile.
         self.publisher = self.create_publisher(message_class(contract.THRUST), contract.THRUST.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.THRUST: self.publisher},
@@ -64,8 +64,11 @@ class PidHoverNode(Node):
             {**header_fields(step, self.dt_ns), **contract.values(contract.THRUST, thrust)}))
 
 
+MAIN = NodeMain('pid_hover', PidHoverNode)
+
+
 def main() -> int:
-    return run_node(PidHoverNode, 'pid_hover')
+    return run_nodes((MAIN,))
 
 
 if __name__ == '__main__':

@@ -2,7 +2,8 @@
 
 Step k: publish the state, /clock = k dt and the disturbance stamped k dt; then
 wait until the thrust and joint commands stamped k dt have arrived,
-integrate to k+1 and publish again. Nothing depends on arrival order or timing, so
+integrate to k+1 and publish again; after the last state, end once its commands
+have arrived (they are not applied), so that every node has answered it. Nothing depends on arrival order or timing, so
 a run gives the same numbers however the processes are scheduled. A steady-clock
 watchdog ends the run, naming the missing topic, when the commands of a step do
 not come within `command_timeout_s`. Impulses come from the parameters, and a
@@ -18,7 +19,6 @@ import time
 
 import numpy as np
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
-from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
@@ -32,9 +32,10 @@ from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, dec
 from uam_sim.nodes.runtime import (
     DESCRIPTION_QOS,
     GRAPH_QOS,
+    NodeMain,
     declare_subscriber_counts,
     foreign_publishers,
-    run_node,
+    run_nodes,
     unmatched,
 )
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields, stamp, time_fields
@@ -84,7 +85,7 @@ class PlantNode(Node):
 
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in OUTPUTS}
-        self.commands = StepInputs(contract.PLANT_COMMANDS, self.dt_ns)
+        self.commands = StepInputs(self.get_name(), contract.PLANT_COMMANDS, self.dt_ns)
         self._command_subscriptions = {topic: self.create_subscription(
             message_class(topic), topic.name, lambda data, topic=topic: self._on_command(topic, data),
             GRAPH_QOS, raw=True) for topic in contract.PLANT_COMMANDS}
@@ -173,6 +174,11 @@ class PlantNode(Node):
         commands = self.commands.take()
         if commands is None:
             return
+        if self.simulation.step >= self.steps:
+            # The last state answered: the sensor, the PID and the CLIK have published their last
+            # messages, which must happen before the plant's process ends if they share it.
+            self.finished = True
+            return
         thrust, joint = (topic_codec(topic).decode(message)
                          for topic, message in zip(contract.PLANT_COMMANDS, commands))
         self.simulation.advance(thrust['u1'], thrust['u2'], joint['ddq'])
@@ -183,7 +189,6 @@ class PlantNode(Node):
         if sample.step % PROGRESS_EVERY == 0:
             print(progress.format_event(progress.Progress(sample.step, self.steps)), flush=True)
         if sample.step >= self.steps:
-            self.finished = True
             print(progress.format_event(progress.Stepped(self.steps, time.monotonic() - self.started_at)), flush=True)
 
     def poll(self) -> bool:
@@ -223,14 +228,15 @@ def _finish(node: PlantNode, interrupted: bool) -> int:
         print(f'plant: stopped by a signal at step {node.simulation.step} of {node.steps}', file=sys.stderr)
         return 1
     if not interrupted:
-        for publisher in node.publishers_.values():
-            publisher.wait_for_all_acked(Duration(seconds=5.0))
         node.get_logger().info(f'finished {node.steps} steps ({node.steps * node.dt:g} s simulated)')
     return 0
 
 
+MAIN = NodeMain('plant', PlantNode, done=PlantNode.poll, finish=_finish)
+
+
 def main() -> int:
-    return run_node(PlantNode, 'plant', done=PlantNode.poll, finish=_finish)
+    return run_nodes((MAIN,))
 
 
 if __name__ == '__main__':

@@ -28,7 +28,7 @@ from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, MATCH_POLL_S, run_node
+from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, MATCH_POLL_S, NodeMain, run_nodes
 from uam_sim.nodes.stamps import dt_nanoseconds
 from uam_sim.nodes.step_inputs import LockStepError
 from uam_sim.params import ParameterError, UamParams
@@ -145,8 +145,8 @@ class RecorderNode(Node):
                 expected = channel.next_step
                 what = (f'{step - expected} messages lost, or this one is not from the graph' if step > expected
                         else 'a repeated or out-of-order message')
-                raise LockStepError(f'{channel.topic.name}: step {step} arrived where step {expected} was due '
-                                    f'({what}); the bag holds everything before')
+                raise LockStepError(f'{self.get_name()}: {channel.topic.name}: step {step} arrived where step '
+                                    f'{expected} was due ({what}); the bag holds everything before')
             channel.next_step = step + 1
         self.bag.write(channel.name, stamp, data)
         channel.count += 1
@@ -175,8 +175,11 @@ class RecorderNode(Node):
         super().destroy_node()
 
 
+MAIN = NodeMain('recorder', RecorderNode, done=lambda node: node.complete)
+
+
 def main() -> int:
-    return run_node(RecorderNode, 'recorder', done=lambda node: node.complete)
+    return run_nodes((MAIN,))
 
 
 if __name__ == '__main__':

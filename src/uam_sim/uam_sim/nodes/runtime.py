@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import rclpy
 from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
 from rclpy.clock import Clock, ClockType
+from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.experimental import EventsExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
@@ -42,6 +45,7 @@ SPIN_TIMEOUT_S = 0.1
 # [s] steady time between looks at whether a node is done. A look waits its turn behind the
 # messages queued before it: what must end a spin at once raises in its callback instead.
 DONE_POLL_S = 0.02
+ACKED_TIMEOUT_S = 5.0   # [s] a process that ended by itself waits this long at most for its messages' acks
 
 
 UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'   # what the graph says of an endpoint whose node is not discovered yet
@@ -118,14 +122,15 @@ def foreign_publishers(node: Node, topics: tuple[Topic, ...]) -> list[str]:
     return found
 
 
-def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
-    """Spin `node` until `done()` is true or the process is asked to stop.
+def spin_until_shutdown(nodes: Sequence[Node], done: Callable[[], bool] = lambda: False) -> bool:
+    """Spin `nodes` in one executor until `done()` is true or the process is asked to stop.
 
     Returns True when it stopped because of a shutdown (SIGINT, SIGTERM), False
     when `done()` became true.
     """
     executor = EventsExecutor()
-    executor.add_node(node)
+    for node in nodes:
+        executor.add_node(node)
     finished = executor.create_future()
 
     def look() -> None:
@@ -134,8 +139,9 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
 
     # The executor dispatches in its own loop, not returning to Python after each event (that
     # cost ~160 µs of CPU per step, docs/architecture.md "Executors and cost").
-    timer = node.create_timer(DONE_POLL_S, look, clock=Clock(clock_type=ClockType.STEADY_TIME))
+    timer = None
     try:
+        timer = nodes[0].create_timer(DONE_POLL_S, look, clock=Clock(clock_type=ClockType.STEADY_TIME))
         while not finished.done():
             if not rclpy.ok():
                 return True
@@ -143,37 +149,65 @@ def spin_until_shutdown(node: Node, done=lambda: False) -> bool:
     except (KeyboardInterrupt, ExternalShutdownException):
         return True
     except _rclpy.RCLError:
-        # A signal can shut the context down between rclpy.ok() and the wait.
+        # A signal can shut the context down between rclpy.ok() and the wait, or before the timer.
         if rclpy.ok():
             raise
         return True
     finally:
-        node.destroy_timer(timer)
-        executor.remove_node(node)
+        if timer is not None:
+            nodes[0].destroy_timer(timer)
+        for node in nodes:
+            executor.remove_node(node)
     return False
 
 
-def run_node(make_node: Callable[[], Node], name: str, done: Callable[[Node], bool] | None = None,
-             finish: Callable[[Node, bool], int] | None = None) -> int:
-    """main() of a node: build it, spin until `done(node)` or a shutdown signal, then
-    `finish(node, interrupted)` gives the exit code (0 without one). A bad parameter
-    exits 2 with the message naming it, a message the lock-step does not allow exits 1
-    naming it. The node is destroyed whatever happens.
+@dataclasses.dataclass(frozen=True)
+class NodeMain:
+    """How a process runs one of the graph's nodes: its name, how it is built, when it is done
+    (None: it runs until it is stopped) and the exit code it ends with (None: 0)."""
+
+    name: str
+    make: Callable[[], Node]
+    done: Callable[[Any], bool] | None = None
+    finish: Callable[[Any, bool], int] | None = None
+
+
+def run_nodes(mains: Sequence[NodeMain]) -> int:
+    """main() of a process of one or several nodes: build them in order, spin them in one executor
+    until every node that can be done is (none can: until a shutdown signal), then each `finish`
+    gives an exit code, the first that is not 0 is the process's.
+
+    A process that ended by itself first waits until its messages are acknowledged (at most
+    ACKED_TIMEOUT_S), so that the recorder in another process has them all. A bad parameter
+    exits 2 with the message naming it, a message the lock-step does not allow exits 1 naming
+    it. The nodes are destroyed whatever happens.
     """
     rclpy.init()
+    nodes: list[Node] = []
     try:
-        node = make_node()
+        for main in mains:
+            nodes.append(main.make())
     except ParameterError as error:
-        print(f'{name}: invalid parameter: {error}', file=sys.stderr)
-        rclpy.try_shutdown()
+        print(f'{main.name}: invalid parameter: {error}', file=sys.stderr)
+        _destroy(nodes)
         return 2
+    ending = [(main.done, node) for main, node in zip(mains, nodes) if main.done]
     try:
-        interrupted = spin_until_shutdown(node, done=(lambda: done(node)) if done else (lambda: False))
-        return finish(node, interrupted) if finish else 0
+        interrupted = spin_until_shutdown(nodes, done=lambda: bool(ending) and all(done(node) for done, node in ending))
+        if not interrupted:
+            for node in nodes:
+                for publisher in node.publishers:
+                    publisher.wait_for_all_acked(Duration(seconds=ACKED_TIMEOUT_S))
+        codes = [main.finish(node, interrupted) if main.finish else 0 for main, node in zip(mains, nodes)]
+        return next((code for code in codes if code), 0)
     except LockStepError as error:
-        node.get_logger().fatal(str(error))
-        print(f'{name}: {error}', file=sys.stderr)
+        print(str(error), file=sys.stderr)
         return 1
     finally:
+        _destroy(nodes)
+
+
+def _destroy(nodes: Sequence[Node]) -> None:
+    for node in nodes:
         node.destroy_node()
-        rclpy.try_shutdown()
+    rclpy.try_shutdown()

@@ -15,7 +15,7 @@ from rclpy.node import Node
 from uam_sim import topics as contract
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
+from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import NoiseParams
@@ -28,7 +28,7 @@ class SensorNode(Node):
         super().__init__('sensor')
         self.declare_parameter('noise_seed', 0, ParameterDescriptor(description='seed of the noise streams'))
         self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
-        self.states = StepInputs((contract.STATE,), self.dt_ns)
+        self.states = StepInputs(self.get_name(), (contract.STATE,), self.dt_ns)
         declare_section(self, NoiseParams, 'noise')
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value)
         self.publisher = self.create_publisher(message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
@@ -50,8 +50,11 @@ class SensorNode(Node):
             {**header_fields(step, self.dt_ns), **contract.values(contract.MEASURED, measured)}))
 
 
+MAIN = NodeMain('sensor', SensorNode)
+
+
 def main() -> int:
-    return run_node(SensorNode, 'sensor')
+    return run_nodes((MAIN,))
 
 
 if __name__ == '__main__':

@@ -20,7 +20,7 @@ from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.runtime import GRAPH_QOS, declare_subscriber_counts, run_node, subscribe_when_matched
+from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds
 from uam_sim.params import UamParams
 from uam_sim.recording.bag import message_dir, project_typestore
@@ -72,8 +72,11 @@ class StandardTopicsNode(Node):
             self.tf.publish(self.build.tf(step * self.dt_ns, state['base_pose'], state['q']))
 
 
+MAIN = NodeMain(contract.OBSERVER, StandardTopicsNode)
+
+
 def main() -> int:
-    return run_node(StandardTopicsNode, contract.OBSERVER)
+    return run_nodes((MAIN,))
 
 
 if __name__ == '__main__':

@@ -61,7 +61,7 @@ def main(args=None) -> int:
     rclpy.init(args=args)
     node = StateTalker()
     try:
-        if not spin_until_shutdown(node, done=lambda: node.finished):
+        if not spin_until_shutdown([node], done=lambda: node.finished):
             # Let the reliable writer deliver what is still queued before exiting.
             node.publisher.wait_for_all_acked(Duration(seconds=2.0))
     finally:

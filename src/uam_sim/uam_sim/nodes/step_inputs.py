@@ -4,7 +4,7 @@ A node computes step k from the messages of step k of each of its input topics. 
 lock-step no input of step k + 1 can exist before the node has answered step k, so at any
 time exactly one step is due: a message stamped for another step, or a second message for
 the due step, cannot come from the graph's own nodes and ends the run at once
-(`LockStepError`, naming what arrived). Messages are keyed by their own stamps, never by
+(`LockStepError`, naming the node and what arrived). Messages are keyed by their own stamps, never by
 arrival order. The gate holds serialized messages: it reads only their stamps.
 """
 
@@ -21,7 +21,8 @@ class LockStepError(RuntimeError):
 
 class StepInputs:
 
-    def __init__(self, topics: tuple[Topic, ...], dt_ns: int) -> None:
+    def __init__(self, node: str, topics: tuple[Topic, ...], dt_ns: int) -> None:
+        self.node = node         # named in the errors: several nodes can share a process
         self.topics = topics
         self.dt_ns = dt_ns
         self.step = 0            # the step due
@@ -30,10 +31,11 @@ class StepInputs:
     def add(self, topic: Topic, message: bytes) -> None:
         step = step_of(stamp_ns(message), self.dt_ns)
         if step != self.step:
-            raise LockStepError(f'{topic.name}: a message stamped for step {step} arrived while step {self.step} '
-                                f'is due (not from this graph\'s lock-step)')
+            raise LockStepError(f'{self.node}: {topic.name}: a message stamped for step {step} arrived while step '
+                                f'{self.step} is due (not from this graph\'s lock-step)')
         if topic in self._pending:
-            raise LockStepError(f'{topic.name}: a second message for step {step} (one per step is allowed)')
+            raise LockStepError(f'{self.node}: {topic.name}: a second message for step {step} '
+                                '(one per step is allowed)')
         self._pending[topic] = message
 
     def take(self) -> tuple[bytes, ...] | None:
