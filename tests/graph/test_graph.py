@@ -355,24 +355,26 @@ def test_a_stray_publisher_fails_the_run_at_once(tmp_path, name, step, reason):
     assert not _nodes_alive(logs), 'processes left behind'
 
 
-def test_a_recorder_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_path):
-    # The recorder is outside the lock-step: slowed down, it falls more than the QoS depth behind
-    # and its reader drops the oldest messages it has not taken. It must stop at the first hole with
-    # a reason, not time out later or record past it. It is slowed, not frozen: stopped for 10 ms of
-    # every 12, its DDS threads still drain what arrives. (A frozen reader makes Fast DDS's shared
-    # memory transport block the writers: docs/architecture.md, "A slow reader and a frozen one".)
-    # The run is long enough that the hole comes well before its end.
-    run, bag, logs = _running_graph(tmp_path, '--set', 'trajectory.t_post=16.0')
-    recorder = _node_pid(logs, 'recorder')
+@pytest.mark.parametrize('node, options', [('recorder', ()), ('standard_topics', ('--standard',))])
+def test_a_node_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_path, node, options):
+    # The recorder and the observer are outside the lock-step: slowed down, one falls more than the
+    # QoS depth behind and its reader drops the oldest messages it has not taken. It must stop at
+    # the first hole with a reason, not wait forever, time out later or record past it. It is
+    # slowed, not frozen: stopped for 10 ms of every 12, its DDS threads still drain what arrives.
+    # (A frozen reader makes Fast DDS's shared memory transport block the writers:
+    # docs/architecture.md, "A slow reader and a frozen one".) The run is long enough that the hole
+    # comes well before its end.
+    run, bag, logs = _running_graph(tmp_path, '--set', 'trajectory.t_post=16.0', *options)
+    slowed = _node_pid(logs, node)
     start = time.monotonic()
-    with contextlib.suppress(ProcessLookupError):   # the recorder has exited
+    with contextlib.suppress(ProcessLookupError):   # the node has exited
         while run.poll() is None and time.monotonic() - start < 60:
-            os.kill(recorder, signal.SIGSTOP)
+            os.kill(slowed, signal.SIGSTOP)
             time.sleep(0.010)
-            os.kill(recorder, signal.SIGCONT)
+            os.kill(slowed, signal.SIGCONT)
             time.sleep(0.002)
     _, err = run.communicate(timeout=60)
-    assert run.returncode == 1 and 'node recorder exited with code 1' in err, err
+    assert run.returncode == 1 and f'node {node} exited with code 1' in err, err
     assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost', err), err
     assert not re.search(r'finished \d+ steps', _plant_log(logs).read_text()), 'the run went on to its end'
     assert time.monotonic() - start < 15, 'the loss was not reported at once'

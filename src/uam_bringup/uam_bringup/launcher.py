@@ -46,9 +46,10 @@ LOOP_NODES = ('plant', 'sensor', 'pid_hover', 'clik')
 CONTAINER = ('uam_bringup', 'container')
 STOP_TIMEOUT_S = 10.0
 POLL_S = 0.05   # [s] between looks at the plant's progress and the processes
-# Once the graph is connected, the nodes nothing in the lock-step waits for yield the cores to
-# those on its critical path; they catch up in its gaps, with a second of QoS history as slack
-# (docs/architecture.md). Not before: at start-up they would come up last.
+# With a process per node, once the graph is connected, the nodes nothing in the lock-step waits
+# for yield the cores to the four on its critical path; they catch up in its gaps, with a second
+# of QoS history as slack (docs/architecture.md). Not before: at start-up they would come up last.
+# With the loop in one process the recorder has the other core, and yielding slowed the loop.
 NICENESS = {'recorder': 10, contract.OBSERVER: 10}
 # Fast DDS announces each participant every 0.25 s instead of 3 s: discovery of nodes started
 # together takes that long at most (the file says why).
@@ -216,8 +217,8 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
                         _command(nodes, lambda node: logs / f'{node}.params.yaml'),
                         env=env, stdout=log, stderr=subprocess.STDOUT, pass_fds=(reservation.lock_fd,),
                         preexec_fn=_die_with(os.getpid()))
-            completed, reason, steps, connected, stepping = _supervise(processes, layout, logs, scenario, progress,
-                                                                       stall_timeout_s)
+            completed, reason, steps, connected, stepping = _supervise(
+                processes, layout, NICENESS if process_per_node else {}, logs, scenario, progress, stall_timeout_s)
         finally:
             _stop_all(processes)
     wall = time.monotonic() - start
@@ -225,10 +226,11 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
     return GraphRun(bag, logs, completed, reason, wall, startup, stepping, steps * scenario.dt)
 
 
-def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, tuple[str, ...]], logs: Path,
-               scenario: Scenario, progress: Callable[[str], None], stall_timeout_s: float
-               ) -> tuple[bool, str, int, float | None, float]:
-    """Follow the run until the plant and the recorder are done, or something fails.
+def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, tuple[str, ...]],
+               niceness: dict[str, int], logs: Path, scenario: Scenario, progress: Callable[[str], None],
+               stall_timeout_s: float) -> tuple[bool, str, int, float | None, float]:
+    """Follow the run until the plant and the recorder are done, or something fails; once the graph
+    is connected, the processes in `niceness` yield the cores.
 
     Returns (completed, reason, steps reached, monotonic time the graph connected (None: never),
     wall seconds spent stepping).
@@ -251,9 +253,9 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
             elif isinstance(event, status.Connected):
                 t0 = time.monotonic()
                 progress('graph connected')
-                for node, niceness in NICENESS.items():
-                    if node in processes:
-                        _renice(processes[node].pid, niceness)
+                for name, value in niceness.items():
+                    if name in processes:
+                        _renice(processes[name].pid, value)
             elif isinstance(event, status.Stepped):
                 steps, stepped_in = event.steps, event.seconds
         now = time.monotonic()

@@ -30,7 +30,7 @@ from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, MATCH_POLL_S, NodeMain, run_nodes
 from uam_sim.nodes.stamps import dt_nanoseconds
-from uam_sim.nodes.step_inputs import LockStepError
+from uam_sim.nodes.step_inputs import check_next
 from uam_sim.params import ParameterError, UamParams
 from uam_sim.recording import live
 from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
@@ -140,13 +140,8 @@ class RecorderNode(Node):
         stamp = stamp_ns(data)
         if channel.stepped:
             step = stamp // self.dt_ns
-            if step != channel.next_step:
-                # Outside the lock-step the recorder can fall behind; it never goes on with a hole.
-                expected = channel.next_step
-                what = (f'{step - expected} messages lost, or this one is not from the graph' if step > expected
-                        else 'a repeated or out-of-order message')
-                raise LockStepError(f'{self.get_name()}: {channel.topic.name}: step {step} arrived where step '
-                                    f'{expected} was due ({what}); the bag holds everything before')
+            # It never goes on with a hole.
+            check_next(self.get_name(), channel.topic, step, channel.next_step, 'the bag holds everything before')
             channel.next_step = step + 1
         self.bag.write(channel.name, stamp, data)
         channel.count += 1

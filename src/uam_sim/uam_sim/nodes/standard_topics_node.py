@@ -22,6 +22,7 @@ from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds
+from uam_sim.nodes.step_inputs import check_next
 from uam_sim.params import UamParams
 from uam_sim.recording.bag import message_dir, project_typestore
 from uam_sim.recording.standard import StandardMessages, StepValues
@@ -46,6 +47,7 @@ class StandardTopicsNode(Node):
         self.tf_every = max(1, round(1e9 / (TF_RATE * self.dt_ns)))
         self._pending: dict[int, dict[contract.Topic, bytes]] = {}
         self._next = 0
+        self._next_of = dict.fromkeys(contract.OBSERVED, 0)   # the step due on each input
         subscribe_when_matched(self, self.publishers_, counts, contract.OBSERVED, self._subscribe)
 
     def _subscribe(self) -> None:
@@ -55,8 +57,11 @@ class StandardTopicsNode(Node):
 
     def _on_input(self, topic: contract.Topic, data: bytes) -> None:
         """Collect by step (the inputs of a step come from three nodes, in any order); publish each
-        step once it is whole, in step order."""
-        self._pending.setdefault(stamp_ns(data) // self.dt_ns, {})[topic] = data
+        step once it is whole, in step order. A lost input ends the node: it would wait for it forever."""
+        step = stamp_ns(data) // self.dt_ns
+        check_next(self.get_name(), topic, step, self._next_of[topic], 'its topics hold every step before')
+        self._next_of[topic] = step + 1
+        self._pending.setdefault(step, {})[topic] = data
         while len(self._pending.get(self._next, ())) == len(contract.OBSERVED):
             self._publish(self._next, self._pending.pop(self._next))
             self._next += 1

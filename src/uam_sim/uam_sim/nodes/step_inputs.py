@@ -5,7 +5,8 @@ lock-step no input of step k + 1 can exist before the node has answered step k, 
 time exactly one step is due: a message stamped for another step, or a second message for
 the due step, cannot come from the graph's own nodes and ends the run at once
 (`LockStepError`, naming the node and what arrived). Messages are keyed by their own stamps, never by
-arrival order. The gate holds serialized messages: it reads only their stamps.
+arrival order. The gate holds serialized messages: it reads only their stamps. The nodes
+outside the lock-step check the order of what they take with `check_next`.
 """
 
 from __future__ import annotations
@@ -17,6 +18,17 @@ from uam_sim.topics import Topic
 
 class LockStepError(RuntimeError):
     """A message the lock-step does not allow; the node exits 1 with this message."""
+
+
+def check_next(node: str, topic: Topic, step: int, expected: int, kept: str) -> None:
+    """A node outside the lock-step (the recorder, the observer) can fall behind, and its reader
+    then drops the oldest messages it has not taken: LockStepError, unless `step` is the one due
+    on `topic`; `kept` says what the node keeps of the run."""
+    if step != expected:
+        what = (f'{step - expected} messages lost, or this one is not from the graph' if step > expected
+                else 'a repeated or out-of-order message')
+        raise LockStepError(f'{node}: {topic.name}: step {step} arrived where step {expected} was due ({what}); '
+                            f'{kept}')
 
 
 class StepInputs:
