@@ -38,8 +38,8 @@ NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'
          ('plant', 'uam_sim'))
 OBSERVER_NODE = (contract.OBSERVER, 'uam_sim')   # started with `standard`
 # The lock-step loop's nodes take turns, so one process runs them as fast as four, and their
-# messages to each other skip the inter-process transport: real-time factor 1.2-1.4 against
-# 1.05-1.25 (docs/architecture.md, "Processes"). The recorder and the observer keep processes of
+# messages to each other skip the inter-process transport: real-time factor 1.2-1.5 against
+# 1.0-1.1 (docs/architecture.md, "Processes"). The recorder and the observer keep processes of
 # their own, on the other core.
 CONTROL_LOOP = 'control_loop'
 LOOP_NODES = ('plant', 'sensor', 'pid_hover', 'clik')

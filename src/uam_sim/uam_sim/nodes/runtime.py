@@ -45,7 +45,7 @@ SPIN_TIMEOUT_S = 0.1
 # [s] steady time between looks at whether a node is done. A look waits its turn behind the
 # messages queued before it: what must end a spin at once raises in its callback instead.
 DONE_POLL_S = 0.02
-ACKED_TIMEOUT_S = 5.0   # [s] a process that ended by itself waits this long at most for its messages' acks
+ACKED_TIMEOUT_S = 5.0   # [s] a process that ended by itself waits this long at most for all its messages' acks
 
 
 UNKNOWN_NODE = '_NODE_NAME_UNKNOWN_'   # what the graph says of an endpoint whose node is not discovered yet
@@ -195,9 +195,10 @@ def run_nodes(mains: Sequence[NodeMain]) -> int:
     try:
         interrupted = spin_until_shutdown(nodes, done=lambda: bool(ending) and all(done(node) for done, node in ending))
         if not interrupted:
+            deadline = time.monotonic() + ACKED_TIMEOUT_S
             for node in nodes:
                 for publisher in node.publishers:
-                    publisher.wait_for_all_acked(Duration(seconds=ACKED_TIMEOUT_S))
+                    publisher.wait_for_all_acked(Duration(seconds=max(0.0, deadline - time.monotonic())))
         codes = [main.finish(node, interrupted) if main.finish else 0 for main, node in zip(mains, nodes)]
         return next((code for code in codes if code), 0)
     except LockStepError as error:
