@@ -22,7 +22,7 @@ from rosbags.rosbag2 import Reader
 
 from uam_bringup.domain_id import lock_path
 from uam_bringup.executables import find_executable
-from uam_bringup.launcher import CONTROL_LOOP
+from uam_bringup.launcher import CONTROL_LOOP, process_of, processes_of
 from uam_bringup.runner import run_scenario
 from uam_bringup.scoring.bag_reader import read_recording, read_topics
 from uam_bringup.scoring.metrics import ee_error
@@ -140,8 +140,8 @@ def test_plant_alone_says_what_is_missing(ros_env):
 
 
 def _plant_log(logs: Path, options: tuple[str, ...] = ()) -> Path:
-    """The log of the plant's process."""
-    return logs / ('plant.log' if '--process-per-node' in options else f'{CONTROL_LOOP}.log')
+    """The log of the plant's process, as the launcher names it."""
+    return logs / f"{process_of('plant', processes_of(process_per_node='--process-per-node' in options))}.log"
 
 
 def _running_graph(tmp_path: Path, *options: str) -> tuple[subprocess.Popen, Path, Path]:

@@ -170,6 +170,11 @@ def processes_of(standard: bool = False, process_per_node: bool = False) -> dict
     return {**{node: (node,) for node in nodes if node not in LOOP_NODES}, CONTROL_LOOP: LOOP_NODES}
 
 
+def process_of(node: str, layout: dict[str, tuple[str, ...]]) -> str:
+    """The name of the process of `layout` (processes_of) that runs `node`."""
+    return next(process for process, nodes in layout.items() if node in nodes)
+
+
 def _command(nodes: tuple[str, ...], params: Callable[[str], Path]) -> list[str]:
     """The command line of a process running `nodes`, each node's parameters in its own file."""
     files = [arg for node in nodes for arg in ('--params-file', str(params(node)))]
@@ -235,7 +240,7 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
     Returns (completed, reason, steps reached, monotonic time the graph connected (None: never),
     wall seconds spent stepping).
     """
-    plant = next(process for process, nodes in layout.items() if 'plant' in nodes)
+    plant = process_of('plant', layout)
     plant_log = logs / f'{plant}.log'
     follower = _LogFollower(plant_log)
     steps, last_change, last_report = 0, time.monotonic(), 0.0
