@@ -37,6 +37,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ClikStatus.msg"
   "msg/Disturbance.msg"
   "msg/ImpulseRequest.msg"
+  "msg/RunEnd.msg"
   DEPENDENCIES std_msgs
 )
 

@@ -28,8 +28,10 @@ from uam_bringup.scoring.bag_reader import read_recording, read_topics
 from uam_bringup.scoring.metrics import ee_error
 
 ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
-              '/uam/ee_reference', '/uam/clik_status', '/uam/run_info', '/uam/impulse', '/uam/impulse_applied'}
-STEPPED_TOPICS = ALL_TOPICS - {'/uam/run_info', '/uam/impulse', '/uam/impulse_applied'}   # one message per step
+              '/uam/ee_reference', '/uam/clik_status', '/uam/run_info', '/uam/impulse', '/uam/impulse_applied',
+              '/uam/run_end'}
+EVENT_TOPICS = {'/uam/run_info', '/uam/impulse', '/uam/impulse_applied', '/uam/run_end'}
+STEPPED_TOPICS = ALL_TOPICS - EVENT_TOPICS   # one message per step
 SHORT = ['--set', 'trajectory.t_path=0.4', '--set', 'trajectory.t_post=0.1']
 
 
@@ -48,6 +50,9 @@ def assert_equal_to_in_process(bag: Path) -> None:
         for name, values in fields.items():
             got = recorded[topic][name]
             assert got.shape == values.shape, (topic, name, got.shape, values.shape)
+            if values.dtype.kind == 'U':   # the run end's status and reason
+                np.testing.assert_array_equal(got, values, err_msg=f'{topic}.{name}')
+                continue
             np.testing.assert_allclose(got.astype(float), values.astype(float), rtol=0, atol=1e-9,
                                        err_msg=f'{topic}.{name}')
 
@@ -74,7 +79,7 @@ def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra, layout)
         counts = {topic: info.msgcount for topic, info in reader.topics.items()}
         clock = [timestamp for _, timestamp, _ in reader.messages([c for c in reader.connections
                                                                      if c.topic == '/clock'])]
-    assert counts['/uam/run_info'] == 1
+    assert counts['/uam/run_info'] == counts['/uam/run_end'] == 1
     assert set(counts[t] for t in STEPPED_TOPICS) == {501}
     assert counts['/uam/impulse'] == counts['/uam/impulse_applied'] == 0     # no live impulse
     assert np.all(np.diff(clock) == 1_000_000)            # 1 kHz, monotonic, no gaps
@@ -96,10 +101,15 @@ def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra, layout)
     result = uam('run', scenario, *SHORT, *extra, '--in-process', '--out', str(in_process))
     assert result.returncode == 0, result.stdout + result.stderr
     assert 'in-process' in result.stdout and f'scenario {scenario}' in result.stdout
-    graph_messages, process_messages = payloads(bag), payloads(in_process)
-    assert set(graph_messages) == set(process_messages) == STEPPED_TOPICS
-    for topic, messages in graph_messages.items():
-        assert messages == process_messages[topic], topic
+    assert_same_messages(bag, in_process, STEPPED_TOPICS | {'/uam/run_end'})
+
+
+def assert_same_messages(bag: Path, other: Path, topics: set[str]) -> None:
+    """The two bags hold the same messages, byte for byte, on exactly `topics` (run info aside)."""
+    messages, other_messages = payloads(bag), payloads(other)
+    assert set(messages) == set(other_messages) == topics
+    for topic, found in messages.items():
+        assert found == other_messages[topic], topic
 
 
 def payloads(bag: Path) -> dict[str, list[tuple[int, bytes]]]:
@@ -110,6 +120,27 @@ def payloads(bag: Path) -> dict[str, list[tuple[int, bytes]]]:
             if connection.topic != '/uam/run_info':
                 found.setdefault(connection.topic, []).append((timestamp, bytes(data)))
     return {topic: sorted(messages) for topic, messages in found.items()}
+
+
+# A 200 N push 0.3 s into a 2 s run: the base leaves the bounds at t = 0.938 s (tests/unit/test_termination.py).
+DIVERGING = ['--set', 'trajectory.t_path=0.4', '--set', 'trajectory.t_post=1.6',
+             '--set', 'impulses=[{start: 0.3, peak: 200.0}]']
+
+
+def test_a_diverging_run_ends_as_in_process_at_the_same_step_with_one_line(tmp_path):
+    runs = {}
+    for mode in ('graph', 'in_process'):
+        bag = tmp_path / mode
+        result = uam('run', 'fig14_acc_impulse', *DIVERGING, *(['--in-process'] if mode == 'in_process' else []),
+                     '--out', str(bag))
+        runs[mode] = result
+        assert result.returncode == 4, result.stdout + result.stderr   # ExitStatus.DIVERGED
+        assert result.stderr.splitlines() == ['uam run: diverged at t = 0.938 s (step 938): base beyond 100 m']
+        assert 'Traceback' not in result.stdout + result.stderr
+        recording = read_recording(bag)
+        assert recording.partial is None and recording.end.step == 938
+        assert 'failed: diverged at t = 0.938 s' in result.stdout
+    assert_same_messages(tmp_path / 'graph', tmp_path / 'in_process', STEPPED_TOPICS | {'/uam/run_end'})
 
 
 @pytest.mark.parametrize('override, message', [

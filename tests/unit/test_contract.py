@@ -48,7 +48,8 @@ def test_values_take_each_field_from_the_first_source_that_has_it():
 
 
 @pytest.mark.parametrize('event', [progress.Connected(), progress.Progress(250, 8000),
-                                   progress.Stepped(8000, 3.456789012)])
+                                   progress.Ended('completed', 8000, 3.456789012, '8000 steps simulated'),
+                                   progress.Ended('diverged', 938, 0.5, 'base beyond 100 m')])
 def test_status_lines_round_trip(event):
     line = progress.format_event(event)
     assert line.startswith(progress.PREFIX + ' ')
@@ -58,7 +59,8 @@ def test_status_lines_round_trip(event):
 
 @pytest.mark.parametrize('line', ['', 'graph connected', 'progress 250 8000', '[INFO] [plant]: finished',
                                   'uam-status', 'uam-status jumped 3', 'uam-status progress 250',
-                                  'uam-status progress x 8000', 'uam-status stepped 8000 fast'])
+                                  'uam-status progress x 8000', 'uam-status ended diverged 938 fast why',
+                                  'uam-status ended diverged 938'])
 def test_other_lines_are_not_events(line):
     assert progress.parse(line) is None
 

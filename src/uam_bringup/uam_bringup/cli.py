@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 from uam_clik.algorithms import ALGORITHMS
 from uam_sim.params import ParameterError, check_number
+from uam_sim.termination import ExitStatus, RunEnd
 
 if TYPE_CHECKING:
     from uam_bringup.scenario import Scenario
@@ -108,11 +109,19 @@ def run(args: argparse.Namespace) -> int:
                        live_port=args.live or 0, standard=args.standard, process_per_node=args.process_per_node)
     print(f'uam run: bag {result.bag} (real-time factor {result.real_time_factor:.2f} while stepping; '
           f'{result.wall_time:.1f} s wall, of which start-up {result.startup_time:.1f} s)')
-    if not result.completed:
+    if result.end.status is ExitStatus.FAILED:
         print(f'uam run: FAILED: {result.reason}', file=sys.stderr)
-        return 1
-    print(score_summary(result.bag))
-    return 0
+        return result.end.status.exit_code
+    return _report_end(result.bag, result.end)
+
+
+def _report_end(bag: Path, end: RunEnd) -> int:
+    """The score of a run the simulation ended, and one line on how it ended where it failed;
+    the exit code of its status (uam_sim.termination)."""
+    print(score_summary(bag))
+    if end.status.failed:
+        print(f'uam run: {end.line()}', file=sys.stderr)
+    return end.status.exit_code
 
 
 def replayed(args: argparse.Namespace) -> Scenario:
@@ -171,8 +180,7 @@ def run_in_process(scenario: Scenario, bag: Path) -> int:
     write_bag(bag, record.topics, RunInfo(scenario, git_revision(repository_root())))
     print(f'uam run: bag {bag} (in-process: {stepped:.2f} s for {scenario.duration:g} s simulated, '
           f'{time.perf_counter() - start:.2f} s with the bag)')
-    print(score_summary(bag))
-    return 0
+    return _report_end(bag, record.verdict.end)
 
 
 def print_urdf(args: argparse.Namespace) -> int:

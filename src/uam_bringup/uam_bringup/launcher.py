@@ -31,6 +31,7 @@ from uam_bringup.scenario import Scenario
 from uam_sim import progress as status, topics as contract
 from uam_sim.model.initial_condition import InitialCondition, initial_condition
 from uam_sim.params import ParameterError, flat_parameters, unflatten
+from uam_sim.termination import ExitStatus, RunEnd
 from uam_sim.topics import subscribers_parameter
 
 # In the order they start: the plant last, so that the others are up when it looks for them.
@@ -60,12 +61,19 @@ FASTDDS_PROFILE = Path('config/fastdds/graph.xml')
 class GraphRun:
     bag: Path
     logs: Path
-    completed: bool
-    reason: str
+    end: RunEnd               # how it ended: the simulation's end (uam_sim.termination), or FAILED
     wall_time: float          # [s] the whole run, process start-up included
     startup_time: float       # [s] from the launch to the graph connecting (processes up, discovery)
     stepping_time: float      # [s] from the graph connecting to the last step
     simulated_time: float     # [s]
+
+    @property
+    def completed(self) -> bool:
+        return self.end.status is ExitStatus.COMPLETED
+
+    @property
+    def reason(self) -> str:
+        return self.end.reason
 
     @property
     def real_time_factor(self) -> float:
@@ -222,31 +230,36 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
                         _command(nodes, lambda node: logs / f'{node}.params.yaml'),
                         env=env, stdout=log, stderr=subprocess.STDOUT, pass_fds=(reservation.lock_fd,),
                         preexec_fn=_die_with(os.getpid()))
-            completed, reason, steps, connected, stepping = _supervise(
+            end, connected, stepping = _supervise(
                 processes, layout, NICENESS if process_per_node else {}, logs, scenario, progress, stall_timeout_s)
         finally:
             _stop_all(processes)
     wall = time.monotonic() - start
     startup = connected - start if connected is not None else wall
-    return GraphRun(bag, logs, completed, reason, wall, startup, stepping, steps * scenario.dt)
+    return GraphRun(bag, logs, end, wall, startup, stepping, end.time)
 
 
 def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, tuple[str, ...]],
                niceness: dict[str, int], logs: Path, scenario: Scenario, progress: Callable[[str], None],
-               stall_timeout_s: float) -> tuple[bool, str, int, float | None, float]:
+               stall_timeout_s: float) -> tuple[RunEnd, float | None, float]:
     """Follow the run until the plant and the recorder are done, or something fails; once the graph
     is connected, the processes in `niceness` yield the cores.
 
-    Returns (completed, reason, steps reached, monotonic time the graph connected (None: never),
-    wall seconds spent stepping).
+    Returns (how the run ended, monotonic time the graph connected (None: never), wall seconds
+    spent stepping).
     """
     plant = process_of('plant', layout)
     plant_log = logs / f'{plant}.log'
     follower = _LogFollower(plant_log)
     steps, last_change, last_report = 0, time.monotonic(), 0.0
     t0: float | None = None
+    ended: RunEnd | None = None   # the simulation's end, once the plant has published it
     stepped_in: float | None = None
     released: set[str] = set()    # asked to stop once the bag held the whole run
+
+    def failed(reason: str) -> tuple[RunEnd, float | None, float]:
+        return RunEnd(ExitStatus.FAILED, steps, steps * scenario.dt, reason), t0, stepping
+
     while True:
         time.sleep(POLL_S)
         # Poll before reading the log, so that the lines of a plant that has just exited are all read.
@@ -261,8 +274,9 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
                 for name, value in niceness.items():
                     if name in processes:
                         _renice(processes[name].pid, value)
-            elif isinstance(event, status.Stepped):
-                steps, stepped_in = event.steps, event.seconds
+            elif isinstance(event, status.Ended):
+                steps, stepped_in = event.step, event.seconds
+                ended = RunEnd(ExitStatus(event.status), event.step, event.step * scenario.dt, event.reason)
         now = time.monotonic()
         if t0 is not None and now - last_report > 1.0 and steps:
             last_report = now
@@ -275,23 +289,21 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
             # The recorder exits 0 once it holds the whole run, possibly before the plant has exited.
             if code is None or name == plant or (name == 'recorder' and code == 0) or name in released:
                 continue
-            log = _tail(logs / f'{name}.log')
-            reason = f'{_what(name, layout[name])} exited with code {code} during the run:\n{log}'
-            return False, reason, steps, t0, stepping
-        if stepped_in is not None and not released and processes['recorder'].poll() == 0:
+            return failed(f'{_what(name, layout[name])} exited with code {code} during the run:\n'
+                          f'{_tail(logs / f"{name}.log")}')
+        if ended is not None and not released and processes['recorder'].poll() == 0:
             # The bag holds the whole run: the other processes stop while the plant's exits, not after.
             released = set(processes) - {plant, 'recorder'}
             for name in released:
                 processes[name].send_signal(signal.SIGTERM)
         if plant_code is not None:
-            if plant_code != 0:
-                reason = f'{_what(plant, layout[plant])} exited with code {plant_code}:\n{_tail(plant_log)}'
-                return False, reason, steps, t0, stepping
-            completed, reason = _wait_for_recorder(processes['recorder'], logs)
-            return completed, reason, steps, t0, stepping
+            # A plant that published the run's end exits with its status's code.
+            if ended is None or plant_code != ended.status.exit_code:
+                return failed(f'{_what(plant, layout[plant])} exited with code {plant_code}:\n{_tail(plant_log)}')
+            recorded = _wait_for_recorder(processes['recorder'], logs)
+            return (ended, t0, stepping) if recorded is None else failed(recorded)
         if now - last_change > stall_timeout_s:
-            reason = f'no progress for {stall_timeout_s:g} s (stuck at step {steps}):\n{_tail(plant_log)}'
-            return False, reason, steps, t0, stepping
+            return failed(f'no progress for {stall_timeout_s:g} s (stuck at step {steps}):\n{_tail(plant_log)}')
 
 
 class _LogFollower:
@@ -313,14 +325,15 @@ class _LogFollower:
         return complete.decode(errors='replace').splitlines()
 
 
-def _wait_for_recorder(recorder: subprocess.Popen[bytes], logs: Path) -> tuple[bool, str]:
+def _wait_for_recorder(recorder: subprocess.Popen[bytes], logs: Path) -> str | None:
+    """None once the recorder has exited 0 (the bag holds the whole run), or what went wrong."""
     try:
         code = recorder.wait(timeout=60.0)
     except subprocess.TimeoutExpired:
-        return False, f'recorder did not finish within 60 s after the plant:\n{_tail(logs / "recorder.log")}'
+        return f'recorder did not finish within 60 s after the plant:\n{_tail(logs / "recorder.log")}'
     if code != 0:
-        return False, f'recorder exited with code {code}:\n{_tail(logs / "recorder.log")}'
-    return True, 'completed'
+        return f'recorder exited with code {code}:\n{_tail(logs / "recorder.log")}'
+    return None
 
 
 def _stop_all(processes: dict[str, subprocess.Popen[bytes]]) -> None:

@@ -16,7 +16,6 @@ last one included (its commands are never applied).
 from __future__ import annotations
 
 import dataclasses
-import math
 from pathlib import Path
 from typing import Any
 
@@ -35,9 +34,8 @@ from uam_sim.model.initial_condition import InitialCondition, initial_condition
 from uam_sim.model.model_error import controller_model
 from uam_sim.model.plant import PlantState
 from uam_sim.sensors.noise import BaseSensor
-from uam_sim.simulation import PlantSample, PlantSimulation
-
-DIVERGENCE_LIMIT = 100.0   # [m]: a base this far away has left any meaningful experiment
+from uam_sim.simulation import PlantSimulation
+from uam_sim.termination import RunEnd
 
 
 @dataclasses.dataclass(frozen=True)
@@ -47,6 +45,7 @@ class Verdict:
     end_time: float                      # [s] simulated time reached
     first_singular_time: float | None    # [s] first step flagged singular
     singular_steps: int
+    end: RunEnd                          # how the simulation ended (uam_sim.termination)
 
     @property
     def status(self) -> str:
@@ -88,13 +87,9 @@ class _Recorder:
                 for topic, table in self.rows.items()}
 
 
-def _record_plant(recorder: _Recorder, sample: PlantSample) -> None:
-    recorder.add(contract.STATE, sample.step, sample.state, sample.inputs, sample.observation, sample)
-    recorder.add(contract.DISTURBANCE, sample.step, sample.disturbance)
-
-
 def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) -> RunRecord:
-    """Run `scenario` to its end (or until it diverges) and record every topic.
+    """Run `scenario` until it ends (uam_sim.termination: its last step, or the state where it
+    failed) and record every topic; every node answers the state that ends it, as in the graph.
 
     `initial` is the scenario's solved initial condition, when the caller has it already.
     """
@@ -103,7 +98,8 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
     if initial is None:
         initial = initial_condition(scenario.plant, scenario.initial)
     simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
-                                 PlantState.at_rest(initial.base_pose, initial.q), (initial.u1, initial.u2), dt)
+                                 PlantState.at_rest(initial.base_pose, initial.q), (initial.u1, initial.u2), dt,
+                                 scenario.steps)
     sensor = BaseSensor(scenario.noise, seeds.noise)
     pid = PidHover(scenario.pid, initial.u1, initial.u2, z_ref=float(initial.base_pose[1]),
                    pitch_ref=float(initial.base_pose[2]), x_ref=float(initial.base_pose[0]))
@@ -112,10 +108,12 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
     clik = make_clik(scenario.clik, model, gravity_model, initial.q, dt)
 
     recorder = _Recorder()
-    first_singular, singular_steps, failure = None, 0, None
-    for k in range(scenario.steps + 1):
+    first_singular, singular_steps = None, 0
+    while True:
         sample = simulation.sample()
-        _record_plant(recorder, sample)
+        k = sample.step
+        recorder.add(contract.STATE, k, sample.state, sample.inputs, sample.observation, sample)
+        recorder.add(contract.DISTURBANCE, k, sample.disturbance)
         state = sample.state
         measured = sensor.measure(state.base_pose, state.base_twist)
         recorder.add(contract.MEASURED, k, measured)
@@ -130,30 +128,17 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
             singular_steps += 1
             if first_singular is None:
                 first_singular = k * dt
-        if k == scenario.steps:
+        if simulation.end is not None:
             break
         simulation.advance(thrust.u1, thrust.u2, out.ddq)
-        failure = _failure(simulation.state)
-        if failure:
-            _record_plant(recorder, simulation.sample())
-            break
-    end = simulation.time
+    end = simulation.end
+    recorder.add(contract.RUN_END, end.step, end)
     reasons = []
     if first_singular is not None:
         threshold = arm_threshold(scenario.clik, scenario.plant)
         reasons.append(f'arm singular from t = {first_singular:.3f} s ({singular_steps} steps with the arm\'s '
                        f'manipulability below {threshold:.3g} m^2; damped least squares used)')
-    if failure:
-        reasons.append(f'{failure} at t = {end:.3f} s')
-    verdict = Verdict(not reasons, '; '.join(reasons) or 'completed', end, first_singular, singular_steps)
+    if end.status.failed:
+        reasons.append(f'{end.reason} at t = {end.time:.3f} s')
+    verdict = Verdict(not reasons, '; '.join(reasons) or 'completed', end.time, first_singular, singular_steps, end)
     return RunRecord(scenario, initial, recorder.arrays(), verdict)
-
-
-def _failure(state: PlantState) -> str | None:
-    # A sum of floats is finite exactly when every one of them is (short of overflowing 1e308).
-    if not math.isfinite(sum(state.base_pose.tolist()) + sum(state.base_twist.tolist()) + sum(state.q.tolist())
-                         + sum(state.dq.tolist())):
-        return 'state not finite'
-    if math.hypot(state.base_pose[0], state.base_pose[1]) > DIVERGENCE_LIMIT:
-        return f'base beyond {DIVERGENCE_LIMIT:g} m'
-    return None

@@ -69,7 +69,10 @@ def _solve(a, b):
 
 @jit
 def _manipulability(gram):
-    """w = sqrt(det(A A^T)) from the Gram matrix A A^T (0 where rounding makes det negative)."""
+    """w = sqrt(det(A A^T)) from the Gram matrix A A^T (0 where rounding makes det negative; NaN for
+    a non-finite one, where numba's det raises)."""
+    if not np.isfinite(gram).all():
+        return np.nan
     d = np.linalg.det(gram)
     return math.sqrt(d) if d > 0.0 else 0.0
 
@@ -89,10 +92,11 @@ def arm_singular(jm, threshold):
 def robust_solve(a, b, damped, damping):
     """Minimum-norm solution A^T (A A^T)^-1 b of A x = b, with the manipulability
     w = sqrt(det(A A^T)); damped least squares A^T (A A^T + lambda^2 I)^-1 b when `damped`
-    (the arm singular). Returns (x, w)."""
+    (the arm singular). Returns (x, w): NaN for a non-finite system (a diverged state), where
+    numba's solve raises."""
     gram = a @ a.T
-    if not np.isfinite(gram).all():
-        return np.full(a.shape[1], np.nan), np.nan
+    if not (np.isfinite(gram).all() and np.isfinite(b).all()):
+        return np.full(a.shape[1], np.nan), _manipulability(gram)
     w = _manipulability(gram)
     if damped:
         gram = gram + damping ** 2 * np.eye(gram.shape[0])
@@ -101,8 +105,11 @@ def robust_solve(a, b, damped, damping):
 
 @jit
 def _pinv(a, damped, damping):
-    """A^+ = A^T (A A^T)^-1 (full row rank), or A^T (A A^T + lambda^2 I)^-1 when damped."""
+    """A^+ = A^T (A A^T)^-1 (full row rank), or A^T (A A^T + lambda^2 I)^-1 when damped; NaN for a
+    non-finite A."""
     gram = a @ a.T
+    if not np.isfinite(gram).all():
+        return np.full(a.T.shape, np.nan)
     if damped:
         gram = gram + damping ** 2 * np.eye(gram.shape[0])
     return a.T @ np.linalg.inv(gram)

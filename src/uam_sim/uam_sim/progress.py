@@ -3,7 +3,8 @@
 The plant node prints one line on stdout per event; a launcher reads the plant's log
 and parses the lines back with `parse`. Both ends use this module, so the format is
 defined once: `uam-status <event> <value> ...`, values in the order of the event's
-fields. Any other line (rclpy's log lines) is not an event.
+fields; a text field is the last, and takes the rest of the line. Any other line (rclpy's log
+lines) is not an event.
 """
 
 from __future__ import annotations
@@ -31,20 +32,24 @@ class Progress:
 
 
 @dataclasses.dataclass(frozen=True)
-class Stepped:
-    """The last step is published, `seconds` of wall time after Connected."""
+class Ended:
+    """The state that ends the run (uam_sim.termination) is published, `seconds` of wall time
+    after Connected: `status` an ExitStatus value, `step` that state's."""
 
-    steps: int
+    status: str
+    step: int
     seconds: float
-    event: ClassVar[str] = 'stepped'
+    reason: str
+    event: ClassVar[str] = 'ended'
 
 
-Event = Union[Connected, Progress, Stepped]
-EVENTS: dict[str, type[Event]] = {cls.event: cls for cls in (Connected, Progress, Stepped)}
+Event = Union[Connected, Progress, Ended]
+EVENTS: dict[str, type[Event]] = {cls.event: cls for cls in (Connected, Progress, Ended)}
 
 
 def format_event(event: Event) -> str:
-    return ' '.join([PREFIX, event.event, *(repr(getattr(event, f.name)) for f in dataclasses.fields(event))])
+    values = [getattr(event, f.name) for f in dataclasses.fields(event)]
+    return ' '.join([PREFIX, event.event, *(str(v) if isinstance(v, str) else repr(v) for v in values)])
 
 
 def parse(line: str) -> Event | None:
@@ -54,10 +59,13 @@ def parse(line: str) -> Event | None:
         return None
     cls = EVENTS[words[1]]
     fields = dataclasses.fields(cls)
-    if len(words) != 2 + len(fields):
+    values = words[2:]
+    if fields and str(fields[-1].type) == 'str' and len(values) > len(fields):
+        values = [*values[:len(fields) - 1], ' '.join(values[len(fields) - 1:])]
+    if len(values) != len(fields):
         return None
     try:
-        kinds = {'int': int, 'float': float}
-        return cls(*(kinds[str(f.type)](word) for f, word in zip(fields, words[2:])))
+        kinds = {'int': int, 'float': float, 'str': str}
+        return cls(*(kinds[str(f.type)](word) for f, word in zip(fields, values)))
     except (KeyError, ValueError):
         return None

@@ -8,6 +8,10 @@ applies the commands of step k and moves to k+1.
 The observation of state k (joint accelerations, torques, base acceleration) is
 that of the last interval [t_k-1, t_k) at its end, since the commands of step k
 are not known when state k is published; at k = 0 it is the initial hover.
+
+`end` is None while the run goes on; `advance` sets it (uam_sim.termination) at the state that
+ends the run, its last step or the one where it failed, which is then sampled and answered like
+any other.
 """
 
 from __future__ import annotations
@@ -22,6 +26,7 @@ from uam_sim.disturbances.wind import DrydenGust, wind_force
 from uam_sim.model import servo
 from uam_sim.model.plant import Observation, Plant, PlantInputs, PlantState
 from uam_sim.params import UamParams, WindParams
+from uam_sim.termination import RunEnd, end_of_step
 
 
 @dataclasses.dataclass(slots=True)
@@ -44,12 +49,14 @@ class PlantSample:
 
 class PlantSimulation:
     def __init__(self, params: UamParams, wind: WindParams, wind_seed: int, impulses: Sequence[Impulse],
-                 initial: PlantState, hover_thrust: tuple[float, float], dt: float) -> None:
+                 initial: PlantState, hover_thrust: tuple[float, float], dt: float, steps: int) -> None:
         self.plant = Plant(params)
         self.gust = DrydenGust.realize(wind, wind_seed)
         self.impulses = tuple(impulses)
         self.dt = dt
+        self.steps = steps
         self.step = 0
+        self.end: RunEnd | None = None
         self.state = initial
         self._last_inputs = PlantInputs(hover_thrust[0], hover_thrust[1], np.zeros(params.arm.n))
         self._saturation = np.zeros(params.arm.n, np.uint8)
@@ -72,7 +79,9 @@ class PlantSimulation:
 
     def advance(self, u1: float, u2: float, ddq: np.ndarray) -> None:
         """Apply the commands of step k over [t_k, t_k+1), through the joint servos when the
-        plant has joint limits, and move to step k+1."""
+        plant has joint limits, and move to step k+1; `end` says whether that state ends the run."""
+        if self.end is not None:
+            raise RuntimeError(f'the run has ended at step {self.end.step}: {self.end.reason}')
         d = self._disturbance
         inputs = PlantInputs(float(u1), float(u2), np.asarray(ddq, dtype=float), d.wind_force, d.ee_force)
         if self._limits is not None:
@@ -81,3 +90,6 @@ class PlantSimulation:
         self._last_inputs = inputs
         self.step += 1
         self._disturbance = self._disturbance_at(self.time)
+        state = self.state
+        self.end = end_of_step(state.base_pose[:2], (state.base_pose, state.base_twist, state.q, state.dq),
+                               (inputs.u1, inputs.u2, inputs.ddq), self.step, self.steps, self.dt)

@@ -79,6 +79,9 @@ IMPULSE = Topic('uam/impulse', 'uam_interfaces/msg/ImpulseRequest')
 # makes a run replayable from its bag (`uam run --replay`).
 IMPULSE_APPLIED = Topic('uam/impulse_applied', 'uam_interfaces/msg/ImpulseRequest',
                         ('start', 'duration', 'peak', 'direction', 'profile'))
+# How the run ended (uam_sim.termination), published by the plant once, stamped with the state
+# that ends it: the last step of the run, or the one where it failed.
+RUN_END = Topic('uam/run_end', 'uam_interfaces/msg/RunEnd', ('status', 'reason'))
 RUN_INFO = Topic('uam/run_info', 'std_msgs/msg/String')
 # The URDF of the plant (uam_sim.model.urdf), published once by the plant, transient local,
 # where robot_state_publisher users look for it.
@@ -88,7 +91,7 @@ ROBOT_DESCRIPTION = Topic('robot_description', 'std_msgs/msg/String')
 STEPPED = (STATE, DISTURBANCE, MEASURED, THRUST, JOINT_COMMAND, EE_REFERENCE, CLIK_STATUS)
 LOCK_STEPPED = (CLOCK, *STEPPED)
 # A message when something happens, any number per run.
-EVENTS = (IMPULSE, IMPULSE_APPLIED)
+EVENTS = (IMPULSE, IMPULSE_APPLIED, RUN_END)
 RECORDED = (*LOCK_STEPPED, *EVENTS)
 # Standard ROS 2 messages of a run, for the tools ROS users reach for (evo, Foxglove, RViz),
 # built by uam_sim/recording/standard.py: live by the standard_topics node (`uam run --standard`,

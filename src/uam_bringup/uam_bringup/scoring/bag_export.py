@@ -28,7 +28,7 @@ def write_bag(path: Path, topics: Topics, run_info: RunInfo) -> Path:
     # /clock has one message per state; each row: (stamp, name, topic, index in the topic's arrays)
     rows = [(int(step) * dt_ns, contract.CLOCK.bag_name, contract.CLOCK, i)
             for i, step in enumerate(topics[contract.STATE.name]['step'])]
-    for topic in contract.STEPPED:
+    for topic in (*contract.STEPPED, contract.RUN_END):
         table = topics.get(topic.name)
         for i, step in enumerate(table['step'] if table else ()):
             rows.append((int(step) * dt_ns, topic.bag_name, topic, i))
@@ -50,6 +50,8 @@ def write_bag(path: Path, topics: Topics, run_info: RunInfo) -> Path:
 
 
 def _field(value: Any) -> Any:
+    if isinstance(value, str):   # numpy's str_ too
+        return str(value)
     if isinstance(value, np.ndarray):
         return value.astype(np.uint8 if value.dtype == np.uint8 else np.float64)
     if isinstance(value, (np.bool_, bool)):

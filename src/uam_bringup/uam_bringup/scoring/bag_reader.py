@@ -33,9 +33,10 @@ from uam_sim import topics as contract
 from uam_sim.cdr import Codec, fields_in_store
 from uam_sim.disturbances.impulse import Impulse
 from uam_sim.params import DT
+from uam_sim.termination import ExitStatus, RunEnd
 
 REQUIRED = (contract.STATE, contract.EE_REFERENCE)
-DECODED = (*contract.STEPPED, contract.IMPULSE_APPLIED)   # the topics read into arrays
+DECODED = (*contract.STEPPED, contract.IMPULSE_APPLIED, contract.RUN_END)   # the topics read into arrays
 
 
 class BagError(Exception):
@@ -57,6 +58,12 @@ class Recording:
         return self.run_info.scenario.dt if self.run_info else DT
 
     @property
+    def end(self) -> RunEnd | None:
+        """How the run ended, as its plant published it (None: a bag that predates RunEnd, or cut
+        before the end)."""
+        return run_end(self.topics, self.dt)
+
+    @property
     def impulses(self) -> tuple[Impulse, ...]:
         """Every impulse of the run: the scenario's, then those the plant took while running."""
         scripted = self.run_info.scenario.impulses if self.run_info else ()
@@ -66,6 +73,19 @@ class Recording:
         fields = contract.IMPULSE_APPLIED.fields
         rows = zip(*(live[name].tolist() for name in fields))
         return scripted + tuple(Impulse(**dict(zip(fields, values))) for values in rows)
+
+
+def run_end(topics: Topics, dt: float) -> RunEnd | None:
+    """The RunEnd of a record (the in-process runner's or a bag's), None where it has none."""
+    table = topics.get(contract.RUN_END.name)
+    if not table or not len(table['step']):
+        return None
+    step = int(table['step'][-1])
+    try:
+        status = ExitStatus(str(table['status'][-1]))
+    except ValueError:
+        return None
+    return RunEnd(status, step, step * dt, str(table['reason'][-1]))
 
 
 def _mcap_file(path: Path) -> Path:
@@ -126,10 +146,14 @@ def read_recording(path: str | Path) -> Recording:
     if missing:
         raise BagError(f'{path}: no {" and no ".join(missing)} messages; it is not a recording of the uam graph')
     types = {topic: msgtype for topic, msgtype in channels.values() if topic is not None}
-    topics = _decode(store, raw, types, dt)
+    topics, damage = _decode(store, raw, types, dt)
+    problem = problem or damage
+    if not len(topics[contract.STATE.name]['step']):
+        raise BagError(f'{path}: {damage}, and nothing before it can be scored')
     recorded = len(topics[contract.STATE.name]['step'])
-    if problem is None and run_info is not None and recorded < run_info.scenario.steps + 1:
-        problem = f'{recorded - 1} of {run_info.scenario.steps} steps recorded'
+    end = run_end(topics, dt)
+    if problem is None and run_info is not None and recorded < (end.step if end else run_info.scenario.steps) + 1:
+        problem = f'{recorded - 1} of {end.step if end else run_info.scenario.steps} steps recorded'
     if problem is not None:
         problem = f'{problem}; scored up to t = {topics[contract.STATE.name]["step"][-1] * dt:.3f} s'
     return Recording(path, topics, run_info, problem, _sequence_damage(topics))
@@ -211,20 +235,30 @@ def _sequence_damage(topics: Topics) -> str | None:
 
 
 def _decode(store: Typestore, raw: dict[contract.Topic, list[tuple[int, bytes]]],
-            types: dict[contract.Topic, str], dt: float, batch: bool = True) -> Topics:
-    """Each topic's fields as arrays. A topic whose messages all have one layout (a run's do) is
-    read in one numpy call per topic (uam_sim.cdr); any other one message at a time by rosbags,
-    which `batch=False` asks for every topic (the test that both agree)."""
+            types: dict[contract.Topic, str], dt: float, batch: bool = True) -> tuple[Topics, str | None]:
+    """Each topic's fields as arrays, and where a message could not be decoded (None: nowhere);
+    every topic is then cut before that step, so what precedes the damage is scored as partial. A
+    topic whose messages all have one layout (a run's do) is read in one numpy call per topic
+    (uam_sim.cdr); any other one message at a time by rosbags, which `batch=False` asks for every
+    topic (the test that both agree)."""
     dt_ns = int(round(dt * 1e9))
     topics: Topics = {}
+    damage: tuple[int, str] | None = None   # (step, what)
     for topic, messages in raw.items():
         steps = np.array([int(round(timestamp / dt_ns)) for timestamp, _ in messages], dtype=int)
         data = [data for _, data in messages]
         fields = _decode_batch(store, data, types[topic]) if batch and data else None
         if fields is None or not set(topic.fields) <= fields.keys():
-            fields = _decode_each(store, data, types.get(topic, ''), topic.fields)
+            fields, decoded = _decode_each(store, data, types.get(topic, ''), topic.fields)
+            if decoded < len(data) and (damage is None or steps[decoded] < damage[0]):
+                damage = (int(steps[decoded]), f'a {topic.bag_name} message cannot be decoded')
+            steps = steps[:decoded]
         topics[topic.name] = {'step': steps, **{name: fields[name] for name in topic.fields}}
-    return topics
+    if damage is None:
+        return topics, None
+    cut, what = damage
+    return ({name: {field: values[table['step'] < cut] for field, values in table.items()}
+             for name, table in topics.items()}, f'{what} at t = {cut * dt:.3f} s')
 
 
 def _decode_batch(store: Typestore, messages: list[bytes], msgtype: str) -> dict[str, np.ndarray] | None:
@@ -237,14 +271,20 @@ def _decode_batch(store: Typestore, messages: list[bytes], msgtype: str) -> dict
 
 
 def _decode_each(store: Typestore, messages: list[bytes], msgtype: str, names: tuple[str, ...]
-                 ) -> dict[str, np.ndarray]:
+                 ) -> tuple[dict[str, np.ndarray], int]:
+    """The fields of the messages up to the first that cannot be decoded, and how many were."""
     columns: dict[str, list[Any]] = {name: [] for name in names}
+    decoded = 0
     for data in messages:
-        message = store.deserialize_cdr(data, msgtype)
+        try:
+            message = store.deserialize_cdr(data, msgtype)
+        except Exception:  # rosbags raises SerdeError, or whatever garbage makes its parser raise
+            break
         for name in names:
             # A bag of an older message definition lacks the fields added since: NaN.
             columns[name].append(getattr(message, name, np.nan))
-    return {name: np.array(values) for name, values in columns.items()}
+        decoded += 1
+    return {name: np.array(values) for name, values in columns.items()}, decoded
 
 
 def read_topics(path: str | Path) -> Topics:

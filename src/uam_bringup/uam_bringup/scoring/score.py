@@ -144,6 +144,8 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
                                                                        else '')
     elif recording.partial:
         status, verdict = 'partial', f'partial: {recording.partial}'
+    elif recording.end is not None and recording.end.status.failed:
+        status, verdict = 'failed', f'failed: {recording.end.line()}'
     elif events:
         status, verdict = 'failed', f'failed: arm singular from t = {events[0]["time"]:.3f} s'
     elif not np.all(np.isfinite(state['base_pose'])):

@@ -16,6 +16,9 @@ def _mm(x: float) -> str:
     return f'{x * 1e3:9.3f}'
 
 
+EVENTS_SHOWN = 10   # events a score table lists; a diverging run can have hundreds
+
+
 def score_table(score: Score) -> str:
     lines = [f'{score.bag}', f'  scenario {score.scenario}, {score.algorithm} CLIK, seed {score.seed}: '
              f'{score.verdict} ({score.duration:g} s scored)',
@@ -38,8 +41,10 @@ def score_table(score: Score) -> str:
         acted = [f'{kind} {v["steps"]} steps from {v["first"]:.3f} s' for kind, v in kinds.items() if v['steps']]
         if acted:
             lines.append(f'  joint limits ({where}): ' + ', '.join(acted))
-    for event in score.events:
+    for event in score.events[:EVENTS_SHOWN]:
         lines.append(f'  event: {event["event"]} at t = {event["time"]:.3f} s for {event["steps"]} steps')
+    if len(score.events) > EVENTS_SHOWN:
+        lines.append(f'  ... and {len(score.events) - EVENTS_SHOWN} more events (all of them in uam score --json)')
     return '\n'.join(lines)
 
 

@@ -6,7 +6,9 @@ integrate to k+1 and publish again; after the last state, end once its commands
 have arrived (they are not applied), so that every node has answered it. Nothing depends on arrival order or timing, so
 a run gives the same numbers however the processes are scheduled. A steady-clock
 watchdog ends the run, naming the missing topic, when the commands of a step do
-not come within `command_timeout_s`. Impulses come from the parameters, and a
+not come within `command_timeout_s`. The simulation decides where the run ends (uam_sim.termination):
+the state that ends it, its last or the one where it failed, goes out with a RunEnd on uam/run_end,
+is answered like any other, and the process exits with the status's exit code. Impulses come from the parameters, and a
 running simulation takes more on uam/impulse (uam_interfaces/ImpulseRequest); each one
 taken is published on uam/impulse_applied as it acts, so the bag holds it.
 Topics: uam_sim.topics; progress lines on stdout: uam_sim.progress.
@@ -42,11 +44,13 @@ from uam_sim.nodes.stamps import dt_nanoseconds, header_fields, stamp, time_fiel
 from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError, WindParams
 from uam_sim.simulation import PlantSample, PlantSimulation
+from uam_sim.termination import ExitStatus
 
 IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction')
 PROGRESS_EVERY = 250   # steps between progress events on stdout
 FOREIGN_CHECK_S = 0.5  # [s] wall time between looks for publishers that are not the graph's
 OUTPUTS = (contract.STATE, contract.CLOCK, contract.DISTURBANCE)
+EVENT_OUTPUTS = (contract.IMPULSE_APPLIED, contract.RUN_END)
 
 
 class PlantNode(Node):
@@ -81,7 +85,7 @@ class PlantNode(Node):
         self.subscribers = declare_subscriber_counts(self, OUTPUTS)
         self.simulation = PlantSimulation(params, wind, self.get_parameter('wind_seed').value, self._impulses(),
                                           PlantState.at_rest(initial.base_pose, initial.q),
-                                          (initial.u1, initial.u2), self.dt)
+                                          (initial.u1, initial.u2), self.dt, self.steps)
 
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in OUTPUTS}
@@ -90,8 +94,8 @@ class PlantNode(Node):
             message_class(topic), topic.name, lambda data, topic=topic: self._on_command(topic, data),
             GRAPH_QOS, raw=True) for topic in contract.PLANT_COMMANDS}
         self.create_subscription(message_class(contract.IMPULSE), contract.IMPULSE.name, self._on_impulse, GRAPH_QOS)
-        self.impulse_publisher = self.create_publisher(message_class(contract.IMPULSE_APPLIED),
-                                                       contract.IMPULSE_APPLIED.name, GRAPH_QOS)
+        self.event_publishers = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
+                                 for topic in EVENT_OUTPUTS}
         self.description_publisher = self.create_publisher(
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
         self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=urdf(params, wind)))
@@ -163,10 +167,14 @@ class PlantNode(Node):
             self.get_logger().error(f'{contract.IMPULSE.name} rejected: {error}')
             return
         self.simulation.impulses = self.simulation.impulses + (impulse,)
-        applied = fill(message_class(contract.IMPULSE_APPLIED)(), contract.values(contract.IMPULSE_APPLIED, impulse))
-        applied.header.stamp, applied.header.frame_id = stamp(self.simulation.step, self.dt_ns), WORLD
-        self.impulse_publisher.publish(applied)
+        self._publish_event(contract.IMPULSE_APPLIED, impulse)
         self.get_logger().info(f'impulse added at step {self.simulation.step}: {impulse}')
+
+    def _publish_event(self, topic: contract.Topic, source: object) -> None:
+        """An event message of `topic` from the attributes of `source`, stamped with the current step."""
+        message = fill(message_class(topic)(), contract.values(topic, source))
+        message.header.stamp, message.header.frame_id = stamp(self.simulation.step, self.dt_ns), WORLD
+        self.event_publishers[topic].publish(message)
 
     def _advance_if_ready(self) -> None:
         if not self.started or self.finished:
@@ -174,7 +182,7 @@ class PlantNode(Node):
         commands = self.commands.take()
         if commands is None:
             return
-        if self.simulation.step >= self.steps:
+        if self.simulation.end is not None:
             # The last state answered: the sensor, the PID and the CLIK have published their last
             # messages, which must happen before the plant's process ends if they share it.
             self.finished = True
@@ -184,12 +192,13 @@ class PlantNode(Node):
         self.simulation.advance(thrust['u1'], thrust['u2'], joint['ddq'])
         sample = self.simulation.sample()
         self._publish(sample)
-        if not np.all(np.isfinite(sample.state.base_pose)):
-            self.failure = f'plant state not finite at step {sample.step}'
         if sample.step % PROGRESS_EVERY == 0:
             print(progress.format_event(progress.Progress(sample.step, self.steps)), flush=True)
-        if sample.step >= self.steps:
-            print(progress.format_event(progress.Stepped(self.steps, time.monotonic() - self.started_at)), flush=True)
+        end = self.simulation.end
+        if end is not None:
+            self._publish_event(contract.RUN_END, end)
+            print(progress.format_event(progress.Ended(end.status, end.step, time.monotonic() - self.started_at,
+                                                       end.reason)), flush=True)
 
     def poll(self) -> bool:
         """True once the run is over (finished, failed, or a watchdog fired)."""
@@ -227,8 +236,11 @@ def _finish(node: PlantNode, interrupted: bool) -> int:
         # Stopped between its first and its last step: the run is incomplete, whoever asked.
         print(f'plant: stopped by a signal at step {node.simulation.step} of {node.steps}', file=sys.stderr)
         return 1
-    if not interrupted:
-        node.get_logger().info(f'finished {node.steps} steps ({node.steps * node.dt:g} s simulated)')
+    end = node.simulation.end
+    if not interrupted and end is not None:
+        log = node.get_logger().info if end.status is ExitStatus.COMPLETED else node.get_logger().error
+        log(f'run {end.line()}')
+        return end.status.exit_code
     return 0
 
 

@@ -4,8 +4,9 @@ Raw subscriptions hand over the serialized bytes, which go to the bag as they
 are (no deserialization). The bag timestamp of a message is its own stamp. The
 recorder checks that the stamps of every lock-stepped topic advance one step at a time
 and stops at the first gap, saying what was lost: it never goes on past a hole. Events
-(impulse requests, impulses applied) are recorded as they come. It stops by itself once
-it holds the whole run (`steps` steps), or on SIGINT/SIGTERM, and always closes the bag.
+(impulse requests, impulses applied, the run's end) are recorded as they come. It stops by itself
+once it holds the whole run: `steps` steps, or up to the step of the plant's RunEnd where the run
+ended earlier (uam_sim.termination); or on SIGINT/SIGTERM; and always closes the bag.
 
 With `live_port` > 0 it also serves what it records to Foxglove (uam_sim.recording.live): every
 `live_every`-th step, the URDF it relays from robot_description, and impulse requests from the
@@ -77,6 +78,8 @@ class RecorderNode(Node):
                              project_typestore(message_dir()), {'run_info': run_info} if run_info else {})
         if run_info:
             self.bag.write_run_info(run_info)
+        self.last_step = self.steps   # the run's last step: `steps`, or where its RunEnd says it ended
+        self.ended = False            # the RunEnd has arrived
         self._unfinished = sum(channel.stepped for channel in self.channels)   # stepped topics not yet whole
         self.live = self._start_live(self.bag.typestore)
         # Subscribed last, once the bag is open. No publisher sends before these readers are matched,
@@ -145,8 +148,10 @@ class RecorderNode(Node):
             channel.next_step = step + 1
         self.bag.write(channel.name, stamp, data)
         channel.count += 1
-        if channel.stepped and channel.count == self.steps + 1:
+        if channel.stepped and channel.next_step == self.last_step + 1:
             self._unfinished -= 1
+        elif channel.topic is contract.RUN_END:
+            self._end_at(stamp // self.dt_ns)
         topic = channel.topic
         if self.live and topic in live.FORWARDED and self.live.due(stamp // self.dt_ns):
             self.live.forward(topic, stamp, data)
@@ -156,9 +161,14 @@ class RecorderNode(Node):
             elif topic is contract.EE_REFERENCE:
                 self.live.reference(topic_codec(contract.EE_REFERENCE).decode(data)['position'])
 
+    def _end_at(self, step: int) -> None:
+        """The run ends at `step`: the stepped topics are whole once they hold steps 0 .. step."""
+        self.last_step, self.ended = step, True
+        self._unfinished = sum(channel.stepped and channel.next_step <= step for channel in self.channels)
+
     @property
     def complete(self) -> bool:
-        return self.steps > 0 and self._unfinished == 0
+        return (self.steps > 0 or self.ended) and self._unfinished == 0
 
     def destroy_node(self) -> None:
         # However the node ends, the bag is closed: metadata.yaml and the MCAP summary written.
