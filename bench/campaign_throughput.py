@@ -35,7 +35,7 @@ def main() -> None:
             start = time.perf_counter()
             client = connect(workers, None)
             up = time.perf_counter() - start
-            journal = Journal(Path(folder) / 'results', spec)
+            journal = Journal(Path(folder) / 'results', spec, runs)
             start = time.perf_counter()
             execute(runs, journal, client)
             wall = time.perf_counter() - start

@@ -3,6 +3,7 @@ external scheduler), and the statistics on rows with known answers."""
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import signal
@@ -22,9 +23,10 @@ from distributed import Client, LocalCluster
 from uam_bringup import controllers_table
 from uam_bringup.campaign import report, stats
 from uam_bringup.campaign.engine import SCHEDULER_CONFIG, execute
-from uam_bringup.campaign.results import CSV, JOURNAL, PARQUET, Journal, read_rows, write_tables
-from uam_bringup.campaign.spec import PlannedRun, plan, realization_seed, spec_from_mapping
+from uam_bringup.campaign.results import CSV, JOURNAL, LOCK, PARQUET, SPEC, TORN, Journal, read_rows, write_tables
+from uam_bringup.campaign.spec import PlannedRun, load_spec, plan, realization_seed, spec_from_mapping
 from uam_bringup.campaign.task import error_row, identity, run_one
+from uam_bringup.cli import main
 from uam_bringup.runner import run_scenario
 from uam_bringup.scenario import load_scenario
 from uam_bringup.scoring.score import score_recording
@@ -95,6 +97,7 @@ def test_a_run_is_reproduced_alone_by_its_command():
     ({'scenarios': []}, 'scenarios: name at least one scenario'),
     ({'compare': [['fig08_vel', 'fig09_vel_3dof']]}, "compare: 'fig09_vel_3dof' is not one of the scenarios"),
     ({'grid': {'trajectory.t_path': [1.0]}}, 'points[0].trajectory.t_path: also a grid key'),
+    ({'scenarios': ['fig12_acc', 'fig12_acc'], 'compare': []}, "scenarios: 'fig12_acc' is listed 2 times"),
 ])
 def test_bad_specs_name_the_key(change, message):
     with pytest.raises(ParameterError) as error:
@@ -131,15 +134,16 @@ def test_bad_command_lines_give_one_line_and_start_nothing(tmp_path):
 def test_a_torn_last_line_is_a_run_not_done(tmp_path):
     spec = spec_from_mapping(small_spec())
     runs = plan(spec, files('fig08_vel', 'fig12_acc'))
-    journal = Journal(tmp_path, spec)
+    journal = Journal(tmp_path, spec, runs)
     journal.append(error_row(runs[0], 'first'))
     journal.append(error_row(runs[1], 'second'))
     journal.close()
     with open(tmp_path / JOURNAL, 'a') as handle:
         handle.write('{"run_id": "fig08_vel/0/2", "sta')
     assert [row['run_id'] for row in read_rows(tmp_path)] == [runs[0].run_id, runs[1].run_id]
+    other = spec_from_mapping(small_spec(realizations=4))
     with pytest.raises(ParameterError, match='holds the results of another spec'):
-        Journal(tmp_path, spec_from_mapping(small_spec(realizations=4)))
+        Journal(tmp_path, other, plan(other, files('fig08_vel', 'fig12_acc')))
 
 
 def test_a_point_that_sets_a_mapping_goes_to_both_tables(tmp_path):
@@ -150,6 +154,150 @@ def test_a_point_that_sets_a_mapping_goes_to_both_tables(tmp_path):
     assert pq.read_table(tmp_path / PARQUET).column('set.plant.joint_limits').to_pylist()[0] == limits
     text = (tmp_path / CSV).read_text()
     assert 'trace' not in text.splitlines()[0] and json.dumps(limits).replace('"', '""') in text
+
+
+def journal_of(folder: Path, spec_mapping: dict | None = None, scenario_files: dict[str, Path] | None = None):
+    """A Journal on `folder` for a spec (small_spec() unless told) and its planned runs."""
+    spec = spec_from_mapping(spec_mapping or small_spec())
+    runs = plan(spec, scenario_files or files(*spec.scenarios))
+    return Journal(folder, spec, runs), runs
+
+
+def test_a_torn_last_line_is_set_aside_before_the_next_row(tmp_path):
+    journal, runs = journal_of(tmp_path)
+    journal.append(error_row(runs[0], 'first'))
+    journal.close()
+    fragment = '{"run_id": "fig08_vel/0/2", "sta'
+    with open(tmp_path / JOURNAL, 'a') as handle:   # what a full disk leaves mid-write
+        handle.write(fragment)
+    journal, _ = journal_of(tmp_path)
+    journal.append(error_row(runs[1], 'second'))
+    journal.close()
+    assert (tmp_path / TORN).read_text() == fragment + '\n'
+    assert [row['run_id'] for row in read_rows(tmp_path)] == [runs[0].run_id, runs[1].run_id]
+    # A whole row that lost only its newline is kept, and the folder stays usable.
+    with open(tmp_path / JOURNAL, 'a') as handle:
+        handle.write(json.dumps(error_row(runs[2], 'third')))
+    journal, _ = journal_of(tmp_path)
+    journal.append(error_row(runs[3], 'fourth'))
+    journal.close()
+    assert [row['run_id'] for row in read_rows(tmp_path)] == [run.run_id for run in runs[:4]]
+    assert (tmp_path / TORN).read_text() == fragment + '\n'
+
+
+@pytest.mark.parametrize('content', [b'', b'\x00\x00\x00', b'name: [unclosed'])
+def test_an_empty_or_unreadable_spec_file_is_written_again(tmp_path, content):
+    (tmp_path / SPEC).write_bytes(content)   # an older campaign's write on a full disk
+    journal, runs = journal_of(tmp_path)
+    journal.append(error_row(runs[0], 'first'))
+    journal.close()
+    assert load_spec(tmp_path / SPEC) == spec_from_mapping(small_spec())
+    # With runs in the journal the spec cannot be guessed: refused, naming the file.
+    (tmp_path / SPEC).write_bytes(content)
+    with pytest.raises(ParameterError, match=f'{SPEC} is empty or unreadable but {JOURNAL} holds runs'):
+        journal_of(tmp_path)
+
+
+def test_the_spec_file_is_written_whole_or_not_at_all(tmp_path, monkeypatch):
+    real_write = os.write
+
+    def full_disk(fd: int, data: bytes) -> int:
+        # A real full disk cannot be had in a test: the write stores a part, then fails as one would.
+        if os.readlink(f'/proc/self/fd/{fd}').endswith(SPEC + '.tmp'):
+            real_write(fd, data[:10])
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+        return real_write(fd, data)
+    monkeypatch.setattr(os, 'write', full_disk)
+    with pytest.raises(ParameterError, match='cannot write .*No space left on device'):
+        journal_of(tmp_path / 'out')
+    assert sorted(path.name for path in (tmp_path / 'out').iterdir()) == [LOCK]
+    monkeypatch.undo()
+    journal, _ = journal_of(tmp_path / 'out')   # the folder is usable: not "another spec"
+    journal.close()
+    assert load_spec(tmp_path / 'out' / SPEC) == spec_from_mapping(small_spec())
+
+
+@pytest.mark.parametrize('line', ['{"foo": 1}', '[1, 2]', '{"run_id": "fig08_vel/0/0"}', '"text"',
+                                  '{"run_id": 5, "status": "completed"}', '{"run_id": "a", "status": null}'])
+def test_a_row_of_the_wrong_shape_is_named(capsys, tmp_path, monkeypatch, line):
+    journal, runs = journal_of(tmp_path)
+    journal.append(error_row(runs[0], 'first'))
+    journal.close()
+    with open(tmp_path / JOURNAL, 'a') as handle:
+        handle.write(line + '\n')
+    with pytest.raises(ParameterError, match=f'{JOURNAL}:2: not a journal row'):
+        journal_of(tmp_path)
+    monkeypatch.setenv('UAM_ROOT', str(ROOT))
+    assert main(['campaign', 'report', str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count('\n') == 1 and f'{JOURNAL}:2: not a journal row' in err and 'Traceback' not in err, err
+
+
+def test_a_second_campaign_on_the_same_folder_is_refused_at_once(tmp_path):
+    spec = write_spec(tmp_path, small_spec())
+    out = tmp_path / 'out'
+    holder = subprocess.Popen(   # another process holding the folder, as a running campaign does
+        [sys.executable, '-c', 'import sys, time; sys.path.insert(0, sys.argv[1]); import test_campaign as t; '
+         'journal, _ = t.journal_of(t.Path(sys.argv[2])); print("held", flush=True); time.sleep(120)',
+         str(Path(__file__).parent), str(out)], cwd=ROOT, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline() == 'held\n'
+        start = time.monotonic()
+        result = uam('campaign', str(spec), '--out', str(out), '--workers', '1', timeout=120)
+        assert result.returncode == 2 and result.stderr.count('\n') == 1, result.stderr
+        assert f'--out: {out} is in use by another `uam campaign` (pid {holder.pid})' in result.stderr
+        assert 'workers at' not in result.stdout and time.monotonic() - start < 30   # no cluster started
+        with pytest.raises(ParameterError, match='is in use by another `uam campaign`'):
+            journal_of(out)
+    finally:
+        holder.kill()
+        holder.wait(timeout=30)
+    journal, _ = journal_of(out)   # the lock ends with its process, however it ends
+    journal.close()
+
+
+def test_a_scenario_edited_between_stop_and_resume_is_refused(tmp_path):
+    scenario = tmp_path / 'fig12_acc.yaml'
+    text = (SCENARIOS / 'fig12_acc.yaml').read_text()
+    scenario.write_text(text)
+    spec = small_spec(scenarios=['fig12_acc'], compare=[])
+    journal, _ = journal_of(tmp_path / 'out', spec, {'fig12_acc': scenario})
+    journal.close()
+    scenario.write_text('# a comment changes nothing\n' + text)
+    journal, _ = journal_of(tmp_path / 'out', spec, {'fig12_acc': scenario})
+    journal.close()
+    scenario.write_text(text + 'seed: 7\n')
+    with pytest.raises(ParameterError, match=r'the scenario fig12_acc changed since this campaign started'):
+        journal_of(tmp_path / 'out', spec, {'fig12_acc': scenario})
+
+
+def test_a_full_disk_stops_the_campaign_in_one_line_and_keeps_every_row(capsys, tmp_path, monkeypatch):
+    spec = write_spec(tmp_path, small_spec(realizations=2))
+    out = tmp_path / 'out'
+    real_write, rows_written = os.write, []
+
+    def full_disk(fd: int, data: bytes) -> int:
+        # A real full disk cannot be had in a test: after two rows the journal's write stores
+        # part of the third row, then fails with ENOSPC, as a filling disk does.
+        if os.readlink(f'/proc/self/fd/{fd}').endswith(JOURNAL):
+            if len(rows_written) == 2:
+                real_write(fd, data[:25])
+                raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+            rows_written.append(data)
+        return real_write(fd, data)
+    monkeypatch.setattr(os, 'write', full_disk)
+    monkeypatch.setenv('UAM_ROOT', str(ROOT))
+    assert main(['campaign', str(spec), '--out', str(out), '--workers', '1']) == 1
+    err = capsys.readouterr().err
+    stopped = [line for line in err.splitlines() if 'No space left on device' in line]
+    assert len(stopped) == 1 and 'Traceback' not in err, err
+    assert (f'stopped, cannot write {out / JOURNAL} (No space left on device, errno 28); 2 of 4 runs done, '
+            f'kept in {out}; the same command resumes once there is space') in stopped[0]
+    assert len(read_rows(out)) == 2
+    monkeypatch.setattr(os, 'write', real_write)   # space again
+    assert main(['campaign', str(spec), '--out', str(out), '--workers', '1']) == 0
+    ids = [json.loads(line)['run_id'] for line in (out / JOURNAL).read_text().splitlines()]
+    assert len(ids) == len(set(ids)) == 4 and (out / TORN).exists()
 
 
 def test_a_killed_campaign_resumes_with_the_missing_runs_only(tmp_path):
@@ -200,7 +348,7 @@ def test_a_worker_that_dies_costs_that_run_only(tmp_path, local_client):
     cloudpickle.register_pickle_by_value(sys.modules[__name__])
     spec = spec_from_mapping(small_spec(realizations=2))
     runs = plan(spec, files('fig08_vel', 'fig12_acc'))
-    journal = Journal(tmp_path / 'out', spec)
+    journal = Journal(tmp_path / 'out', spec, runs)
     marker = tmp_path / 'died'
     always = runs[3].run_id
     ran = execute(runs, journal, local_client, task=lambda run: dies_once(run, marker, always))

@@ -20,7 +20,7 @@ import dataclasses
 from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
-from uam_sim.params import ParameterError, check_number
+from uam_sim.params import ParameterError, check_number, quoted
 
 if TYPE_CHECKING:
     from uam_bringup.scoring.score import Score
@@ -48,7 +48,7 @@ class Claim:
     def __post_init__(self) -> None:
         for key in ('text', 'note'):
             if not isinstance(getattr(self, key), str):
-                raise ParameterError(f'claim.{key}: expected text, got {getattr(self, key)!r}')
+                raise ParameterError(f'claim.{key}: expected text, got {quoted(getattr(self, key))}')
         _optional('claim.max_error', self.max_error, 0.0, 10.0)
         _optional('claim.min_fraction_under', self.min_fraction_under, 0.0, 1.0)
         _optional('claim.min_error', self.min_error, 0.0, 10.0)
@@ -56,7 +56,7 @@ class Claim:
         check_number('claim.settling_slack', self.settling_slack, 1.0, 100.0)
         for key in ('larger_than', 'compare_with'):
             if getattr(self, key) is not None and not isinstance(getattr(self, key), str):
-                raise ParameterError(f'claim.{key}: expected a scenario name, got {getattr(self, key)!r}')
+                raise ParameterError(f'claim.{key}: expected a scenario name, got {quoted(getattr(self, key))}')
 
 
 def _mm(x: float) -> str:

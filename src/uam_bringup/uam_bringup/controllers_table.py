@@ -139,8 +139,8 @@ def run_controllers(realizations: int, workers: int | None, scheduler: str | Non
                     scenario_path: Callable[[str], Path], root: Path) -> int:
     planned = {(links, kind): (spec, plan(spec, {name: scenario_path(name) for name in spec.scenarios}))
                for links in (2, 3) for kind, spec in specs(links, realizations, scenario_path).items()}
-    for spec, _ in planned.values():
-        check_folder(campaign_folder(root, spec), spec)
+    for spec, runs in planned.values():
+        check_folder(campaign_folder(root, spec), spec, runs)
     rows: dict[str, list[Row]] = {}
     client = connect(workers, scheduler)
     try:

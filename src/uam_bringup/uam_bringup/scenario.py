@@ -41,7 +41,9 @@ from uam_sim.params import (
     WindParams,
     check_number,
     from_mapping,
+    quoted,
 )
+from uam_sim.yaml_loading import load_yaml
 
 
 @dataclasses.dataclass(frozen=True)
@@ -83,10 +85,13 @@ class Scenario:
     def __post_init__(self) -> None:
         # The name becomes a directory name under bags/: letters, digits, '_', '-', '.', no path.
         if not isinstance(self.name, str) or not NAME.fullmatch(self.name) or self.name.strip('.') == '':
-            raise ParameterError(f'name: {self.name!r} must be letters, digits, _ - . (it names the bag directory)')
+            raise ParameterError(f'name: {quoted(self.name)} must be letters, digits, _ - . '
+                                 '(it names the bag directory)')
+        if not isinstance(self.description, str):
+            raise ParameterError(f'description: expected text, got {quoted(self.description)}')
         object.__setattr__(self, 'impulses', impulses_from_list(self.impulses))
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise ParameterError(f'seed: expected an integer >= 0, got {self.seed!r}')
+            raise ParameterError(f'seed: expected an integer >= 0, got {quoted(self.seed)}')
         check_number('dt', self.dt, *DT_RANGE)
         if self.steps > MAX_STEPS:
             raise ParameterError(f'trajectory.t_path + trajectory.t_post over dt: {self.duration:g} s / {self.dt:g} s '
@@ -123,11 +128,11 @@ def apply_overrides(data: Mapping[str, Any], overrides: Iterable[str]) -> dict[s
     for item in overrides:
         key, sep, raw = item.partition('=')
         if not sep or not key:
-            raise ParameterError(f"override {item!r}: expected key=value, e.g. clik.kp=50")
+            raise ParameterError(f"override {quoted(item)}: expected key=value, e.g. clik.kp=50")
         try:
-            value = yaml.load(raw, Loader=Yaml12Loader)
+            value = load_yaml(raw, f'override {quoted(item)}: the value')
         except yaml.YAMLError as error:
-            raise ParameterError(f"override {item!r}: the value is not YAML ({_first_line(error)})") from None
+            raise ParameterError(f"override {quoted(item)}: the value is not YAML ({_first_line(error)})") from None
         node: Any = result
         parts = key.split('.')
         for part in parts[:-1]:
@@ -141,9 +146,9 @@ def apply_overrides(data: Mapping[str, Any], overrides: Iterable[str]) -> dict[s
 
 def _index(node: list[Any], part: str, item: str) -> int:
     if not node:
-        raise ParameterError(f'override {item!r}: the list is empty; set the whole list instead')
+        raise ParameterError(f'override {quoted(item)}: the list is empty; set the whole list instead')
     if not part.isdigit() or int(part) >= len(node):
-        raise ParameterError(f'override {item!r}: {part} is not an index of a list of {len(node)}; '
+        raise ParameterError(f'override {quoted(item)}: {part} is not an index of a list of {len(node)}; '
                              f'allowed 0 to {len(node) - 1}')
     return int(part)
 
@@ -152,14 +157,13 @@ def _child(node: Any, part: str, item: str) -> Any:
     """The section or list element `part` of `node`; a missing section is made."""
     child = node[_index(node, part, item)] if isinstance(node, list) else node.setdefault(part, {})
     if not isinstance(child, (dict, list)):
-        raise ParameterError(f'override {item!r}: {part} is not a section')
+        raise ParameterError(f'override {quoted(item)}: {part} is not a section')
     return child
 
 
 def load_scenario_data(path: str | Path) -> dict[str, Any]:
     try:
-        with open(path, encoding='utf-8') as handle:
-            data = yaml.load(handle, Loader=Yaml12Loader)
+        data = load_yaml(Path(path))
     except (OSError, UnicodeDecodeError) as error:
         raise ParameterError(f'{path}: cannot be read as a scenario file ({type(error).__name__}: {error})') from None
     except yaml.YAMLError as error:
@@ -171,21 +175,6 @@ def load_scenario_data(path: str | Path) -> dict[str, Any]:
 
 def _first_line(error: Exception) -> str:
     return ' '.join(str(error).split())
-
-
-class Yaml12Loader(yaml.SafeLoader):
-    """PyYAML's safe loader with YAML 1.2's floats: `1e-4` is a number, as in YAML 1.2 and as a
-    user means it (YAML 1.1, PyYAML's default, wants a dot and reads `1e-4` as text)."""
-
-
-Yaml12Loader.add_implicit_resolver(
-    'tag:yaml.org,2002:float',
-    re.compile(r'''^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
-                   |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
-                   |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-                   |[-+]?\.(?:inf|Inf|INF)
-                   |\.(?:nan|NaN|NAN))$''', re.X),
-    list('-+0123456789.'))
 
 
 def load_scenario(path: str | Path, overrides: Iterable[str] = (), seed: int | None = None) -> Scenario:

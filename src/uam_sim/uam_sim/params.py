@@ -10,12 +10,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import reprlib
 import typing
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, TypeVar
-
-import yaml
 
 KNOTS_TO_MPS = 0.514444
 DT = 1e-3                 # [s] the time step: 1 kHz of simulated time
@@ -26,10 +25,28 @@ class ParameterError(ValueError):
     """A parameter value outside its allowed range; the message names the key."""
 
 
+QUOTE_LIMIT = 80
+_QUOTE = reprlib.Repr()
+_QUOTE.maxstring = _QUOTE.maxother = QUOTE_LIMIT
+_QUOTE.maxlist = _QUOTE.maxtuple = _QUOTE.maxset = 10
+_QUOTE.maxdict, _QUOTE.maxlevel = 6, 4
+
+
+def quoted(value: Any, limit: int = QUOTE_LIMIT) -> str:
+    """The repr of a user's value for an error message: at most `limit` characters and '...'.
+    reprlib looks at a few elements only: the full repr of a YAML alias bomb is gigabytes."""
+    return shortened(_QUOTE.repr(value), limit)
+
+
+def shortened(text: str, limit: int = QUOTE_LIMIT) -> str:
+    """A user's text (a key, a line) in an error message: its first `limit` characters and '...'."""
+    return text if len(text) <= limit else text[:limit] + '...'
+
+
 def check_number(key: str, value: Any, low: float | None = None, high: float | None = None,
                   low_open: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ParameterError(f'{key}: expected a number, got {value!r}')
+        raise ParameterError(f'{key}: expected a number, got {quoted(value)}')
     value = float(value)
     if not math.isfinite(value):
         raise ParameterError(f'{key}: must be finite, got {value}')
@@ -48,7 +65,7 @@ def positive(key: str, value: Any) -> float:
 
 def vector(key: str, value: Any, length: int | None = None) -> tuple[float, ...]:
     if isinstance(value, (str, bytes)) or not hasattr(value, '__len__'):
-        raise ParameterError(f'{key}: expected a list of numbers, got {value!r}')
+        raise ParameterError(f'{key}: expected a list of numbers, got {quoted(value)}')
     if length is not None and len(value) != length:
         raise ParameterError(f'{key}: expected {length} values, got {len(value)}')
     return tuple(check_number(f'{key}[{i}]', v) for i, v in enumerate(value))
@@ -79,7 +96,7 @@ class ArmParams:
 
     def __post_init__(self) -> None:
         if not hasattr(self.masses, '__len__') or len(self.masses) < 1:
-            raise ParameterError(f'arm.masses: need at least one link, got {self.masses!r}')
+            raise ParameterError(f'arm.masses: need at least one link, got {quoted(self.masses)}')
         n = len(self.masses)
         for name in ('masses', 'inertias', 'lengths'):
             values = vector(f'arm.{name}', getattr(self, name), n)
@@ -100,7 +117,7 @@ class ArmParams:
                 com_distance: float | None = None) -> ArmParams:
         """n identical links; the CoG at mid-length unless told (the paper's a_i = l_i / 2)."""
         if not isinstance(n, int) or n < 1:
-            raise ParameterError(f'arm.n: need an integer >= 1, got {n!r}')
+            raise ParameterError(f'arm.n: need an integer >= 1, got {quoted(n)}')
         a = length / 2 if com_distance is None else com_distance
         return cls((mass,) * n, (inertia,) * n, (length,) * n, (a,) * n)
 
@@ -116,7 +133,7 @@ def _magnitudes(key: str, value: Any, n: int) -> tuple[float, ...]:
     """n limits > 0 (inf: none) from a list of n entries or one entry for every joint."""
     entries = (value,) * n if value is None or isinstance(value, (int, float)) else value
     if isinstance(entries, (str, bytes)) or not hasattr(entries, '__len__') or len(entries) != n:
-        raise ParameterError(f'{key}: expected {n} values (one per joint) or one for every joint, got {value!r}')
+        raise ParameterError(f'{key}: expected {n} values (one per joint) or one for every joint, got {quoted(value)}')
     limits = tuple(_bound(f'{key}[{i}]', v, math.inf) for i, v in enumerate(entries))
     for i, v in enumerate(limits):
         if v != math.inf:
@@ -128,18 +145,18 @@ def _intervals(key: str, value: Any, n: int) -> tuple[tuple[float, float], ...]:
     """n (lower, upper) pairs from n pairs, one pair for every joint, or the 2n numbers of a
     ROS parameter (which cannot nest lists); a null pair or bound is no limit."""
     if value is None or isinstance(value, (str, bytes)) or not hasattr(value, '__len__'):
-        raise ParameterError(f'{key}: expected {n} pairs [lower, upper] or one for every joint, got {value!r}')
+        raise ParameterError(f'{key}: expected {n} pairs [lower, upper] or one for every joint, got {quoted(value)}')
     flat = all(v is None or isinstance(v, (int, float)) for v in value)
     if flat and len(value) in (2, 2 * n):
         pairs = [value[i:i + 2] for i in range(0, len(value), 2)] * (n if len(value) == 2 else 1)
     elif not flat and len(value) == n:
         pairs = [(None, None) if pair is None else pair for pair in value]
     else:
-        raise ParameterError(f'{key}: expected {n} pairs [lower, upper] or one for every joint, got {value!r}')
+        raise ParameterError(f'{key}: expected {n} pairs [lower, upper] or one for every joint, got {quoted(value)}')
     intervals = []
     for i, pair in enumerate(pairs):
         if isinstance(pair, (str, bytes)) or not hasattr(pair, '__len__') or len(pair) != 2:
-            raise ParameterError(f'{key}[{i}]: expected [lower, upper], got {pair!r}')
+            raise ParameterError(f'{key}[{i}]: expected [lower, upper], got {quoted(pair)}')
         low, high = _bound(f'{key}[{i}][0]', pair[0], -math.inf), _bound(f'{key}[{i}][1]', pair[1], math.inf)
         if not low < high:
             raise ParameterError(f'{key}[{i}]: the lower limit {low:g} must be below the upper one {high:g}')
@@ -190,7 +207,7 @@ class UamParams:
     def __post_init__(self) -> None:
         object.__setattr__(self, 'gravity', check_number('gravity', self.gravity, 0.0, 100.0))
         if not isinstance(self.joint_limits, JointLimits):
-            raise ParameterError(f'plant.joint_limits: expected a mapping, got {self.joint_limits!r}')
+            raise ParameterError(f'plant.joint_limits: expected a mapping, got {quoted(self.joint_limits)}')
         object.__setattr__(self, 'joint_limits', self.joint_limits.sized(self.arm.n))
 
     @property
@@ -217,9 +234,9 @@ class WindParams:
 
     def __post_init__(self) -> None:
         if not isinstance(self.enabled, bool):
-            raise ParameterError(f'wind.enabled: expected true or false, got {self.enabled!r}')
+            raise ParameterError(f'wind.enabled: expected true or false, got {quoted(self.enabled)}')
         if isinstance(self.n_sines, bool) or not isinstance(self.n_sines, int) or not 1 <= self.n_sines <= 10000:
-            raise ParameterError(f'wind.n_sines: {self.n_sines!r} is outside the allowed range [1, 10000]')
+            raise ParameterError(f'wind.n_sines: {quoted(self.n_sines)} is outside the allowed range [1, 10000]')
         positive('wind.omega_min', self.omega_min)
         check_number('wind.omega_max', self.omega_max, self.omega_min, None, low_open=True)
         positive('wind.altitude', self.altitude)
@@ -243,7 +260,7 @@ class NoiseParams:
 
     def __post_init__(self) -> None:
         if not isinstance(self.enabled, bool):
-            raise ParameterError(f'noise.enabled: expected true or false, got {self.enabled!r}')
+            raise ParameterError(f'noise.enabled: expected true or false, got {quoted(self.enabled)}')
         for key in ('position', 'velocity', 'angle', 'angular_rate'):
             check_number(f'noise.{key}', getattr(self, key), 0.0, 10.0)
 
@@ -267,7 +284,7 @@ class ModelErrorParams:
 
     def __post_init__(self) -> None:
         if self.mode not in self.MODES:
-            raise ParameterError(f"model_error.mode: {self.mode!r} is not one of {', '.join(self.MODES)}")
+            raise ParameterError(f"model_error.mode: {quoted(self.mode)} is not one of {', '.join(self.MODES)}")
         for key in ('uav_mass', 'link_mass', 'uav_inertia', 'link_inertia'):
             check_number(f'model_error.{key}', getattr(self, key), 0.0, 0.9)
 
@@ -298,12 +315,12 @@ def from_mapping(cls: type[T], data: Mapping[str, Any] | None, prefix: str = '')
     """Build the dataclass `cls` from a mapping, naming any unknown key with the allowed ones."""
     data = {} if data is None else data
     if not isinstance(data, Mapping):
-        raise ParameterError(f'{prefix or cls.__name__}: expected a mapping, got {data!r}')
+        raise ParameterError(f'{prefix or cls.__name__}: expected a mapping, got {quoted(data)}')
     fields = [f.name for f in dataclasses.fields(cls)]  # type: ignore[arg-type]
     unknown = sorted(set(data) - set(fields), key=str)
     if unknown:
         where = f'{prefix}.' if prefix else ''
-        raise ParameterError(f"unknown key {where}{unknown[0]}; allowed: {', '.join(fields)}")
+        raise ParameterError(f"unknown key {where}{shortened(str(unknown[0]))}; allowed: {', '.join(fields)}")
     sections = nested_sections(cls)
     kwargs = {}
     for name, value in data.items():
@@ -360,6 +377,6 @@ class PlantConfig:
 
 def load_plant_config(path: str | Path) -> PlantConfig:
     """Read a YAML file with the sections plant, wind, noise, model_error (all optional)."""
-    with open(path) as handle:
-        data = yaml.safe_load(handle)
-    return from_mapping(PlantConfig, data)
+    # Imported here: the loader's module raises this module's ParameterError (a cycle at import).
+    from uam_sim.yaml_loading import load_yaml
+    return from_mapping(PlantConfig, load_yaml(Path(path)))

@@ -13,7 +13,7 @@ from distributed import Client
 
 from uam_bringup.campaign import report
 from uam_bringup.campaign.engine import ClusterLost, connect, disconnect, execute
-from uam_bringup.campaign.results import SPEC, Journal, check_folder, load_rows, write_tables
+from uam_bringup.campaign.results import SPEC, Journal, JournalError, check_folder, load_rows, write_tables
 from uam_bringup.campaign.spec import CampaignSpec, PlannedRun, load_spec, plan
 from uam_bringup.campaign.task import Row
 from uam_bringup.report import write_section
@@ -29,7 +29,7 @@ def run_campaign(spec_path: Path, out: Path | None, workers: int | None, schedul
         raise ParameterError(f'--graph-sample: expected 0 to {len(runs)} runs (the campaign has {len(runs)}), '
                              f'got {graph_sample}')
     folder = out or campaign_folder(root, spec)
-    check_folder(folder, spec)
+    check_folder(folder, spec, runs)   # before the cluster starts: refused at once
     client = connect(workers, scheduler)
     try:
         rows = run_spec(spec, runs, folder, client)
@@ -49,20 +49,25 @@ def campaign_folder(root: Path, spec: CampaignSpec) -> Path:
 
 def run_spec(spec: CampaignSpec, runs: list[PlannedRun], folder: Path, client: Client) -> list[Row] | None:
     """The planned runs of `spec` on the client's workers, journaled in `folder` (resuming what is
-    there): every row, or None when the cluster was lost (the finished rows are kept)."""
+    there): every row, or None when the cluster was lost or a row could not be written (the
+    finished rows are kept)."""
     start = time.monotonic()
-    journal = Journal(folder, spec)
+    journal = Journal(folder, spec, runs)
     print(f'uam campaign: {spec.name}, {len(runs)} runs ({len(journal.done)} done already) into {folder}', flush=True)
+    stopped = ''
     try:
         info = client.scheduler_info()
         print(f'uam campaign: {len(info["workers"])} workers at {info["address"]}', flush=True)
         ran = execute(runs, journal, client)
-    except ClusterLost as lost:
-        print(f'uam campaign: stopped, {lost}; {len(journal.done)} of {len(runs)} runs done, kept in {folder}; '
-              'the same command resumes', file=sys.stderr)
-        return None
+    except (ClusterLost, JournalError) as error:
+        stopped = f'uam campaign: stopped, {error}; {len(journal.done)} of {len(runs)} runs done, kept in {folder}; '
+        stopped += 'the same command resumes' + (' once there is space' if isinstance(error, JournalError) else '')
     finally:
-        journal.close()
+        tables = journal.close()
+    if stopped or tables:   # one line, even when a full disk stops both the journal and the tables
+        print('; '.join(filter(None, [stopped, tables])) if stopped else f'uam campaign: {tables}', file=sys.stderr)
+    if stopped:
+        return None
     errors = sum(row['status'] == 'error' for row in journal.rows)
     print(f'uam campaign: {ran} runs in {time.monotonic() - start:.1f} s '
           f'({60 * ran / max(time.monotonic() - start, 1e-9):.0f} runs/min); {len(journal.rows)} of {len(runs)} '

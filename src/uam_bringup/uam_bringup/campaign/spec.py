@@ -24,6 +24,7 @@ streams, so two algorithms or two gains are compared on the same draws (paired),
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import itertools
 import json
 import math
@@ -34,15 +35,9 @@ from typing import Any
 import numpy as np
 import yaml
 
-from uam_bringup.scenario import (
-    NAME,
-    Scenario,
-    Yaml12Loader,
-    apply_overrides,
-    load_scenario_data,
-    scenario_from_mapping,
-)
-from uam_sim.params import ParameterError, check_number, from_mapping
+from uam_bringup.scenario import NAME, Scenario, apply_overrides, load_scenario_data, scenario_from_mapping
+from uam_sim.params import ParameterError, check_number, from_mapping, quoted, shortened
+from uam_sim.yaml_loading import load_yaml
 
 MAX_REALIZATIONS = 100_000
 MAX_RUNS = 1_000_000
@@ -57,8 +52,16 @@ def realization_seed(campaign_seed: int, realization: int) -> int:
 
 def override(key: str, value: Any) -> str:
     """`key=value` in `--set` syntax, read back by the scenario loader as `value`."""
-    text = value if isinstance(value, str) and yaml.load(value, Loader=Yaml12Loader) == value else json.dumps(value)
+    text = value if isinstance(value, str) and _reads_back(value) else json.dumps(value)
     return f'{key}={text}'
+
+
+def _reads_back(text: str) -> bool:
+    """Whether `text` as a `--set` value is read as this very text (not as a number, a list...)."""
+    try:
+        return bool(load_yaml(text) == text)
+    except (yaml.YAMLError, ParameterError):
+        return False
 
 
 @dataclasses.dataclass(frozen=True)
@@ -74,7 +77,7 @@ class Bisection:
 
     def __post_init__(self) -> None:
         if not isinstance(self.key, str) or not self.key:
-            raise ParameterError(f'bisect.key: expected a scenario key, e.g. impulses.0.peak, got {self.key!r}')
+            raise ParameterError(f'bisect.key: expected a scenario key, e.g. impulses.0.peak, got {quoted(self.key)}')
         check_number('bisect.low', self.low)
         check_number('bisect.high', self.high, low=float(self.low), low_open=True)
         check_number('bisect.tolerance', self.tolerance, low=0.0, high=self.high - self.low, low_open=True)
@@ -97,6 +100,7 @@ class PlannedRun:
     data: Mapping[str, Any]         # the scenario mapping, overrides and seed applied
     trace_every: float
     bisection: Bisection | None = None
+    scenario_sha256: str = ''       # of the base scenario's mapping: a resume must find the same
 
     @property
     def command(self) -> str:
@@ -123,23 +127,31 @@ class CampaignSpec:
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not NAME.fullmatch(self.name) or self.name.strip('.') == '':
-            raise ParameterError(f'name: {self.name!r} must be letters, digits, _ - . (it names the results folder)')
+            raise ParameterError(f'name: {quoted(self.name)} must be letters, digits, _ - . '
+                                 '(it names the results folder)')
         if not self.scenarios:
             raise ParameterError('scenarios: name at least one scenario')
+        twice = [name for name in dict.fromkeys(self.scenarios) if self.scenarios.count(name) > 1]
+        if twice:   # refused, not merged: each name is a run id's first part, and a count the user reads
+            raise ParameterError(f'scenarios: {quoted(twice[0])} is listed {self.scenarios.count(twice[0])} times; '
+                                 'list each scenario once (realizations repeat a scenario)')
         if isinstance(self.seed, bool) or not isinstance(self.seed, int) or self.seed < 0:
-            raise ParameterError(f'seed: expected an integer >= 0, got {self.seed!r}')
+            raise ParameterError(f'seed: expected an integer >= 0, got {quoted(self.seed)}')
         if (isinstance(self.realizations, bool) or not isinstance(self.realizations, int)
                 or not 1 <= self.realizations <= MAX_REALIZATIONS):
             raise ParameterError(f'realizations: expected an integer in [1, {MAX_REALIZATIONS}], '
-                                 f'got {self.realizations!r}')
+                                 f'got {quoted(self.realizations)}')
+        if not isinstance(self.description, str):
+            raise ParameterError(f'description: expected text, got {quoted(self.description)}')
         check_number('trace_every', self.trace_every, 1e-4, 10.0)
         for key, values in self.grid:
             if not values:
-                raise ParameterError(f'grid.{key}: an empty list gives no runs; list at least one value')
+                raise ParameterError(f'grid.{shortened(key)}: an empty list gives no runs; list at least one value')
         for a, b in self.compare:
             for name in (a, b):
                 if name not in self.scenarios:
-                    raise ParameterError(f'compare: {name!r} is not one of the scenarios ({", ".join(self.scenarios)})')
+                    raise ParameterError(f'compare: {quoted(name)} is not one of the scenarios '
+                                         f'({shortened(", ".join(self.scenarios))})')
         if self.size > MAX_RUNS:
             raise ParameterError(f'the spec has {self.size} runs, more than {MAX_RUNS}')
 
@@ -172,9 +184,9 @@ def spec_from_mapping(data: Any) -> CampaignSpec:
     """A spec from its YAML mapping; every error names the key and what is allowed."""
     if not isinstance(data, Mapping):
         raise ParameterError('a campaign spec holds a mapping')
-    unknown = sorted(set(data) - set(KEYS))
+    unknown = sorted(set(data) - set(KEYS), key=str)
     if unknown:
-        raise ParameterError(f'{unknown[0]}: not a campaign key; allowed: {", ".join(KEYS)}')
+        raise ParameterError(f'{shortened(str(unknown[0]))}: not a campaign key; allowed: {", ".join(KEYS)}')
     for key in ('name', 'scenarios', 'realizations'):
         if key not in data:
             raise ParameterError(f'{key}: required')
@@ -188,14 +200,14 @@ def spec_from_mapping(data: Any) -> CampaignSpec:
         raise ParameterError('grid: expected a mapping of scenario key to a list of values')
     for key, values in grid.items():
         if not isinstance(values, list):
-            raise ParameterError(f'grid.{key}: expected a list of values, got {values!r}')
+            raise ParameterError(f'grid.{shortened(str(key))}: expected a list of values, got {quoted(values)}')
     points = data.get('points') or [{}]
     if not isinstance(points, list) or not all(isinstance(p, Mapping) for p in points):
         raise ParameterError('points: expected a list of mappings of scenario key to value')
     for i, point in enumerate(points):
         both = sorted(set(point) & set(grid))
         if both:
-            raise ParameterError(f'points[{i}].{both[0]}: also a grid key; a key varies in one place')
+            raise ParameterError(f'points[{i}].{shortened(str(both[0]))}: also a grid key; a key varies in one place')
     compare = data.get('compare') or []
     if not isinstance(compare, list) or not all(isinstance(p, list) and len(p) == 2 for p in compare):
         raise ParameterError('compare: expected a list of [scenario, scenario] pairs')
@@ -218,6 +230,7 @@ def plan(spec: CampaignSpec, scenario_files: Mapping[str, Path]) -> list[Planned
     runs = []
     for name in spec.scenarios:
         base = load_scenario_data(scenario_files[name])
+        digest = mapping_sha256(base)
         for index, point in enumerate(spec.grid_points):
             try:
                 data = apply_overrides(base, [override(key, value) for key, value in point])
@@ -231,5 +244,10 @@ def plan(spec: CampaignSpec, scenario_files: Mapping[str, Path]) -> list[Planned
             for r in range(spec.realizations):
                 seed = realization_seed(spec.seed, r)
                 runs.append(PlannedRun(f'{name}/{index}/{r}', name, point, r, seed, {**data, 'seed': seed},
-                                       spec.trace_every, spec.bisect))
+                                       spec.trace_every, spec.bisect, digest))
     return runs
+
+
+def mapping_sha256(data: Mapping[str, Any]) -> str:
+    """A digest of a scenario's content as read (comments and layout do not count, values do)."""
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from uam_sim.params import ParameterError, check_number, from_mapping
+from uam_sim.params import ParameterError, check_number, from_mapping, quoted
 
 PROFILES = ('triangular', 'rectangular', 'half_sine')
 
@@ -34,7 +34,7 @@ class Impulse:
         check_number('impulse.peak', self.peak, 0.0, 1e4)
         check_number('impulse.direction', self.direction, -2 * math.pi, 2 * math.pi)
         if self.profile not in PROFILES:
-            raise ParameterError(f"impulse.profile: {self.profile!r} is not one of {', '.join(PROFILES)}")
+            raise ParameterError(f"impulse.profile: {quoted(self.profile)} is not one of {', '.join(PROFILES)}")
 
     def magnitude(self, t: float) -> float:
         """Force magnitude at time t [N]; zero outside [start, start + duration)."""
@@ -70,6 +70,6 @@ def ee_force(impulses: Iterable[Impulse], t: float) -> np.ndarray:
 def impulses_from_list(items: Iterable[Mapping[str, Any] | Impulse] | None) -> tuple[Impulse, ...]:
     """Impulses from a YAML list of mappings (unknown keys are errors), or Impulses as they are."""
     if items is not None and (isinstance(items, (str, bytes, Mapping)) or not hasattr(items, '__iter__')):
-        raise ParameterError(f'impulses: expected a list of impulses, got {items!r}')
+        raise ParameterError(f'impulses: expected a list of impulses, got {quoted(items)}')
     return tuple(item if isinstance(item, Impulse) else from_mapping(Impulse, item, f'impulses[{i}]')
                  for i, item in enumerate(items or ()))
