@@ -22,7 +22,7 @@ from distributed import Client, LocalCluster
 
 from uam_bringup import controllers_table
 from uam_bringup.campaign import report, stats
-from uam_bringup.campaign.engine import SCHEDULER_CONFIG, execute
+from uam_bringup.campaign.engine import RUNS_PER_WORKER, SCHEDULER_CONFIG, execute
 from uam_bringup.campaign.results import CSV, JOURNAL, LOCK, PARQUET, SPEC, TORN, Journal, read_rows, write_tables
 from uam_bringup.campaign.spec import PlannedRun, load_spec, plan, realization_seed, spec_from_mapping
 from uam_bringup.campaign.task import error_row, identity, run_one
@@ -103,6 +103,16 @@ def test_bad_specs_name_the_key(change, message):
     with pytest.raises(ParameterError) as error:
         spec_from_mapping(small_spec(**change))
     assert message in str(error.value)
+
+
+@pytest.mark.parametrize('keys', [7, 12])
+def test_a_huge_grid_is_refused_without_building_it(keys):
+    grid = {f'clik.k{i}': [float(v) for v in range(10)] for i in range(keys)}
+    start = time.monotonic()
+    with pytest.raises(ParameterError, match=rf'the spec has {2 * 10 ** keys * 3} runs \(2 scenarios x '
+                                             rf'{10 ** keys} points x 3 realizations\), more than the 1000000'):
+        spec_from_mapping(small_spec(grid=grid, points=[]))
+    assert time.monotonic() - start < 1.0   # 42 s and 3.5 GB for 7 keys before; 12 never returned
 
 
 def test_a_bad_scenario_key_fails_before_anything_runs():
@@ -358,6 +368,31 @@ def test_a_worker_that_dies_costs_that_run_only(tmp_path, local_client):
     assert rows[always]['status'] == 'error' and 'KilledWorker' in rows[always]['error']
     # The run whose worker died the first time was retried and finished.
     assert [rows[r.run_id]['status'] for r in runs if r.run_id != always] == ['completed'] * 3
+
+
+def tasks_in_flight(dask_scheduler) -> int:
+    """The scheduler's tasks not finished yet (queued, waiting or running)."""
+    return sum(task.state in ('queued', 'no-worker', 'waiting', 'processing') for task in dask_scheduler.tasks.values())
+
+
+def test_runs_are_submitted_in_a_bounded_window(tmp_path, local_client):
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    spec = spec_from_mapping(small_spec(realizations=30))
+    runs = plan(spec, files('fig08_vel', 'fig12_acc'))
+    journal = Journal(tmp_path / 'out', spec, runs)
+    in_flight: list[int] = []
+    real_append = journal.append
+
+    def append(row):   # as each row arrives: how much the scheduler holds
+        in_flight.append(local_client.run_on_scheduler(tasks_in_flight))
+        real_append(row)
+    journal.append = append
+    ran = execute(runs, journal, local_client, task=lambda run: time.sleep(0.1) or {**identity(run), 'status': 'done'})
+    journal.close()
+    assert ran == len(read_rows(tmp_path / 'out')) == 60
+    window = RUNS_PER_WORKER * 2
+    assert max(in_flight) <= window < 60, in_flight    # all 60 at once before
+    assert sorted(in_flight)[len(in_flight) // 2] >= window - 2, in_flight   # and the window kept full
 
 
 @pytest.fixture

@@ -49,6 +49,17 @@ def test_bad_scenario_values_are_refused_before_the_run(capsys, tmp_path, overri
     assert not any(tmp_path.iterdir())
 
 
+@pytest.mark.parametrize('overrides, steps, gigabytes', [(['trajectory.t_path=999'], 1_000_000, 6.2),
+                                                          (['dt=1e-5'], 800_000, 5.0)])
+def test_a_run_too_long_to_hold_in_memory_is_refused_with_what_it_would_need(capsys, tmp_path, overrides, steps,
+                                                                             gigabytes):
+    sets = [word for item in overrides for word in ('--set', item)]
+    assert (f'{steps} steps would need about {gigabytes} GB of memory in one run (6.2 kB a step), more than the '
+            f'4.3 GB allowed; at most 692736 steps') in refused(capsys, 'run', 'fig12_acc', *sets, '--in-process',
+                                                                '--out', str(tmp_path / 'bag'))
+    assert not any(tmp_path.iterdir())
+
+
 def test_an_override_sets_a_list_element():
     data = load_scenario_data(SCENARIOS / 'fig10_vel_impulse.yaml')
     changed = apply_overrides(data, ['impulses.0.peak=14', 'impulses.0.direction=0.5'])

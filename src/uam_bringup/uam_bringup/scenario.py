@@ -62,7 +62,13 @@ class Seeds:
 
 
 NAME = re.compile(r'[A-Za-z0-9_.-]{1,100}')
-MAX_STEPS = 10_000_000   # about 2.8 h at 1 kHz: what one process records in memory and the plant node accepts
+MAX_STEPS = 10_000_000   # about 2.8 h at 1 kHz: what the plant node accepts
+# An in-process run keeps its whole record in memory: peak RSS grows by 6.1 kB per step with
+# the 2-link arm and 6.2 kB with the 3-link one (fig12_acc, fig13_acc_3dof: 8,000 and 48,000
+# steps, ru_maxrss). A run that would need more than MAX_RUN_BYTES is refused before it starts,
+# instead of growing for hours and writing nothing if stopped: about 690,000 steps at 1 kHz.
+BYTES_PER_STEP = 6_200
+MAX_RUN_BYTES = 4 << 30
 
 
 @dataclasses.dataclass(frozen=True)
@@ -96,6 +102,11 @@ class Scenario:
         if self.steps > MAX_STEPS:
             raise ParameterError(f'trajectory.t_path + trajectory.t_post over dt: {self.duration:g} s / {self.dt:g} s '
                                  f'= {self.steps} steps, more than the {MAX_STEPS} a run may have')
+        if self.steps * BYTES_PER_STEP > MAX_RUN_BYTES:
+            raise ParameterError(f'trajectory.t_path + trajectory.t_post over dt: {self.steps} steps would need about '
+                                 f'{self.steps * BYTES_PER_STEP / 1e9:.1f} GB of memory in one run '
+                                 f'({BYTES_PER_STEP / 1e3:.1f} kB a step), more than the {MAX_RUN_BYTES / 1e9:.1f} GB '
+                                 f'allowed; at most {MAX_RUN_BYTES // BYTES_PER_STEP} steps')
         for i, impulse in enumerate(self.impulses):
             if impulse.start >= self.duration:
                 raise ParameterError(f'impulses[{i}].start: {impulse.start:g} s is not before the end of the run '

@@ -3,7 +3,8 @@ process per core, or the workers of an existing scheduler (`dask scheduler`,
 `dask worker ADDRESS` on this or other machines).
 
 Each run is one task (`task.run_one` on a `PlannedRun`, which carries the whole scenario
-mapping, so a worker reads no file). Rows go to the journal as runs finish. A run that
+mapping, so a worker reads no file), submitted RUNS_PER_WORKER per worker at a time and more as
+they finish. Rows go to the journal as runs finish. A run that
 raises is retried once (`RETRIES`); a worker that dies under a run makes the scheduler run it
 again on another worker, up to `ALLOWED_FAILURES` deaths, after which the run is recorded as
 an error with the reason. Ctrl-C, or the loss of the scheduler (`ClusterLost`), stops the
@@ -12,7 +13,9 @@ campaign: the finished rows are kept and the same command resumes with the missi
 
 from __future__ import annotations
 
+import itertools
 import logging
+import math
 import os
 import sys
 import time
@@ -31,6 +34,7 @@ from uam_sim.params import ParameterError
 RETRIES = 1              # re-runs of a run that raised
 ALLOWED_FAILURES = 1     # worker deaths under one run before it is given up
 CONNECT_TIMEOUT_S = 10.0
+RUNS_PER_WORKER = 4      # runs in flight per worker: one running, the rest queued so none idles
 # The scheduler's side of it. A worker's death is blamed on every task assigned to it, so each
 # single-threaded worker is given exactly one task at a time (saturation 1.0, not Dask's 1.1):
 # only the run that was running is blamed. A scheduler started by hand takes the same settings
@@ -100,20 +104,45 @@ class Progress:
         self.bar.close()
 
 
+class Window:
+    """How many runs may be in flight at once: a few per worker, so a million-run campaign costs
+    the scheduler and this process a few futures, not a million, and the first row comes at
+    once. The workers are counted again at most once a second (workers may join a scheduler
+    during the campaign)."""
+
+    def __init__(self, client: Client) -> None:
+        self.client, self._size, self._counted = client, 0, -math.inf
+
+    @property
+    def size(self) -> int:
+        if time.monotonic() - self._counted > 1.0:
+            self._size = RUNS_PER_WORKER * max(1, len(self.client.nthreads()))
+            self._counted = time.monotonic()
+        return self._size
+
+
 def execute(runs: Sequence[PlannedRun], journal: Journal, client: Client,
             task: Callable[[PlannedRun], Row] = run_one) -> int:
-    """Run every run of `runs` not in the journal yet; returns how many ran now."""
+    """Run every run of `runs` not in the journal yet, a bounded window of them submitted at a
+    time and refilled as each finishes; returns how many ran now."""
     todo = [run for run in runs if run.run_id not in journal.done]
     progress = Progress(len(runs), len(runs) - len(todo))
     futures: dict[Future, PlannedRun] = {}
+    waiting, window, finished = iter(todo), Window(client), as_completed()
+
+    def refill() -> None:
+        for run in itertools.islice(waiting, max(0, window.size - len(futures))):
+            future = client.submit(task, run, key=f'uam-run-{run.run_id}', pure=False, retries=RETRIES)
+            futures[future] = run
+            finished.add(future)
     try:
-        for run in todo:
-            futures[client.submit(task, run, key=f'uam-run-{run.run_id}', pure=False, retries=RETRIES)] = run
-        for future in as_completed(futures):
+        refill()
+        for future in finished:
             run = futures.pop(future)
             row = _row(future, run)
             journal.append(row)
             progress.update(row)
+            refill()
     finally:
         progress.close()
         for future in futures:

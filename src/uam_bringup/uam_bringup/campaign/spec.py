@@ -153,23 +153,29 @@ class CampaignSpec:
                     raise ParameterError(f'compare: {quoted(name)} is not one of the scenarios '
                                          f'({shortened(", ".join(self.scenarios))})')
         if self.size > MAX_RUNS:
-            raise ParameterError(f'the spec has {self.size} runs, more than {MAX_RUNS}')
+            raise ParameterError(f'the spec has {self.size} runs ({len(self.scenarios)} scenarios x '
+                                 f'{self.size // (len(self.scenarios) * self.realizations)} points x '
+                                 f'{self.realizations} realizations), more than the {MAX_RUNS} a campaign may have')
 
     @property
     def size(self) -> int:
-        return len(self.scenarios) * len(self.grid_points) * self.realizations
+        """The number of runs, from the counts alone: the cross product is never built to count it
+        (7 keys of 10 values are 10 million points, 12 keys a million million)."""
+        return len(self.scenarios) * len(self.points) * math.prod(len(v) for _, v in self.grid) * self.realizations
 
     @property
     def grid_points(self) -> list[tuple[tuple[str, Any], ...]]:
-        """Every point: each listed point with each point of the grid's cross product."""
+        """Every point: each listed point with each point of the grid's cross product (built only
+        for a spec whose size is allowed)."""
         keys = [key for key, _ in self.grid]
         product = [tuple(zip(keys, values)) for values in itertools.product(*(v for _, v in self.grid))]
         return [point + grid for point in self.points for grid in product]
 
     @property
     def keys(self) -> list[str]:
-        """The scenario keys the campaign varies, in spec order."""
-        return list(dict.fromkeys(key for point in self.grid_points for key, _ in point))
+        """The scenario keys the campaign varies, in spec order (each point's keys, then the grid's)."""
+        grid = [key for key, _ in self.grid]
+        return list(dict.fromkeys(key for point in self.points for key in [k for k, _ in point] + grid))
 
     def to_mapping(self) -> dict[str, Any]:
         return {'name': self.name, 'description': self.description, 'scenarios': list(self.scenarios),
