@@ -14,7 +14,9 @@ import numpy as np
 
 from uam_sim.disturbances import wind
 from uam_sim.disturbances.impulse import Impulse, ee_force
-from uam_sim.model.plant import Plant, PlantInputs, PlantState
+from uam_sim.models.base import PlantInputs, PlantState
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.model import PlanarModel
 from uam_sim.params import ArmParams, UamParams, WindParams
 
 DT = 1e-3
@@ -32,11 +34,11 @@ def per_call_us(fn, calls: int = 2000, repeats: int = 7) -> float:
 
 
 def setup(n: int):
-    plant = Plant(UamParams(arm=ArmParams.uniform(n)))
+    plant = PlanarModel(UamParams(arm=ArmParams.uniform(n)))
     rng = np.random.default_rng(0)
     state = PlantState(np.array([0.0, 0.0, 0.02]), rng.normal(size=3) * 0.1, rng.uniform(-2, 0, n),
                        rng.normal(size=n))
-    inputs = PlantInputs(47.0, 0.05, rng.normal(size=n), np.array([0.1, 0.02]), np.zeros(2))
+    inputs = PlantInputs(Thrust(47.0, 0.05), rng.normal(size=n), np.array([0.1, 0.02]), np.zeros(2))
     return plant, state, inputs
 
 
@@ -48,7 +50,7 @@ def scenario_seconds(n: int = 2, seconds: float = 8.0) -> float:
     for k in range(int(round(seconds / DT))):
         t = k * DT
         wind_force = wind.wind_force(gust.params, gust.velocity(t))
-        inputs = PlantInputs(inputs.u1, inputs.u2, inputs.ddq, wind_force, ee_force(impulses, t))
+        inputs = PlantInputs(inputs.actuation, inputs.ddq, wind_force, ee_force(impulses, t))
         plant.observe(state, inputs)
         state = plant.step(state, inputs, DT)
     return time.perf_counter() - start

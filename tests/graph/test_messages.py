@@ -9,7 +9,7 @@ from rclpy.serialization import deserialize_message, serialize_message
 from uam_interfaces import msg as uam_msg
 
 MESSAGE_TYPES = ['UamState', 'BaseMeasurement', 'ThrustCommand', 'JointCommand',
-                 'EndEffectorReference', 'ClikStatus', 'Disturbance']
+                 'EndEffectorReference', 'ClikStatus', 'Disturbance', 'RunEnd']
 
 
 def _fill(message, rng: np.random.Generator):

@@ -14,7 +14,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.serialization import serialize_message
 
 from uam_interfaces.msg import ImpulseRequest, JointCommand, ThrustCommand
-from uam_sim.model.urdf import urdf
+from uam_sim.models.planar.urdf import urdf
 from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.plant_node import PlantNode
 from uam_sim.nodes.runtime import DESCRIPTION_QOS

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, zero_acceleration_terms
-from uam_sim.model.snapshot import snapshot
+from uam_sim.models.planar.newton_euler import forward_recursion, inverse_dynamics, zero_acceleration_terms
+from uam_sim.models.planar.snapshot import snapshot
 
 from model_states import along, gradient, params_for, random_state
 from oracle import dynamics as dyn, kinematics as kin

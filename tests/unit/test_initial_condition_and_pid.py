@@ -6,13 +6,15 @@ import numpy as np
 import pytest
 
 from uam_sim.control.pid_hover import PidGains, PidHover
-from uam_sim.model.initial_condition import (
+from uam_sim.models.base import PlantInputs
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.initial_condition import (
     InitialConditionError,
     InitialParams,
     initial_condition,
     solve_initial_condition,
 )
-from uam_sim.model.plant import Plant, PlantInputs, PlantState
+from uam_sim.models.planar.model import PlanarModel
 from uam_sim.params import ArmParams, ParameterError, UamParams
 
 from oracle.dynamics import gravity_forces
@@ -32,9 +34,10 @@ def test_start_posture_is_aligned_and_in_equilibrium(n):
     assert ic.u1 == pytest.approx(params.total_mass * 9.81)
     assert ic.u2 == pytest.approx(gravity_forces(params, ic.base_pose, ic.q)[2], abs=1e-15)
     # Hover: with the feed-forward the system stays put (drift < 1e-9 m over 1 s).
-    plant, state = Plant(params), PlantState.at_rest(ic.base_pose, ic.q)
+    plant = PlanarModel(params)
+    state = plant.at_rest(ic.base_pose, ic.q)
     for _ in range(1000):
-        state = plant.step(state, PlantInputs(ic.u1, ic.u2, np.zeros(n)), 1e-3)
+        state = plant.step(state, PlantInputs(Thrust(ic.u1, ic.u2), np.zeros(n), np.zeros(2), np.zeros(2)), 1e-3)
     assert np.max(np.abs(state.base_pose - ic.base_pose)) < 1e-9
 
 

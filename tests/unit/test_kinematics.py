@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from uam_sim.model.newton_euler import zero_acceleration_terms
+from uam_sim.models.planar.newton_euler import zero_acceleration_terms
 from uam_sim.params import UamParams
 
 from model_states import along, gradient, params_for, random_state

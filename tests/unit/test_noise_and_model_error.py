@@ -7,7 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from uam_sim.model.model_error import controller_model
+from uam_sim.models.planar.model_error import controller_model
 from uam_sim.params import ArmParams, ModelErrorParams, NoiseParams, UamParams
 from uam_sim.sensors.noise import BLOCK, QUANTITIES, BaseSensor
 

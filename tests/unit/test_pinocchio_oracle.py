@@ -13,7 +13,7 @@ import pytest
 
 pin = pytest.importorskip('pinocchio')
 
-from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics  # noqa: E402
+from uam_sim.models.planar.newton_euler import forward_recursion, inverse_dynamics  # noqa: E402
 
 from model_states import params_for, random_state  # noqa: E402
 from oracle import dynamics as dyn  # noqa: E402

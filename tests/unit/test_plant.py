@@ -7,8 +7,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics
-from uam_sim.model.plant import Plant, PlantInputs, PlantState
+from uam_sim.models.base import PlantInputs, PlantState
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.model import PlanarModel
+from uam_sim.models.planar.newton_euler import forward_recursion, inverse_dynamics
 
 from model_states import params_for, random_state
 from oracle import dynamics as dyn, kinematics as kin
@@ -28,15 +30,15 @@ def test_base_acceleration_matches_the_full_equation_of_motion(n):
     # The plant's scalar base row against H^-1 of the Jacobian-built mass matrix and the
     # Newton-Euler bias/gravity/force terms: independent formulations of Eq 5's first row.
     params = params_for(n)
-    plant = Plant(params)
+    plant = PlanarModel(params)
     rng = np.random.default_rng(n)
     for _ in range(20):
         base_pose, q, twist, dq = random_state(rng, n)
-        inputs = PlantInputs(rng.uniform(0, 80), rng.normal(), rng.normal(size=n), rng.normal(size=2),
+        inputs = PlantInputs(Thrust(rng.uniform(0, 80), rng.normal()), rng.normal(size=n), rng.normal(size=2),
                              rng.normal(size=2))
         h = dyn.mass_matrix(params, base_pose, q)
         motion = forward_recursion(params, base_pose, twist, np.zeros(3), q, dq, inputs.ddq)
-        rhs = thrust_wrench(inputs.u1, inputs.u2, base_pose[2])
+        rhs = thrust_wrench(inputs.actuation.u1, inputs.actuation.u2, base_pose[2])
         rhs[:2] += inputs.wind_force
         rhs -= inverse_dynamics(params, motion, inputs.ee_force)[:3]
         expected = np.linalg.solve(h[:3, :3], rhs)
@@ -46,13 +48,13 @@ def test_base_acceleration_matches_the_full_equation_of_motion(n):
 
 def _free_floating_run(n: int, seconds: float):
     params = dataclasses.replace(params_for(n), gravity=0.0)
-    plant = Plant(params)
+    plant = PlanarModel(params)
     rng = np.random.default_rng(40 + n)
     base_pose, q, twist, dq = random_state(rng, n)
     state = PlantState(base_pose, 0.3 * twist, q, 0.5 * dq)
     history = [state]
     for k in range(int(round(seconds / DT))):
-        state = plant.step(state, PlantInputs(0.0, 0.0, _joint_motion(n, k * DT)), DT)
+        state = plant.step(state, PlantInputs(Thrust(0.0, 0.0), _joint_motion(n, k * DT), np.zeros(2), np.zeros(2)), DT)
         history.append(state)
     return params, history
 
@@ -88,21 +90,21 @@ def test_whole_system_newton_step_by_step():
     # compared with the trapezoidal rule, whose error is dt^2/12 |d2/dt2 U1 (-sin, cos)(pitch)|
     # <= dt^2/12 U1 (|pitch_acc| + pitch_rate^2); the bound is twice that, plus rounding.
     params = params_for(2)
-    plant = Plant(params)
+    plant = PlanarModel(params)
     rng = np.random.default_rng(7)
     state = PlantState(np.array([0.0, 0.0, 0.05]), np.array([0.1, -0.2, 0.3]), np.array([-1.4, 0.6]),
                        np.array([0.5, -0.4]))
     for k in range(300):
-        inputs = PlantInputs(47.0 + rng.normal(), rng.normal(0, 0.2), rng.normal(size=2),
+        inputs = PlantInputs(Thrust(47.0 + rng.normal(), rng.normal(0, 0.2)), rng.normal(size=2),
                              rng.normal(size=2), rng.normal(size=2))
         new = plant.step(state, inputs, DT)
         p0 = dyn.momentum_from_bodies(params, state.base_pose, state.q, state.base_twist, state.dq)[:2]
         p1 = dyn.momentum_from_bodies(params, new.base_pose, new.q, new.base_twist, new.dq)[:2]
-        thrust = 0.5 * (thrust_wrench(inputs.u1, 0, state.base_pose[2])
-                        + thrust_wrench(inputs.u1, 0, new.base_pose[2]))[:2]
+        thrust = 0.5 * (thrust_wrench(inputs.actuation.u1, 0, state.base_pose[2])
+                        + thrust_wrench(inputs.actuation.u1, 0, new.base_pose[2]))[:2]
         external = thrust + np.array([0.0, -params.total_mass * params.gravity]) + inputs.wind_force + inputs.ee_force
         pitch_acc = plant.base_acceleration(state, inputs)[2]
-        bound = 2 * DT ** 2 / 12 * inputs.u1 * (abs(pitch_acc) + state.base_twist[2] ** 2) + 1e-9
+        bound = 2 * DT ** 2 / 12 * inputs.actuation.u1 * (abs(pitch_acc) + state.base_twist[2] ** 2) + 1e-9
         np.testing.assert_allclose((p1 - p0) / DT, external, rtol=0, atol=bound)
         state = new
 
@@ -145,12 +147,12 @@ def test_hover_feed_forward_holds_the_system_at_rest():
     # with the joints still and no disturbance nothing moves. Only rounding (~1e-16 g)
     # can act, which over 8 s moves the base by ~1e-13 m; the bound is 1e-9 m.
     params = params_for(2)
-    plant = Plant(params)
+    plant = PlanarModel(params)
     q = np.array([-1.2, -0.5])   # CoG not under the base: U2 must balance a gravity moment
-    state = PlantState.at_rest(np.zeros(3), q)
+    state = plant.at_rest(np.zeros(3), q)
     u2 = dyn.gravity_forces(params, state.base_pose, q)[2]
     assert abs(u2) > 0.1
-    inputs = PlantInputs(params.total_mass * params.gravity, u2, np.zeros(2))
+    inputs = PlantInputs(Thrust(params.total_mass * params.gravity, u2), np.zeros(2), np.zeros(2), np.zeros(2))
     for _ in range(8000):
         state = plant.step(state, inputs, DT)
     assert np.max(np.abs(state.base_pose)) < 1e-9
@@ -161,13 +163,13 @@ def test_observation_torques_reproduce_the_motion():
     # tau published with the state: fed to the full forward dynamics together with the base
     # wrench, it gives back the commanded joint accelerations and the base acceleration.
     params = params_for(3)
-    plant = Plant(params)
+    plant = PlanarModel(params)
     rng = np.random.default_rng(5)
     base_pose, q, twist, dq = random_state(rng, 3)
     state = PlantState(base_pose, twist, q, dq)
-    inputs = PlantInputs(45.0, 0.2, rng.normal(size=3), rng.normal(size=2), rng.normal(size=2))
+    inputs = PlantInputs(Thrust(45.0, 0.2), rng.normal(size=3), rng.normal(size=2), rng.normal(size=2))
     obs = plant.observe(state, inputs)
-    wrench = thrust_wrench(inputs.u1, inputs.u2, base_pose[2])
+    wrench = thrust_wrench(inputs.actuation.u1, inputs.actuation.u2, base_pose[2])
     wrench[:2] += inputs.wind_force
     acc = dyn.forward_dynamics(params, base_pose, q, twist, dq, np.concatenate([wrench, obs.tau]), inputs.ee_force)
     np.testing.assert_allclose(acc, np.concatenate([obs.base_acceleration, inputs.ddq]), atol=1e-9)

@@ -25,7 +25,7 @@ from uam_bringup.scenario import scenario_from_mapping
 from uam_bringup.scoring.bag_export import write_bag
 from uam_bringup.scoring.bag_reader import BagError, _sequence_damage, read_recording
 from uam_bringup.scoring.score import SCHEMA_VERSION, score_recording
-from uam_sim.model.servo import ACCELERATION, TORQUE, VELOCITY
+from uam_sim.models.servo import ACCELERATION, TORQUE, VELOCITY
 
 DT = 1e-3
 STEPS = 3000                      # 3 s

@@ -1,4 +1,4 @@
-"""The joint servos (uam_sim.model.servo): each rule on its own, the rules together on random
+"""The joint servos (uam_sim.models.servo): each rule on its own, the rules together on random
 commands, the torque rule against the plant's own inverse dynamics, and a whole run."""
 
 from __future__ import annotations
@@ -11,8 +11,10 @@ import pytest
 
 from uam_bringup.runner import run_scenario
 from uam_bringup.scenario import load_scenario
-from uam_sim.model import servo
-from uam_sim.model.plant import Plant, PlantInputs, PlantState
+from uam_sim.models import servo
+from uam_sim.models.base import PlantInputs, PlantState
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.model import PlanarModel
 from uam_sim.params import JointLimits, ParameterError, UamParams
 
 DT = 1e-3
@@ -74,14 +76,14 @@ def test_torque_rule_against_the_inverse_dynamics(n):
     """The torque-limited acceleration, put through the plant's own inverse dynamics (observe),
     gives exactly the limit on the limited joints and at most it on the others."""
     params = UamParams() if n == 2 else load_scenario('config/scenarios/fig13_acc_3dof.yaml').plant
-    plant = Plant(params)
+    plant = PlanarModel(params)
     rng = np.random.default_rng(n)
     limits = np.tile([-INF, INF, INF, INF, 0.8], (n, 1))
     limited_any = 0
     for _ in range(50):
         state = PlantState(np.array([0.1, 2.0, rng.uniform(-0.2, 0.2)]), rng.normal(0, 0.3, 3),
                            rng.uniform(-2.5, -0.5, n), rng.normal(0, 1.0, n))
-        inputs = PlantInputs(rng.uniform(40, 52), rng.normal(0, 0.5), rng.normal(0, 40.0, n),
+        inputs = PlantInputs(Thrust(rng.uniform(40, 52), rng.normal(0, 0.5)), rng.normal(0, 40.0, n),
                              rng.normal(0, 2, 2), rng.normal(0, 2, 2))
         applied, bits = servo.apply(plant, limits, state, inputs, DT)
         tau = plant.observe(state, applied).tau
@@ -94,9 +96,9 @@ def test_torque_rule_against_the_inverse_dynamics(n):
 
 
 def test_torque_map_is_the_inverse_dynamics():
-    plant, rng = Plant(UamParams()), np.random.default_rng(9)
+    plant, rng = PlanarModel(UamParams()), np.random.default_rng(9)
     state = PlantState(np.array([0.0, 1.0, 0.1]), rng.normal(0, 0.3, 3), np.array([-1.2, -0.9]), rng.normal(0, 1, 2))
-    inputs = PlantInputs(47.0, 0.2, rng.normal(0, 30, 2), np.array([1.0, -0.5]), np.array([-3.0, 0.0]))
+    inputs = PlantInputs(Thrust(47.0, 0.2), rng.normal(0, 30, 2), np.array([1.0, -0.5]), np.array([-3.0, 0.0]))
     a, b = plant.torque_map(state, inputs)
     np.testing.assert_allclose(a @ inputs.ddq + b, plant.observe(state, inputs).tau, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(a, a.T, atol=1e-12)                 # an effective inertia ...

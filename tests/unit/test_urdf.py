@@ -12,8 +12,8 @@ import pytest
 
 pin = pytest.importorskip('pinocchio')
 
-from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, positions  # noqa: E402
-from uam_sim.model.urdf import END_EFFECTOR, joint_names, link_names, urdf  # noqa: E402
+from uam_sim.models.planar.newton_euler import forward_recursion, inverse_dynamics, positions  # noqa: E402
+from uam_sim.models.planar.urdf import END_EFFECTOR, joint_names, link_names, urdf  # noqa: E402
 from uam_sim.params import JointLimits, UamParams  # noqa: E402
 
 from model_states import params_for, random_state  # noqa: E402

@@ -27,9 +27,9 @@ from uam_bringup.scoring.bag_reader import read_recording
 from uam_bringup.scoring.score import score_recording
 from uam_bringup.standard_export import export
 from uam_sim import topics as contract
-from uam_sim.model.frames import FrameTrack, frame_tracks
-from uam_sim.model.newton_euler import positions
-from uam_sim.model.urdf import WORLD, joint_names, link_names, urdf
+from uam_sim.models.planar.frames import FrameTrack, frame_tracks
+from uam_sim.models.planar.newton_euler import positions
+from uam_sim.models.planar.urdf import WORLD, joint_names, link_names, urdf
 from uam_sim.params import ParameterError
 
 from model_states import params_for, random_state

@@ -184,9 +184,9 @@ def run_in_process(scenario: Scenario, bag: Path) -> int:
 
 
 def print_urdf(args: argparse.Namespace) -> int:
-    """Print the URDF of a scenario's plant (uam_sim.model.urdf), as the plant publishes it."""
+    """Print the URDF of a scenario's plant (uam_sim.models.planar.urdf), as the plant publishes it."""
     from uam_bringup.scenario import load_scenario
-    from uam_sim.model.urdf import urdf
+    from uam_sim.models.planar.urdf import urdf
     scenario = load_scenario(scenario_path(args.scenario), args.set)
     sys.stdout.write(urdf(scenario.plant, scenario.wind))
     return 0

@@ -26,7 +26,7 @@ from uam_bringup.campaign.spec import CampaignSpec, plan, spec_from_mapping
 from uam_bringup.campaign.task import Row
 from uam_bringup.report import write_section
 from uam_bringup.scenario import load_scenario_data
-from uam_sim.model.servo import LIMIT_BITS
+from uam_sim.models.servo import LIMIT_BITS
 
 CIRCLE = {2: 'fig08_vel', 3: 'fig09_vel_3dof'}      # the circle, by the arm's links
 IMPULSE = 'fig10_vel_impulse'                       # the 12 N push; a 3-link arm takes fig09's arm

@@ -16,7 +16,7 @@ import json
 import foxglove.layouts as fl
 
 from uam_sim import topics as contract
-from uam_sim.model.urdf import WORLD
+from uam_sim.models.planar.urdf import WORLD
 
 PUSH = {'start': 0.0, 'duration': 0.2, 'peak': 12.0, 'direction': 3.141592653589793, 'profile': 'triangular'}
 

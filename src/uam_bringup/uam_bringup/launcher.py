@@ -29,7 +29,7 @@ from uam_bringup.executables import find_executable
 from uam_bringup.run_info import RunInfo, git_revision
 from uam_bringup.scenario import Scenario
 from uam_sim import progress as status, topics as contract
-from uam_sim.model.initial_condition import InitialCondition, initial_condition
+from uam_sim.models.planar.initial_condition import InitialCondition, initial_condition
 from uam_sim.params import ParameterError, flat_parameters, unflatten
 from uam_sim.termination import ExitStatus, RunEnd
 from uam_sim.topics import subscribers_parameter

@@ -30,9 +30,9 @@ from uam_clik.controller import arm_threshold
 from uam_clik.trajectory import Trajectory
 from uam_sim import topics as contract
 from uam_sim.control.pid_hover import PidHover
-from uam_sim.model.initial_condition import InitialCondition, initial_condition
-from uam_sim.model.model_error import controller_model
-from uam_sim.model.plant import PlantState
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.initial_condition import InitialCondition, initial_condition
+from uam_sim.models.planar.model_error import controller_model
 from uam_sim.sensors.noise import BaseSensor
 from uam_sim.simulation import PlantSimulation
 from uam_sim.termination import RunEnd
@@ -98,8 +98,7 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
     if initial is None:
         initial = initial_condition(scenario.plant, scenario.initial)
     simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
-                                 PlantState.at_rest(initial.base_pose, initial.q), (initial.u1, initial.u2), dt,
-                                 scenario.steps)
+                                 (initial.base_pose, initial.q), Thrust(initial.u1, initial.u2), dt, scenario.steps)
     sensor = BaseSensor(scenario.noise, seeds.noise)
     pid = PidHover(scenario.pid, initial.u1, initial.u2, z_ref=float(initial.base_pose[1]),
                    pitch_ref=float(initial.base_pose[2]), x_ref=float(initial.base_pose[0]))
@@ -130,7 +129,7 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
                 first_singular = k * dt
         if simulation.end is not None:
             break
-        simulation.advance(thrust.u1, thrust.u2, out.ddq)
+        simulation.advance(thrust, out.ddq)
     end = simulation.end
     recorder.add(contract.RUN_END, end.step, end)
     reasons = []

@@ -19,7 +19,7 @@ from rosbags.typesys.store import Typestore
 from uam_bringup.run_info import METADATA_KEY
 from uam_bringup.scoring.bag_reader import Recording, read_recording
 from uam_sim import topics as contract
-from uam_sim.model.urdf import urdf
+from uam_sim.models.planar.urdf import urdf
 from uam_sim.params import ParameterError
 from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
 from uam_sim.recording.standard import INPUTS, StandardMessages, StepValues

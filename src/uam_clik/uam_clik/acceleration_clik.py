@@ -19,14 +19,9 @@ step with the constant q_ddot the plant applies, so they equal the plant's.
 from __future__ import annotations
 
 from uam_clik import kernels
-from uam_clik.controller import ClikController, ClikOutput
-from uam_clik.trajectory import Reference
-from uam_sim.control.pid_hover import Thrust
-from uam_sim.sensors.noise import BaseState
+from uam_clik.controller import ClikController
 
 
 class AccelerationClik(ClikController):
     algorithm = 'acceleration'
-
-    def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
-        return self._run(kernels.acceleration_step, measured, thrust, reference)
+    kernel = staticmethod(kernels.acceleration_step)

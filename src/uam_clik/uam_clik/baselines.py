@@ -10,21 +10,14 @@
 from __future__ import annotations
 
 from uam_clik import kernels
-from uam_clik.controller import ClikController, ClikOutput
-from uam_clik.trajectory import Reference
-from uam_sim.control.pid_hover import Thrust
-from uam_sim.sensors.noise import BaseState
+from uam_clik.controller import ClikController
 
 
 class FixedBaseClik(ClikController):
     algorithm = 'fixed_base'
-
-    def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
-        return self._run(kernels.fixed_base_step, measured, thrust, reference)
+    kernel = staticmethod(kernels.fixed_base_step)
 
 
 class FrozenArm(ClikController):
     algorithm = 'frozen'
-
-    def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
-        return self._run(kernels.frozen_step, measured, thrust, reference)
+    kernel = staticmethod(kernels.frozen_step)

@@ -4,7 +4,8 @@ A controller is built at rest at q0 and called once per step with that step's me
 base state, thrust command and reference; it returns the joint command and its
 diagnostics. It keeps its own joint angles and rates and the momentum of Eq 14,
 advanced each step with the known wrench of the previous one. The arithmetic of a
-step is one compiled kernel per algorithm (uam_clik.kernels).
+step is one compiled kernel per algorithm (uam_clik.kernels, a class's `kernel`), on the model
+it believes in (uam_sim.models: the terms of whichever plant model its parameters name).
 """
 
 from __future__ import annotations
@@ -16,11 +17,11 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
-from uam_clik.kernels import NULL_SPACE
+from uam_clik.kernels import NULL_SPACE, Gains, Memory, Options, Step
 from uam_clik.trajectory import Reference
-from uam_sim.control.pid_hover import Thrust
-from uam_sim.model import servo
-from uam_sim.model.newton_euler import chain
+from uam_sim.models import servo
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.registry import make_model
 from uam_sim.params import UamParams
 from uam_sim.sensors.noise import BaseState
 
@@ -50,10 +51,19 @@ def arm_threshold(params: ClikParams, model: UamParams) -> float:
     return params.singular_threshold * (sum(model.arm.lengths) / 2) ** 2
 
 
+def _floats(values: object) -> np.ndarray:
+    return np.asarray(values, dtype=np.float64)
+
+
 class ClikController(abc.ABC):
     """A CLIK algorithm: `step` once per control step, in step order."""
 
     algorithm: ClassVar[str]              # its name in clik.algorithm
+
+    @property
+    @abc.abstractmethod
+    def kernel(self) -> Callable[..., tuple[Any, ...]]:
+        """Its compiled step (uam_clik.kernels), a staticmethod of the algorithm's class."""
 
     def __init__(self, params: ClikParams, model: UamParams, gravity_model: UamParams, q0: np.ndarray,
                  dt: float) -> None:
@@ -61,33 +71,37 @@ class ClikController(abc.ABC):
         self.dt = dt
         self.q = np.array(q0, dtype=np.float64)
         self.dq = np.zeros_like(self.q)
-        self.h = np.zeros(3)                  # the momentum of Eq 14: (p_x, p_z, K about the base CoG)
-        self._model, self._gravity = chain(model), chain(gravity_model)
-        self._gains = np.array([params.kp, params.kd, params.momentum_gain, arm_threshold(params, model),
-                                params.damping, params.null_space_gain])
-        self._null_space = NULL_SPACE.index(params.null_space)
-        # The known wrench and base velocity of the last step, for this step's Eq 14.
-        self._last: tuple[np.ndarray, float, np.ndarray] | None = None
+        believed = make_model(model)
+        self._model, self._gravity = believed.chain, make_model(gravity_model).chain
+        momentum, twist = len(believed.dimensions.momentum), len(believed.dimensions.base_twist)
+        # The momentum of Eq 14 (about the base CoG), and the known wrench and base twist of the
+        # last step that advance it; none before the first. It, the gains and the options are kept
+        # as the plain tuples the kernels take (uam_sim.compiled_tuples).
+        self.memory = tuple(Memory(np.zeros(momentum), np.zeros(momentum), np.zeros(twist), False))
+        self._gains = tuple(Gains(params.kp, params.kd, params.momentum_gain, arm_threshold(params, model),
+                                  params.damping, params.null_space_gain))
+        self._options = tuple(Options(params.base_velocity == 'momentum', NULL_SPACE.index(params.null_space)))
         limited = params.respect_limits and model.joint_limits.any
         self._limits = servo.limits_array(model.joint_limits, len(self.q)) if limited else None
         self._unlimited = np.zeros(len(self.q), np.uint8)
 
-    @abc.abstractmethod
+    @property
+    def h(self) -> np.ndarray:
+        """The momentum the controller believes in (Eq 14)."""
+        return Memory._make(self.memory).h
+
+    @h.setter
+    def h(self, value: np.ndarray) -> None:
+        self.memory = tuple(Memory._make(self.memory)._replace(h=_floats(value)))
+
     def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
         """The joint command of this step from the measured base state, the step's thrust
-        command and the desired end-effector position, velocity and acceleration."""
-
-    def _run(self, kernel: Callable[..., tuple[Any, ...]], measured: BaseState, thrust: Thrust,
-             reference: Reference) -> ClikOutput:
-        """One step of the algorithm's compiled `kernel` (uam_clik.kernels); keeps its state."""
-        floats = np.float64
-        force, moment, velocity = self._last or (np.zeros(2), 0.0, np.zeros(2))
-        q, dq, ddq, error, error_norm, w, w_arm, singular, h, force, moment, velocity = kernel(
-            self._model.base, self._model.links, self._gravity.base, self._gravity.links,
-            np.asarray(measured[0], floats), np.asarray(measured[1], floats), float(thrust[0]), float(thrust[1]),
-            np.asarray(reference[0], floats), np.asarray(reference[1], floats), np.asarray(reference[2], floats),
-            self.q, self.dq, self.h, self._last is not None, force, moment, velocity, self._gains,
-            self.params.base_velocity == 'momentum', self._null_space, self.dt)
+        command and the desired end-effector position, velocity and acceleration; keeps its state."""
+        # Plain tuples of float64 arrays and floats, whatever the caller's: one compiled signature.
+        out = Step._make(self.kernel(
+            self._model, self._gravity, tuple(map(_floats, measured)), tuple(map(float, thrust)),
+            tuple(map(_floats, reference)), self.q, self.dq, self.memory, self._gains, self._options, self.dt))
+        q, dq, ddq = out.q, out.dq, out.ddq
         saturation = self._unlimited
         if self._limits is not None:
             limited, saturation = servo.kinematic(self._limits, self.q, self.dq, ddq, self.dt, True)
@@ -95,5 +109,6 @@ class ClikController(abc.ABC):
                 # The joints then move as the servo will move them, so q stays the plant's.
                 ddq = limited
                 q, dq = self.q + self.dt * self.dq + 0.5 * self.dt ** 2 * ddq, self.dq + self.dt * ddq
-        self.q, self.dq, self.h, self._last = q, dq, h, (force, float(moment), velocity)
-        return ClikOutput(q, dq, ddq, error, error_norm, float(w), float(w_arm), bool(singular), saturation)
+        self.q, self.dq, self.memory = q, dq, out.memory
+        return ClikOutput(q, dq, ddq, out.error, out.error_norm, float(out.manipulability),
+                          float(out.arm_manipulability), bool(out.singular), saturation)

@@ -1,24 +1,30 @@
-"""The CLIK arithmetic, compiled with numba (`cache=True`): both algorithms, the momentum
-the controller believes in, and the singularity-robust solve (paper Sec 3).
+"""The CLIK arithmetic, compiled with numba (`cache=True`): both algorithms, the baselines, the
+momentum the controller believes in, and the singularity-robust solve (paper Sec 3).
 
-Every equation is here once; the controller classes (velocity_clik.py,
-acceleration_clik.py, controller.py) hold the state between steps and document the
-algorithms, momentum.py and singularity.py are the typed entry points of the pieces.
-Model parameters are the (base, links) arrays of uam_sim.model.newton_euler.chain;
-`gains` = (K_P, K_D, momentum gain, singular threshold [m^2] on the arm's manipulability, damping,
-null-space gain); `null_space` the secondary task's code (NULL_SPACE).
-Every algorithm returns (q, q_dot, q_ddot, error, |error|, w of the matrix it inverts, w_arm,
-singular, h, known force, known moment, base velocity).
+Every equation is here once, free of any model's dimensions: a kernel asks the model it believes
+in for its terms through uam_sim.models.compiled (`terms`, `zero_acceleration_terms`,
+`known_wrench`, `momentum_rate`, `arm_offset_cost`), which numba resolves by the model's type, so
+the same kernel serves every plant model. The controller classes (velocity_clik.py,
+acceleration_clik.py, baselines.py, controller.py) hold the state between steps and document the
+algorithms. Inputs and outputs are the named tuples below, which cross the call from Python as
+plain tuples (uam_sim.compiled_tuples: each step kernel names them on entry and returns
+`plain(Step(...))`); `model` and `gravity` are a model's compiled data (e.g. the planar model's
+PlanarChain): the controller's perturbed model, and the one whose masses its known gravity force
+uses; `thrust` the plain tuple of the model's actuation.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numba
 import numpy as np
 
-from uam_sim.model import kernels as model
+from uam_clik.trajectory import Reference
+from uam_sim.compiled_tuples import plain
+from uam_sim.models import compiled as model_terms, registry  # noqa: F401 (registry: every model's implementations)
+from uam_sim.sensors.noise import BaseState
 
 jit = numba.njit(cache=True)
 
@@ -27,23 +33,59 @@ NULL_SPACE = ('none', 'manipulability', 'reaction')
 NO_TASK, MANIPULABILITY, REACTION = range(len(NULL_SPACE))
 
 
-@jit
-def known_wrench(base, links, pose, cogs, u1, u2):
-    """(f_ext, m_ext) of Eqs 15-16 with these masses: f_ext = (-U1 sin pitch, U1 cos pitch - M g),
-    m_ext = U2 - g sum m_i (c_i - r_B)_x (about the base CoG)."""
-    pitch, g = pose[2], base[4]
-    force = np.array([-u1 * math.sin(pitch), u1 * math.cos(pitch) - base[5] * g])
-    first_moment_x = np.dot(np.ascontiguousarray(links[:, 0]), cogs[:, 0] - pose[0])
-    return force, u2 - first_moment_x * g
+class Gains(NamedTuple):
+    """The numbers of a CLIK (uam_clik.params.ClikParams)."""
+
+    kp: float                    # K_P [1/s] (velocity) or [1/s^2] (acceleration)
+    kd: float                    # K_D [1/s]
+    momentum_gain: float         # [1/s] pull of h toward Eq 6 with the measured base velocity
+    singular_threshold: float    # [m^2] on the arm's manipulability sqrt(det(J J^T))
+    damping: float               # lambda of damped least squares
+    null_space_gain: float       # k of the secondary task's joint rate
+
+
+class Options(NamedTuple):
+    """The choices of a CLIK (uam_clik.params.ClikParams)."""
+
+    base_velocity_from_momentum: bool   # acceleration level: Eq 26 instead of the measurement
+    null_space: int                     # the secondary task's code (NULL_SPACE)
+
+
+class Memory(NamedTuple):
+    """What a step hands the next: the momentum of Eq 14, and the known wrench and base twist
+    it advances with (`valid` false before the first step)."""
+
+    h: np.ndarray          # (m,) momentum about the base CoG
+    wrench: np.ndarray     # (m,) the known wrench of the step
+    twist: np.ndarray      # (b,) the base twist the step used
+    valid: bool
+
+
+class Step(NamedTuple):
+    """One step of a CLIK: its joint command, diagnostics and memory (a Memory's plain tuple)."""
+
+    q: np.ndarray                # joint angles at the end of the step [rad]
+    dq: np.ndarray               # joint rates at the end of the step [rad/s]
+    ddq: np.ndarray              # joint accelerations over the step [rad/s^2]
+    error: np.ndarray            # x_e,des - x_e as the controller sees it [m]
+    error_norm: float            # ||error|| [m]
+    manipulability: float        # sqrt(det(A A^T)) of the matrix A it inverts
+    arm_manipulability: float    # sqrt(det(J J^T)) [m^2]
+    singular: bool               # arm_manipulability below the threshold: damped least squares used
+    memory: tuple                # a Memory's fields
 
 
 @jit
-def advance_momentum(h, force, moment, velocity, dt):
-    """One step of Eq 14 with the forces and base velocity v_B of the previous step:
-    p_k = p_k-1 + f_ext dt, K_k = K_k-1 + (-v_B x p_k-1 + m_ext) dt."""
-    px, pz, k = h[0], h[1], h[2]
-    moving_point = -(velocity[0] * pz - velocity[1] * px)
-    return np.array([px + force[0] * dt, pz + force[1] * dt, k + (moving_point + moment) * dt])
+def known_wrench_of(model, pose, cogs, thrust):
+    """The model's known wrench (uam_sim.models.compiled.known_wrench), callable from Python."""
+    return model_terms.known_wrench(model, pose, cogs, thrust)
+
+
+@jit
+def advance_momentum(model, memory, dt):
+    """One step of Eq 14 with the known wrench and base twist of the previous step:
+    h_k = h_k-1 + h_dot dt, h_dot the wrench with the moving point's term (-v_B x p for K)."""
+    return memory.h + dt * model_terms.momentum_rate(model, memory.wrench, memory.twist, memory.h)
 
 
 @jit
@@ -116,26 +158,17 @@ def _pinv(a, damped, damping):
 
 
 @jit
-def _arm_manipulability(m_base, m_links, pose, q):
-    jm = model.snapshot(m_base, m_links, pose, q)[2]
+def _arm_manipulability(model, pose, q):
+    jm = model_terms.terms(model, pose, q).jm
     return _manipulability(jm @ jm.T)
 
 
 @jit
-def _arm_offset_cost(m_base, m_links, pose, q):
-    """1/2 d^2, d [m] the horizontal distance of the arm's CoG from the base CoG: the lever of the
-    arm's weight on the base (the moment the hover controller holds against, g sum m_i d)."""
-    cogs = model.snapshot(m_base, m_links, pose, q)[5]
-    masses = np.ascontiguousarray(m_links[:, 0])
-    d = np.dot(masses, cogs[:, 0] - pose[0]) / masses.sum()
-    return 0.5 * d * d
-
-
-@jit
-def preferred_rate(m_base, m_links, pose, q, task, gain):
+def preferred_rate(model, pose, q, task, gain):
     """The secondary task's joint rate q_dot_0 = gain * (+grad w_arm | -grad 1/2 d^2) [rad/s], the
     gradient by central differences (1e-6 rad): toward postures away from a singularity, or with
-    the arm's CoG under the base."""
+    the arm's CoG under the base (d its horizontal offset from the base CoG, the lever of the arm's
+    weight that the hover controller holds against)."""
     n = q.shape[0]
     gradient = np.empty(n)
     step = 1e-6
@@ -144,119 +177,130 @@ def preferred_rate(m_base, m_links, pose, q, task, gain):
         up[j] += step
         down[j] -= step
         if task == MANIPULABILITY:
-            rise = _arm_manipulability(m_base, m_links, pose, up) - _arm_manipulability(m_base, m_links, pose, down)
+            rise = _arm_manipulability(model, pose, up) - _arm_manipulability(model, pose, down)
         else:
-            rise = _arm_offset_cost(m_base, m_links, pose, down) - _arm_offset_cost(m_base, m_links, pose, up)
+            rise = (model_terms.arm_offset_cost(model, pose, model_terms.terms(model, pose, down).cogs)
+                    - model_terms.arm_offset_cost(model, pose, model_terms.terms(model, pose, up).cogs))
         gradient[j] = rise / (2.0 * step)
     return gain * gradient
 
 
 @jit
-def _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force, last_moment, last_velocity, gain, dt):
-    """Eq 14 with the previous step's known wrench, the model terms at q, and the optional
-    pull of h toward Eq 6 with the measured base velocity."""
-    if have_last:
-        h = advance_momentum(h, last_force, last_moment, last_velocity, dt)
-    ee, jb, jm, hb, hbm, cogs = model.snapshot(m_base, m_links, pose, q)
-    if gain > 0.0:
-        xi_dot = np.concatenate((twist, dq))
-        h = correct_momentum(h, np.hstack((hb, hbm)) @ xi_dot, gain, dt)
-    return h, ee, jb, jm, hb, hbm, cogs
+def _named(measured, reference, memory, gains, options):
+    """The plain tuples a step kernel takes, named (uam_sim.compiled_tuples)."""
+    return BaseState(*measured), Reference(*reference), Memory(*memory), Gains(*gains), Options(*options)
 
 
 @jit
-def velocity_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, v_des, a_des, q, dq, h,
-                  have_last, last_force, last_moment, last_velocity, gains, from_momentum, null_space, dt):
+def _result(q, dq, ddq, error, w, w_arm, singular, h, wrench, twist):
+    """A step's Step as a plain tuple, its Memory too."""
+    return plain(Step(q, dq, ddq, error, _norm(error), w, w_arm, singular, plain(Memory(h, wrench, twist, True))))
+
+
+@jit
+def _terms_and_momentum(model, measured, q, dq, memory, gain, dt):
+    """Eq 14 with the previous step's known wrench and twist, the model terms at q, and the
+    optional pull of h toward Eq 6 with the measured base twist: (h, terms)."""
+    h = advance_momentum(model, memory, dt) if memory.valid else memory.h
+    terms = model_terms.terms(model, measured.base_pose, q)
+    if gain > 0.0:
+        xi_dot = np.concatenate((measured.base_twist, dq))
+        h = correct_momentum(h, np.hstack((terms.hb, terms.hbm)) @ xi_dot, gain, dt)
+    return h, terms
+
+
+@jit
+def velocity_step(model, gravity, measured, thrust, reference, q, dq, memory, gains, options, dt):
     """Velocity level with the Generalized Jacobian (Eqs 10, 20):
     J_gen = J - J_b H_b^-1 H_bm, q_dot = J_gen^+ (x_dot_e,des - J_b H_b^-1 h + K_P e);
     the plant applies q_ddot = (q_dot - q_dot_prev) / dt, and q advances by the same trapezoid."""
+    measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
     n = q.shape[0]
-    h, ee, jb, jm, hb, hbm, cogs = _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force,
-                                          last_moment, last_velocity, gains[2], dt)
-    columns = np.empty((3, n + 1))
-    columns[:, :n] = hbm
+    pose, twist = measured.base_pose, measured.base_twist
+    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
+    columns = np.empty((t.hb.shape[0], n + 1))
+    columns[:, :n] = t.hbm
     columns[:, n] = h
-    hb_inv = _solve(hb, columns)
-    j_gen = jm - jb @ np.ascontiguousarray(hb_inv[:, :n])
-    error = x_des - ee
-    rhs = v_des - jb @ np.ascontiguousarray(hb_inv[:, n]) + gains[0] * error
-    w_arm, singular = arm_singular(jm, gains[3])
-    dq_new, w = robust_solve(j_gen, rhs, singular, gains[4])
-    if null_space != NO_TASK:
+    hb_inv = _solve(t.hb, columns)
+    j_gen = t.jm - t.jb @ np.ascontiguousarray(hb_inv[:, :n])
+    error = reference.position - t.ee
+    rhs = reference.velocity - t.jb @ np.ascontiguousarray(hb_inv[:, n]) + gains.kp * error
+    w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
+    dq_new, w = robust_solve(j_gen, rhs, singular, gains.damping)
+    if options.null_space != NO_TASK:
         # The secondary task in the null space of J_gen, which leaves the end-effector's motion as it
         # is: q_dot += N q_dot_0, N = I - J_gen^+ J_gen (docs/controllers.md, "Null-space task").
-        projector = np.eye(n) - _pinv(j_gen, singular, gains[4]) @ j_gen
-        dq_new = dq_new + projector @ preferred_rate(m_base, m_links, pose, q, null_space, gains[5])
+        projector = np.eye(n) - _pinv(j_gen, singular, gains.damping) @ j_gen
+        dq_new = dq_new + projector @ preferred_rate(model, pose, q, options.null_space, gains.null_space_gain)
     ddq = (dq_new - dq) / dt
-    force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
+    wrench = model_terms.known_wrench(gravity, pose, t.cogs, thrust)
     q_new = q + 0.5 * dt * (dq + dq_new)
-    return q_new, dq_new, ddq, error, _norm(error), w, w_arm, singular, h, force, moment, twist[:2].copy()
+    return _result(q_new, dq_new, ddq, error, w, w_arm, singular, h, wrench, twist.copy())
 
 
 @jit
-def acceleration_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, v_des, a_des, q, dq, h,
-                      have_last, last_force, last_moment, last_velocity, gains, from_momentum, null_space, dt):
+def acceleration_step(model, gravity, measured, thrust, reference, q, dq, memory, gains, options, dt):
     """Acceleration level (Eqs 21-28): solve [H_b H_bm; J_b J] (x_b_ddot, q_ddot) = (z1, z2) with
-    z1 = h_dot - h_dot_0, h_dot = (f_ext, m_ext - v_B x p), z2 = x_ddot_e,des - x_ddot_e,0 + K_P e + K_D e_dot;
-    the base velocity measured, or by Eq 26 from the propagated momentum; q, q_dot integrated
-    exactly with the constant q_ddot."""
+    z1 = h_dot - h_dot_0, h_dot the known wrench with the moving point's term,
+    z2 = x_ddot_e,des - x_ddot_e,0 + K_P e + K_D e_dot; the base twist measured, or by Eq 26 from
+    the propagated momentum; q, q_dot integrated exactly with the constant q_ddot."""
+    measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
     n = q.shape[0]
-    h, ee, jb, jm, hb, hbm, cogs = _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force,
-                                          last_moment, last_velocity, gains[2], dt)
-    if from_momentum:
-        velocity = _solve(hb, h - hbm @ dq)
+    pose = measured.base_pose
+    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
+    if options.base_velocity_from_momentum:
+        twist = _solve(t.hb, h - t.hbm @ dq)
     else:
-        velocity = twist.copy()
-    p = hb @ velocity + hbm @ dq
-    force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
-    h_dot = np.array([force[0], force[1], moment - (velocity[0] * p[1] - velocity[1] * p[0])])
-    ee_acc0, h_dot0 = model.zero_acceleration_terms(m_base, m_links, pose, velocity, q, dq)
-    error = x_des - ee
-    error_rate = v_des - jb @ velocity - jm @ dq
-    z2 = a_des - ee_acc0 + gains[0] * error + gains[1] * error_rate
-    stacked = np.empty((5, 3 + n))
-    stacked[:3, :3], stacked[:3, 3:], stacked[3:, :3], stacked[3:, 3:] = hb, hbm, jb, jm
-    w_arm, singular = arm_singular(jm, gains[3])
-    solution, w = robust_solve(stacked, np.concatenate((h_dot - h_dot0, z2)), singular, gains[4])
-    if null_space != NO_TASK:
+        twist = measured.base_twist.copy()
+    p = t.hb @ twist + t.hbm @ dq
+    wrench = model_terms.known_wrench(gravity, pose, t.cogs, thrust)
+    h_dot = model_terms.momentum_rate(model, wrench, twist, p)
+    ee_acc0, h_dot0 = model_terms.zero_acceleration_terms(model, pose, twist, q, dq)
+    error = reference.position - t.ee
+    error_rate = reference.velocity - t.jb @ twist - t.jm @ dq
+    z2 = reference.acceleration - ee_acc0 + gains.kp * error + gains.kd * error_rate
+    m, b = t.hb.shape
+    tasks = t.jb.shape[0]
+    stacked = np.empty((m + tasks, b + n))
+    stacked[:m, :b], stacked[:m, b:], stacked[m:, :b], stacked[m:, b:] = t.hb, t.hbm, t.jb, t.jm
+    w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
+    solution, w = robust_solve(stacked, np.concatenate((h_dot - h_dot0, z2)), singular, gains.damping)
+    if options.null_space != NO_TASK:
         # The secondary task in the null space of the stacked matrix (the momentum and end-effector
         # equations both kept): the joint rate pulled toward q_dot_0 at the rate K_D.
-        projector = np.eye(3 + n) - _pinv(stacked, singular, gains[4]) @ stacked
-        preferred = np.zeros(3 + n)
-        preferred[3:] = gains[1] * (preferred_rate(m_base, m_links, pose, q, null_space, gains[5]) - dq)
+        projector = np.eye(b + n) - _pinv(stacked, singular, gains.damping) @ stacked
+        preferred = np.zeros(b + n)
+        preferred[b:] = gains.kd * (preferred_rate(model, pose, q, options.null_space, gains.null_space_gain) - dq)
         solution = solution + projector @ preferred
-    ddq = solution[3:].copy()
+    ddq = solution[b:].copy()
     q_new = q + dt * dq + 0.5 * dt ** 2 * ddq
-    return (q_new, dq + dt * ddq, ddq, error, _norm(error), w, w_arm, singular, h, force, moment,
-            velocity[:2].copy())
+    return _result(q_new, dq + dt * ddq, ddq, error, w, w_arm, singular, h, wrench, twist)
 
 
 @jit
-def fixed_base_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, v_des, a_des, q, dq, h,
-                    have_last, last_force, last_moment, last_velocity, gains, from_momentum, null_space, dt):
+def fixed_base_step(model, gravity, measured, thrust, reference, q, dq, memory, gains, options, dt):
     """Baseline, not in the paper: the CLIK of an arm on a fixed base, q_dot = J^+ (x_dot_e,des + K_P e),
     J the arm's own Jacobian. It sees where the base is (x_e from the measured pose) but not that it
     moves, nor that the arm moves it: no J_b, no H_b, no momentum. Integrated as the velocity level."""
-    h, ee, jb, jm, hb, hbm, cogs = _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force,
-                                          last_moment, last_velocity, gains[2], dt)
-    error = x_des - ee
-    w_arm, singular = arm_singular(jm, gains[3])
-    dq_new, w = robust_solve(jm, v_des + gains[0] * error, singular, gains[4])
-    force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
+    measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
+    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
+    error = reference.position - t.ee
+    w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
+    dq_new, w = robust_solve(t.jm, reference.velocity + gains.kp * error, singular, gains.damping)
+    wrench = model_terms.known_wrench(gravity, measured.base_pose, t.cogs, thrust)
     q_new = q + 0.5 * dt * (dq + dq_new)
-    return (q_new, dq_new, (dq_new - dq) / dt, error, _norm(error), w, w_arm, singular, h, force, moment,
-            twist[:2].copy())
+    return _result(q_new, dq_new, (dq_new - dq) / dt, error, w, w_arm, singular, h, wrench,
+                   measured.base_twist.copy())
 
 
 @jit
-def frozen_step(m_base, m_links, g_base, g_links, pose, twist, u1, u2, x_des, v_des, a_des, q, dq, h,
-                have_last, last_force, last_moment, last_velocity, gains, from_momentum, null_space, dt):
+def frozen_step(model, gravity, measured, thrust, reference, q, dq, memory, gains, options, dt):
     """Baseline, not in the paper: the arm held at its start posture (q_dot = 0); only the hover
     controller acts. The error and the arm's manipulability are reported as for the others."""
-    h, ee, jb, jm, hb, hbm, cogs = _begin(m_base, m_links, pose, twist, q, dq, h, have_last, last_force,
-                                          last_moment, last_velocity, gains[2], dt)
-    error = x_des - ee
-    w_arm, singular = arm_singular(jm, gains[3])
-    force, moment = known_wrench(g_base, g_links, pose, cogs, u1, u2)
-    return (q.copy(), np.zeros_like(dq), -dq / dt, error, _norm(error), w_arm, w_arm, singular, h, force, moment,
-            twist[:2].copy())
+    measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
+    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
+    error = reference.position - t.ee
+    w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
+    wrench = model_terms.known_wrench(gravity, measured.base_pose, t.cogs, thrust)
+    return _result(q.copy(), np.zeros_like(dq), -dq / dt, error, w_arm, w_arm, singular, h, wrench,
+                   measured.base_twist.copy())

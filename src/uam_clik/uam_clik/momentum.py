@@ -26,18 +26,14 @@ from __future__ import annotations
 import numpy as np
 
 from uam_clik import kernels
-from uam_sim.model.newton_euler import chain
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.registry import make_model
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
 
-def known_wrench(params: UamParams, base_pose: Vector, cogs: np.ndarray, u1: float,
-                 u2: float) -> tuple[np.ndarray, float]:
-    """(f_ext (2,) [N], m_ext [N m]) of Eqs 15-16 with the masses of `params` (kernels.known_wrench).
-
-    `cogs` are the link CoG positions (n, 2); m_UAM (r_G - r_B) = sum m_i (c_i - r_B).
-    """
-    c = chain(params)
-    force, moment = kernels.known_wrench(c.base, c.links, np.asarray(base_pose, dtype=np.float64),
-                                         np.asarray(cogs, dtype=np.float64), float(u1), float(u2))
-    return force, float(moment)
+def known_wrench(params: UamParams, base_pose: Vector, cogs: np.ndarray, thrust: Thrust) -> np.ndarray:
+    """The known wrench (f_ext [N], m_ext [N m] about the base CoG) of Eqs 15-16 with the masses of
+    `params` (the model's compiled known_wrench); `cogs` are the link CoG positions (n, t)."""
+    return kernels.known_wrench_of(make_model(params).chain, np.asarray(base_pose, dtype=np.float64),
+                                   np.asarray(cogs, dtype=np.float64), (float(thrust.u1), float(thrust.u2)))

@@ -34,7 +34,7 @@ class ClikParams:
     null_space: str = 'none'             # the secondary task of a redundant arm (docs/controllers.md)
     null_space_gain: float = 100.0       # k of the task's joint rate q_dot_0 = k grad [rad/s per m^2/rad]
     respect_limits: bool = True          # keep the commands inside plant.joint_limits (position, velocity,
-                                         # acceleration; uam_sim.model.servo); false leaves it to the servo
+                                         # acceleration; uam_sim.models.servo); false leaves it to the servo
 
     def __post_init__(self) -> None:
         _one_of('clik.algorithm', self.algorithm, ALGORITHMS)

@@ -19,14 +19,9 @@ equal to the plant's.
 from __future__ import annotations
 
 from uam_clik import kernels
-from uam_clik.controller import ClikController, ClikOutput
-from uam_clik.trajectory import Reference
-from uam_sim.control.pid_hover import Thrust
-from uam_sim.sensors.noise import BaseState
+from uam_clik.controller import ClikController
 
 
 class VelocityClik(ClikController):
     algorithm = 'velocity'
-
-    def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
-        return self._run(kernels.velocity_step, measured, thrust, reference)
+    kernel = staticmethod(kernels.velocity_step)

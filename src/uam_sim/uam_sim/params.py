@@ -197,14 +197,17 @@ class JointLimits:
 
 @dataclasses.dataclass(frozen=True)
 class UamParams:
-    """The whole plant: base, arm, gravity and the limits of the arm's joints."""
+    """The whole plant: its model, base, arm, gravity and the limits of the arm's joints."""
 
+    model: str = 'planar'                              # the plant model (uam_sim.models.registry)
     uav: UavParams = dataclasses.field(default_factory=UavParams)
     arm: ArmParams = dataclasses.field(default_factory=ArmParams)
     gravity: float = 9.81                              # g [m/s^2], acting along -z
     joint_limits: JointLimits = dataclasses.field(default_factory=JointLimits)
 
     def __post_init__(self) -> None:
+        if not isinstance(self.model, str):   # which names exist, the registry checks (make_model)
+            raise ParameterError(f'plant.model: expected a name, got {quoted(self.model)}')
         object.__setattr__(self, 'gravity', check_number('gravity', self.gravity, 0.0, 100.0))
         if not isinstance(self.joint_limits, JointLimits):
             raise ParameterError(f'plant.joint_limits: expected a mapping, got {quoted(self.joint_limits)}')

@@ -18,15 +18,18 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
 from uam_sim.disturbances.impulse import Impulse, ee_force
 from uam_sim.disturbances.wind import DrydenGust, wind_force
-from uam_sim.model import servo
-from uam_sim.model.plant import Observation, Plant, PlantInputs, PlantState
+from uam_sim.models import servo
+from uam_sim.models.base import Observation, PlantInputs, PlantState
+from uam_sim.models.registry import make_model
 from uam_sim.params import UamParams, WindParams
 from uam_sim.termination import RunEnd, end_of_step
+from uam_sim.vectors import Vector
 
 
 @dataclasses.dataclass(slots=True)
@@ -49,16 +52,18 @@ class PlantSample:
 
 class PlantSimulation:
     def __init__(self, params: UamParams, wind: WindParams, wind_seed: int, impulses: Sequence[Impulse],
-                 initial: PlantState, hover_thrust: tuple[float, float], dt: float, steps: int) -> None:
-        self.plant = Plant(params)
+                 start: tuple[Vector, Vector], hover: Any, dt: float, steps: int) -> None:
+        """The plant of `params` at rest at `start` = (base pose, q), under the actuation `hover`
+        (the model's, e.g. the planar Thrust) until the first commands, for `steps` steps of dt [s]."""
+        self.plant = make_model(params)
         self.gust = DrydenGust.realize(wind, wind_seed)
         self.impulses = tuple(impulses)
         self.dt = dt
         self.steps = steps
         self.step = 0
         self.end: RunEnd | None = None
-        self.state = initial
-        self._last_inputs = PlantInputs(hover_thrust[0], hover_thrust[1], np.zeros(params.arm.n))
+        self.state = self.plant.at_rest(*start)
+        self._last_inputs = PlantInputs(hover, np.zeros(params.arm.n), np.zeros(2), np.zeros(2))
         self._saturation = np.zeros(params.arm.n, np.uint8)
         self._limits = servo.limits_array(params.joint_limits, params.arm.n) if params.joint_limits.any else None
         self._disturbance = self._disturbance_at(0.0)
@@ -77,13 +82,13 @@ class PlantSimulation:
         return PlantSample(self.step, self.time, self.state, self._last_inputs, observation, self._disturbance,
                            self._saturation)
 
-    def advance(self, u1: float, u2: float, ddq: np.ndarray) -> None:
+    def advance(self, actuation: Any, ddq: np.ndarray) -> None:
         """Apply the commands of step k over [t_k, t_k+1), through the joint servos when the
         plant has joint limits, and move to step k+1; `end` says whether that state ends the run."""
         if self.end is not None:
             raise RuntimeError(f'the run has ended at step {self.end.step}: {self.end.reason}')
         d = self._disturbance
-        inputs = PlantInputs(float(u1), float(u2), np.asarray(ddq, dtype=float), d.wind_force, d.ee_force)
+        inputs = PlantInputs(actuation, np.asarray(ddq, dtype=float), d.wind_force, d.ee_force)
         if self._limits is not None:
             inputs, self._saturation = servo.apply(self.plant, self._limits, self.state, inputs, self.dt)
         self.state = self.plant.step(self.state, inputs, self.dt)
@@ -91,5 +96,5 @@ class PlantSimulation:
         self.step += 1
         self._disturbance = self._disturbance_at(self.time)
         state = self.state
-        self.end = end_of_step(state.base_pose[:2], (state.base_pose, state.base_twist, state.q, state.dq),
-                               (inputs.u1, inputs.u2, inputs.ddq), self.step, self.steps, self.dt)
+        self.end = end_of_step(self.plant.base_position(state), (state.base_pose, state.base_twist, state.q, state.dq),
+                               (*inputs.actuation, inputs.ddq), self.step, self.steps, self.dt)

@@ -83,7 +83,7 @@ IMPULSE_APPLIED = Topic('uam/impulse_applied', 'uam_interfaces/msg/ImpulseReques
 # that ends it: the last step of the run, or the one where it failed.
 RUN_END = Topic('uam/run_end', 'uam_interfaces/msg/RunEnd', ('status', 'reason'))
 RUN_INFO = Topic('uam/run_info', 'std_msgs/msg/String')
-# The URDF of the plant (uam_sim.model.urdf), published once by the plant, transient local,
+# The URDF of the plant (uam_sim.models.planar.urdf), published once by the plant, transient local,
 # where robot_state_publisher users look for it.
 ROBOT_DESCRIPTION = Topic('robot_description', 'std_msgs/msg/String')
 

@@ -6,7 +6,7 @@ Generalized coordinates xi = (x, z, pitch, q_1..q_n); the equation of motion is
 
 with Q the generalized forces (base force, base moment about its CoG, joint
 torques). H is built here from the bodies' Jacobians; c and g come from the
-Newton-Euler recursion (uam_sim.model.newton_euler), so the two are independent
+Newton-Euler recursion (uam_sim.models.planar.newton_euler), so the two are independent
 formulations that the tests compare. Units: SI.
 """
 
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from uam_sim.model.newton_euler import forward_recursion, inverse_dynamics, momentum_of
+from uam_sim.models.planar.newton_euler import forward_recursion, inverse_dynamics, momentum_of
 from uam_sim.params import UamParams
 
 from oracle.kinematics import cog_jacobians, configuration, joint_velocities, link_rate_jacobian, perp

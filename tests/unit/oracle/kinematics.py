@@ -1,6 +1,6 @@
 """Planar kinematics of the aerial manipulator (paper Sec 2.2, Eqs 3-4), vectorized over
-the links with numpy and built from Jacobians: the oracle for uam_sim.model.newton_euler
-and uam_sim.model.snapshot, which compute the same over floats in one pass.
+the links with numpy and built from Jacobians: the oracle for uam_sim.models.planar.newton_euler
+and uam_sim.models.planar.snapshot, which compute the same over floats in one pass.
 
 Conventions (docs/model.md): motion in the x-z plane, z up. An angle `a` is the
 direction (cos a, sin a) in (x, z), so angles and angular rates are scalars,
@@ -126,7 +126,7 @@ def ee_bias_acceleration(params: UamParams, base_pose, q, base_twist, dq) -> np.
     """J_b_dot x_b_dot + J_dot q_dot of Eq 4 (2,) [m/s^2], by differentiating the columns.
 
     d/dt perp(p_e - pivot) = perp(v_e - v_pivot), with the point velocities from Eq 3.
-    (uam_sim.model.newton_euler.zero_acceleration_terms computes the same by the forward recursion.)
+    (uam_sim.models.planar.newton_euler.zero_acceleration_terms computes the same by the forward recursion.)
     """
     config = configuration(params, base_pose, q)
     xi_dot = np.concatenate([base_twist, dq])

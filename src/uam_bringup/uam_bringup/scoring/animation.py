@@ -18,7 +18,7 @@ from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter  # no
 from matplotlib.artist import Artist  # noqa: E402
 
 from uam_bringup.scoring.bag_reader import Recording  # noqa: E402
-from uam_sim.model.newton_euler import positions  # noqa: E402
+from uam_sim.models.planar.newton_euler import positions  # noqa: E402
 from uam_sim.params import ParameterError  # noqa: E402
 from uam_sim.topics import DISTURBANCE, EE_REFERENCE, STATE  # noqa: E402
 

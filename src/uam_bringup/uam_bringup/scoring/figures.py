@@ -20,7 +20,7 @@ import numpy as np  # noqa: E402
 from uam_bringup.scoring.bag_reader import Recording  # noqa: E402
 from uam_bringup.scoring.metrics import ee_error  # noqa: E402
 from uam_bringup.scoring.score import Score  # noqa: E402
-from uam_sim.model.newton_euler import positions  # noqa: E402
+from uam_sim.models.planar.newton_euler import positions  # noqa: E402
 from uam_sim.params import UamParams  # noqa: E402
 from uam_sim.topics import DISTURBANCE, EE_REFERENCE, STATE  # noqa: E402
 

@@ -22,7 +22,7 @@ from uam_bringup.scoring.metrics import (
     ee_error,
     impulse_response,
 )
-from uam_sim.model.servo import LIMIT_BITS, saturation_steps
+from uam_sim.models.servo import LIMIT_BITS, saturation_steps
 from uam_sim.topics import CLIK_STATUS, STATE, THRUST
 
 SCHEMA_VERSION = 2
@@ -92,7 +92,7 @@ def _peak_rms(values: np.ndarray) -> dict[str, float]:
 
 
 def limit_counts(t: np.ndarray, bits: np.ndarray, dt: float) -> dict[str, dict[str, float | None]]:
-    """Per limit kind (uam_sim.model.servo bits, steps x joints): the steps it acted on any
+    """Per limit kind (uam_sim.models.servo bits, steps x joints): the steps it acted on any
     joint, their time [s] and the first [s]; {} where the bag has no such field."""
     bits = np.asarray(bits)
     if bits.ndim != 2 or bits.dtype.kind not in 'ui':

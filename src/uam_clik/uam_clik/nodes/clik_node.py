@@ -18,8 +18,8 @@ from uam_clik.algorithms import ALGORITHMS, make_clik
 from uam_clik.params import ClikParams
 from uam_clik.trajectory import Trajectory, TrajectoryParams
 from uam_sim import topics as contract
-from uam_sim.control.pid_hover import Thrust
-from uam_sim.model.model_error import controller_model
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section

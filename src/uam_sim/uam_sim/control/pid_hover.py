@@ -22,17 +22,10 @@ loop's bandwidth, so the two loops do not fight (docs/controllers.md).
 from __future__ import annotations
 
 import dataclasses
-from typing import NamedTuple
 
+from uam_sim.models.planar.actuation import Thrust
 from uam_sim.params import ParameterError, check_number
 from uam_sim.vectors import Vector
-
-
-class Thrust(NamedTuple):
-    """The hover command of one step (the fields of uam_sim.topics.THRUST)."""
-
-    u1: float    # thrust along the body z axis [N]
-    u2: float    # torque on the base [N m]
 
 
 @dataclasses.dataclass(frozen=True)

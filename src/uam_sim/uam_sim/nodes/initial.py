@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from rclpy.node import Node
 
-from uam_sim.model.initial_condition import InitialCondition, InitialParams, initial_condition
+from uam_sim.models.planar.initial_condition import InitialCondition, InitialParams, initial_condition
 from uam_sim.nodes.parameters import declare_section, read_section
 from uam_sim.params import UamParams
 

@@ -19,15 +19,14 @@ from __future__ import annotations
 import sys
 import time
 
-import numpy as np
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 
 from uam_sim import progress, topics as contract
 from uam_sim.disturbances.impulse import Impulse
-from uam_sim.model.plant import PlantInputs, PlantState
-from uam_sim.model.urdf import WORLD, urdf
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.urdf import WORLD, urdf
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class, topic_codec
 from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
@@ -84,8 +83,8 @@ class PlantNode(Node):
         self.startup_timeout = self.get_parameter('startup_timeout_s').value
         self.subscribers = declare_subscriber_counts(self, OUTPUTS)
         self.simulation = PlantSimulation(params, wind, self.get_parameter('wind_seed').value, self._impulses(),
-                                          PlantState.at_rest(initial.base_pose, initial.q),
-                                          (initial.u1, initial.u2), self.dt, self.steps)
+                                          (initial.base_pose, initial.q), Thrust(initial.u1, initial.u2), self.dt,
+                                          self.steps)
 
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
                             for topic in OUTPUTS}
@@ -100,22 +99,20 @@ class PlantNode(Node):
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
         self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=urdf(params, wind)))
         # After the endpoints, as in the CLIK node: discovery runs while the kernels load or compile.
-        self._compile_kernels(initial.u1, initial.u2, len(initial.q))
+        self._compile_kernels()
         self._waiting_since = self._checked_at = time.monotonic()
         self.started = False
         self.started_at = 0.0
         self.finished = False
         self.failure: str | None = None
 
-    def _compile_kernels(self, u1: float, u2: float, n: int) -> None:
+    def _compile_kernels(self) -> None:
         """A throwaway step of the plant's own model (its arrays typed as in the run), so that its
         kernels are compiled (or loaded from numba's cache) before the graph connects, as in the
-        CLIK node. With no cache yet (a fresh checkout) the compile otherwise fell into the run's
-        first steps: real-time factor 0.60 instead of 1.04."""
-        inputs = PlantInputs(u1, u2, np.zeros(n))
-        plant, state = self.simulation.plant, self.simulation.state
-        plant.observe(state, inputs)
-        plant.step(state, inputs, self.dt)
+        CLIK node: with no cache yet (a fresh checkout) the compile would otherwise fall into the
+        run's first steps, which the graph then waits for (docs/performance.md)."""
+        sample = self.simulation.sample()   # observes the initial state: that kernel too
+        self.simulation.plant.step(sample.state, sample.inputs, self.dt)
 
     def _impulses(self) -> tuple[Impulse, ...]:
         columns = {name: array_value(self, f'impulses.{name}') for name in IMPULSE_FIELDS}
@@ -189,7 +186,7 @@ class PlantNode(Node):
             return
         thrust, joint = (topic_codec(topic).decode(message)
                          for topic, message in zip(contract.PLANT_COMMANDS, commands))
-        self.simulation.advance(thrust['u1'], thrust['u2'], joint['ddq'])
+        self.simulation.advance(Thrust(thrust['u1'], thrust['u2']), joint['ddq'])
         sample = self.simulation.sample()
         self._publish(sample)
         if sample.step % PROGRESS_EVERY == 0:

@@ -6,7 +6,7 @@ from typing import Any
 
 from builtin_interfaces.msg import Time
 
-from uam_sim.model.urdf import WORLD
+from uam_sim.models.planar.urdf import WORLD
 
 
 def dt_nanoseconds(dt: float) -> int:

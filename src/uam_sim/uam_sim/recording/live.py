@@ -4,7 +4,7 @@ Foxglove WebSocket server (foxglove-sdk) on 127.0.0.1, fed by the recorder with 
 
 Every `every`-th step of the forwarded topics goes out as it is (CDR, schema `ros2msg`, the
 message definitions of the bag), so Foxglove decodes them as it decodes the bag; `/tf` carries
-the URDF's frames of that step's state (uam_sim.model.frames) as foxglove FrameTransforms,
+the URDF's frames of that step's state (uam_sim.models.planar.frames) as foxglove FrameTransforms,
 `uam/markers` the desired path and the end-effector's trace so far (every tenth such step), and
 `/robot_description` the URDF (the plant's, relayed), sent again to each client that subscribes.
 The server broadcasts the simulated time. A client may publish impulse requests on `/uam/impulse` (JSON with
@@ -26,7 +26,7 @@ from foxglove.messages import FrameTransform, FrameTransforms, Quaternion, Times
 from rosbags.typesys.store import Typestore
 
 from uam_sim import topics as contract
-from uam_sim.model.frames import FrameTrack, frame_tracks
+from uam_sim.models.planar.frames import FrameTrack, frame_tracks
 from uam_sim.params import UamParams
 from uam_sim.recording.standard import StandardMessages
 

@@ -14,7 +14,7 @@ the state (as UamState.tau is):
   pose error is the position error;
 - `uam/ee_wrench` (frame `world`): the impulse force on the end-effector.
 
-And `/tf`, every transform of the URDF tree (uam_sim.model.frames), the URDF itself, and
+And `/tf`, every transform of the URDF tree (uam_sim.models.planar.frames), the URDF itself, and
 `uam/markers`: the desired path and the end-effector's trace as two line strips in `world`.
 """
 
@@ -28,8 +28,8 @@ import numpy as np
 from rosbags.typesys.store import Typestore
 
 from uam_sim import topics as contract
-from uam_sim.model.frames import FrameTrack, end_effector_angle, frame_tracks, plane_quaternion
-from uam_sim.model.urdf import WORLD, joint_names
+from uam_sim.models.planar.frames import FrameTrack, end_effector_angle, frame_tracks, plane_quaternion
+from uam_sim.models.planar.urdf import WORLD, joint_names
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 

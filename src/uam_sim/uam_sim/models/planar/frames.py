@@ -1,5 +1,5 @@
 """The URDF's frames over a run: each joint's transform, parent to child, as TF carries them
-(what robot_state_publisher would compute from the joint positions; uam_sim.model.urdf).
+(what robot_state_publisher would compute from the joint positions; uam_sim.models.planar.urdf).
 
 The plane is the URDF's x-z plane (y = 0). A project angle a (positive from +x toward +z) is a
 rotation by a about -y, the quaternion (x, y, z, w) = (0, -sin(a/2), 0, cos(a/2)).
@@ -11,7 +11,7 @@ import dataclasses
 
 import numpy as np
 
-from uam_sim.model.urdf import BASE_LINK, END_EFFECTOR, WORLD, link_names
+from uam_sim.models.planar.urdf import BASE_LINK, END_EFFECTOR, WORLD, link_names
 from uam_sim.params import UamParams
 
 

@@ -1,11 +1,12 @@
-"""The plant's step: the arm moves as commanded, the base obeys Eq 5 (paper Sec 3, 4).
+"""The planar model of the paper (plant.model: planar): the arm moves as commanded, the base obeys
+Eq 5 (paper Sec 3, 4).
 
 The joint acceleration given to `step` is applied exactly (the paper's servo; with
 joint limits, the servo of servo.py decides it first). The base then follows the first block row of Eq 5,
 
     H_b x_b_ddot = F_b + J_b^T F_e - c_b - g_b - H_bm q_ddot,
 
-with F_b the thrust U1 along the body z axis, the torque U2 and the wind force
+with F_b the thrust U1 along the body z axis (its actuation, `Thrust`), the torque U2 and the wind force
 on the base CoG; gravity acts on every body (g_b) and F_e on the end-effector.
 
 Integration: classical 4th-order Runge-Kutta on (x_b, q, x_b_dot, q_dot) with
@@ -16,55 +17,41 @@ base part with a local error O(dt^5), global O(dt^4).
 
 from __future__ import annotations
 
-import dataclasses
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 
-from uam_sim.model import kernels
-from uam_sim.model.newton_euler import chain
+from uam_sim.models.base import Dimensions, Observation, PlantInputs, PlantState
+from uam_sim.models.compiled import ModelTerms
+from uam_sim.models.planar import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
+from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.newton_euler import chain
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
 
-@dataclasses.dataclass(slots=True)
-class PlantState:
-    """State of the plant at one instant (SI units, angles in rad)."""
+class PlanarModel:
+    """The plant's equations for one parameter set (the arithmetic: kernels.py); the
+    PlantModel of uam_sim.models.base."""
 
-    base_pose: np.ndarray    # (x, z, pitch)
-    base_twist: np.ndarray   # (vx, vz, pitch_rate)
-    q: np.ndarray            # (n,)
-    dq: np.ndarray           # (n,)
-
-    @classmethod
-    def at_rest(cls, base_pose: Vector, q: Vector) -> PlantState:
-        angles = np.asarray(q, float)
-        return cls(np.asarray(base_pose, float), np.zeros(3), angles, np.zeros_like(angles))
-
-
-@dataclasses.dataclass(slots=True)
-class PlantInputs:
-    """What acts on the plant during one step, held constant over it."""
-
-    u1: float                                                 # thrust [N]
-    u2: float                                                 # base torque [N m]
-    ddq: np.ndarray                                           # joint accelerations [rad/s^2]
-    wind_force: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))  # on the base CoG [N]
-    ee_force: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(2))    # on the end-effector [N]
-
-
-class Plant:
-    """The plant's equations for one parameter set (the arithmetic: model/kernels.py)."""
+    name: ClassVar[str] = 'planar'
 
     def __init__(self, params: UamParams) -> None:
         self.params = params
         self.n = params.arm.n
-        self._chain = chain(params)
+        self.chain = chain(params)
+        self.dimensions = Dimensions(('x', 'z', 'pitch'), ('vx', 'vz', 'pitch_rate'), ('x', 'z'), ('px', 'pz', 'K'),
+                                     self.n)
+
+    def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
+        joints = np.asarray(q, float)
+        return PlantState(np.asarray(base_pose, float), np.zeros(3), joints, np.zeros_like(joints))
 
     def _arguments(self, state: PlantState, inputs: PlantInputs) -> tuple[Any, ...]:
+        thrust: Thrust = inputs.actuation
         wind, ee = inputs.wind_force, inputs.ee_force
-        return (self._chain.base, self._chain.links, state.base_pose, state.q, state.base_twist, state.dq,
-                float(inputs.u1), float(inputs.u2), np.asarray(inputs.ddq, dtype=np.float64), float(wind[0]),
+        return (self.chain.base, self.chain.links, state.base_pose, state.q, state.base_twist, state.dq,
+                float(thrust.u1), float(thrust.u2), np.asarray(inputs.ddq, dtype=np.float64), float(wind[0]),
                 float(wind[1]), float(ee[0]), float(ee[1]))
 
     def base_acceleration(self, state: PlantState, inputs: PlantInputs) -> np.ndarray:
@@ -87,14 +74,11 @@ class Plant:
         """Everything the plant publishes about `state` while `inputs` act on it."""
         return Observation(*kernels.observe(*self._arguments(state, inputs)))
 
+    def terms(self, base_pose: Vector, q: Vector) -> ModelTerms:
+        """The model terms of the configuration (base_pose, q) (kernels.snapshot, Eqs 3, 5, 6)."""
+        return ModelTerms(*kernels.snapshot(self.chain.base, self.chain.links, np.asarray(base_pose, dtype=np.float64),
+                                            np.asarray(q, dtype=np.float64)))
 
-@dataclasses.dataclass(slots=True)
-class Observation:
-    """Ground truth derived from a state and the inputs acting on it (UamState fields)."""
-
-    base_acceleration: np.ndarray   # (3,)
-    tau: np.ndarray                 # joint torques of the prescribed motion [N m]
-    ee_position: np.ndarray         # (2,)
-    ee_velocity: np.ndarray         # (2,)
-    cog_position: np.ndarray        # (2,)
-    momentum: np.ndarray            # (p_x, p_z, K about the base CoG)
+    def base_position(self, state: PlantState) -> np.ndarray:
+        """(x, z) of the base CoG [m]."""
+        return state.base_pose[:2]

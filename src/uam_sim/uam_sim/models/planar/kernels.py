@@ -18,9 +18,6 @@ import numpy as np
 
 jit = numba.njit(cache=True)
 
-# The bits of the joint servo's rules that acted (servo.py; UamState.saturation).
-POSITION, VELOCITY, ACCELERATION, TORQUE = 1, 2, 4, 8
-
 
 @jit
 def forward(base, links, pose, twist, acc, q, dq, ddq):
@@ -222,66 +219,6 @@ def torque_map(base, links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_
         unit[j] = 1.0
         a[:, j] = observe(base, links, pose, q, twist, dq, u1, u2, unit, wind_x, wind_z, ee_x, ee_z)[1] - b
     return a, b
-
-
-@jit
-def servo_kinematic(limits, q, dq, ddq, dt, braking):
-    """The joint servo's rules 1-3 (servo.py), with the braking envelope when `braking`:
-    (q_ddot limited, bits per joint); `limits` rows (lower, upper, velocity, acceleration, torque)."""
-    n = q.shape[0]
-    out = ddq.copy()
-    bits = np.zeros(n, np.uint8)
-    for i in range(n):
-        low, high, v, a = limits[i, 0], limits[i, 1], limits[i, 2], limits[i, 3]
-        x = out[i]
-        up, down, up_bit, down_bit = v, v, VELOCITY, VELOCITY
-        if braking and a < math.inf:
-            stop_up, stop_down = math.sqrt(2.0 * a * max(high - q[i], 0.0)), math.sqrt(2.0 * a * max(q[i] - low, 0.0))
-            if stop_up < up:
-                up, up_bit = stop_up, POSITION
-            if stop_down < down:
-                down, down_bit = stop_down, POSITION
-        if x > (up - dq[i]) / dt:
-            x, bits[i] = (up - dq[i]) / dt, bits[i] | up_bit
-        elif x < (-down - dq[i]) / dt:
-            x, bits[i] = (-down - dq[i]) / dt, bits[i] | down_bit
-        if x > a:
-            x, bits[i] = a, bits[i] | ACCELERATION
-        elif x < -a:
-            x, bits[i] = -a, bits[i] | ACCELERATION
-        end = q[i] + dq[i] * dt + 0.5 * x * dt * dt
-        if end > max(high, q[i]) or end < min(low, q[i]):
-            bound = high if end > high else low
-            x, bits[i] = -dq[i] / dt, bits[i] | POSITION
-            if (q[i] + 0.5 * dq[i] * dt - bound) * (end - bound) > 0.0:
-                x = 2.0 * (bound - q[i] - dq[i] * dt) / (dt * dt)
-        out[i] = x
-    return out, bits
-
-
-@jit
-def servo_torque(a, b, ddq, tau_max):
-    """The joint servo's rule 4 (servo.py) for tau = A q_ddot + b: the joints over their limit take
-    +-tau_max and their accelerations from A_SS q_ddot_S = tau_S - b_S - A_SF q_ddot_F, until no
-    other joint is over. Returns (q_ddot, bits per joint)."""
-    n = ddq.shape[0]
-    out = ddq.copy()
-    bits = np.zeros(n, np.uint8)
-    target = np.zeros(n)
-    tau = a @ out + b
-    for _ in range(n):
-        over = False
-        for i in range(n):
-            if bits[i] == 0 and abs(tau[i]) > tau_max[i]:
-                bits[i], target[i], over = TORQUE, math.copysign(tau_max[i], tau[i]), True
-        if not over:
-            break
-        held = np.nonzero(bits)[0]
-        free = np.nonzero(bits == 0)[0]
-        rhs = target[held] - b[held] - a[held][:, free] @ out[free]
-        out[held] = np.linalg.solve(np.ascontiguousarray(a[held][:, held]), rhs)
-        tau = a @ out + b
-    return out, bits
 
 
 @jit

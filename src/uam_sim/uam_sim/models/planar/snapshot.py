@@ -17,8 +17,8 @@ import dataclasses
 
 import numpy as np
 
-from uam_sim.model import kernels
-from uam_sim.model.newton_euler import chain
+from uam_sim.models.planar import kernels
+from uam_sim.models.planar.newton_euler import chain
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 

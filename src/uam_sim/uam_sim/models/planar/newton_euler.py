@@ -28,32 +28,33 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+from typing import NamedTuple
 
 import numpy as np
 
-from uam_sim.model import kernels
+from uam_sim.models.planar import kernels
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
 ZERO3 = (0.0, 0.0, 0.0)
 
 
-@dataclasses.dataclass(frozen=True)
-class Chain:
-    """A parameter set as the kernels take it."""
+class PlanarChain(NamedTuple):
+    """A parameter set as the kernels take it: the planar model's compiled data, whose type the
+    compiled model interface dispatches on (uam_sim.models.compiled, planar/compiled.py)."""
 
     base: np.ndarray     # (m_B, I_B, x_o, z_o, g, M = m_B + sum m_i)
     links: np.ndarray    # (n, 4): m_i, I_i, l_i, a_i
 
 
 @functools.lru_cache(maxsize=64)
-def chain(params: UamParams) -> Chain:
+def chain(params: UamParams) -> PlanarChain:
     arm, uav = params.arm, params.uav
     base = np.array([uav.mass, uav.inertia, *uav.joint_offset, params.gravity, params.total_mass])
     links = np.array([arm.masses, arm.inertias, arm.lengths, arm.com_distances]).T.copy()
     base.setflags(write=False)
     links.setflags(write=False)
-    return Chain(base, links)
+    return PlanarChain(base, links)
 
 
 def _floats(values: Vector) -> np.ndarray:

@@ -31,13 +31,16 @@ from __future__ import annotations
 import dataclasses
 import math
 
+import numba
 import numpy as np
 
-from uam_sim.model import kernels
-from uam_sim.model.kernels import ACCELERATION, POSITION, TORQUE, VELOCITY
-from uam_sim.model.plant import Plant, PlantInputs, PlantState
+from uam_sim.models.base import PlantInputs, PlantModel, PlantState
 from uam_sim.params import JointLimits
 
+jit = numba.njit(cache=True)
+
+# The bits of the rules that acted (UamState.saturation, ClikStatus.saturation).
+POSITION, VELOCITY, ACCELERATION, TORQUE = 1, 2, 4, 8
 LIMIT_BITS = {'position': POSITION, 'velocity': VELOCITY, 'acceleration': ACCELERATION, 'torque': TORQUE}
 
 
@@ -57,17 +60,17 @@ def limits_array(limits: JointLimits, n: int) -> np.ndarray:
 def kinematic(limits: np.ndarray, q: np.ndarray, dq: np.ndarray, ddq: np.ndarray, dt: float,
               braking: bool) -> tuple[np.ndarray, np.ndarray]:
     """Rules 1-3, with the braking envelope when `braking`: (q_ddot limited, bits per joint)."""
-    return kernels.servo_kinematic(limits, q, dq, np.asarray(ddq, dtype=np.float64), dt, braking)
+    return _kinematic(limits, q, dq, np.asarray(ddq, dtype=np.float64), dt, braking)
 
 
 def torque_limited(a: np.ndarray, b: np.ndarray, ddq: np.ndarray,
                    limits: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Rule 4: (q_ddot, bits) with every |tau_i| <= limits[i, 4], for the joint torques
-    tau = A q_ddot + b [N m] of the coupled system in the step's state (Plant.torque_map)."""
-    return kernels.servo_torque(a, b, np.asarray(ddq, dtype=np.float64), np.ascontiguousarray(limits[:, 4]))
+    tau = A q_ddot + b [N m] of the coupled system in the step's state (PlantModel.torque_map)."""
+    return _torque(a, b, np.asarray(ddq, dtype=np.float64), np.ascontiguousarray(limits[:, 4]))
 
 
-def apply(plant: Plant, limits: np.ndarray, state: PlantState, inputs: PlantInputs,
+def apply(plant: PlantModel, limits: np.ndarray, state: PlantState, inputs: PlantInputs,
           dt: float) -> tuple[PlantInputs, np.ndarray]:
     """The plant's servo, rules 1-4: the inputs with the joint accelerations it applies, and
     the bits of the rules that acted."""
@@ -83,3 +86,63 @@ def saturation_steps(bits: np.ndarray, limit: str) -> np.ndarray:
     if not len(bits):
         return np.zeros(0, bool)
     return np.asarray((np.asarray(bits, dtype=np.uint8) & LIMIT_BITS[limit]).any(axis=1))
+
+
+@jit
+def _kinematic(limits, q, dq, ddq, dt, braking):
+    """The joint servo's rules 1-3 , with the braking envelope when `braking`:
+    (q_ddot limited, bits per joint); `limits` rows (lower, upper, velocity, acceleration, torque)."""
+    n = q.shape[0]
+    out = ddq.copy()
+    bits = np.zeros(n, np.uint8)
+    for i in range(n):
+        low, high, v, a = limits[i, 0], limits[i, 1], limits[i, 2], limits[i, 3]
+        x = out[i]
+        up, down, up_bit, down_bit = v, v, VELOCITY, VELOCITY
+        if braking and a < math.inf:
+            stop_up, stop_down = math.sqrt(2.0 * a * max(high - q[i], 0.0)), math.sqrt(2.0 * a * max(q[i] - low, 0.0))
+            if stop_up < up:
+                up, up_bit = stop_up, POSITION
+            if stop_down < down:
+                down, down_bit = stop_down, POSITION
+        if x > (up - dq[i]) / dt:
+            x, bits[i] = (up - dq[i]) / dt, bits[i] | up_bit
+        elif x < (-down - dq[i]) / dt:
+            x, bits[i] = (-down - dq[i]) / dt, bits[i] | down_bit
+        if x > a:
+            x, bits[i] = a, bits[i] | ACCELERATION
+        elif x < -a:
+            x, bits[i] = -a, bits[i] | ACCELERATION
+        end = q[i] + dq[i] * dt + 0.5 * x * dt * dt
+        if end > max(high, q[i]) or end < min(low, q[i]):
+            bound = high if end > high else low
+            x, bits[i] = -dq[i] / dt, bits[i] | POSITION
+            if (q[i] + 0.5 * dq[i] * dt - bound) * (end - bound) > 0.0:
+                x = 2.0 * (bound - q[i] - dq[i] * dt) / (dt * dt)
+        out[i] = x
+    return out, bits
+
+
+@jit
+def _torque(a, b, ddq, tau_max):
+    """The joint servo's rule 4 for tau = A q_ddot + b: the joints over their limit take
+    +-tau_max and their accelerations from A_SS q_ddot_S = tau_S - b_S - A_SF q_ddot_F, until no
+    other joint is over. Returns (q_ddot, bits per joint)."""
+    n = ddq.shape[0]
+    out = ddq.copy()
+    bits = np.zeros(n, np.uint8)
+    target = np.zeros(n)
+    tau = a @ out + b
+    for _ in range(n):
+        over = False
+        for i in range(n):
+            if bits[i] == 0 and abs(tau[i]) > tau_max[i]:
+                bits[i], target[i], over = TORQUE, math.copysign(tau_max[i], tau[i]), True
+        if not over:
+            break
+        held = np.nonzero(bits)[0]
+        free = np.nonzero(bits == 0)[0]
+        rhs = target[held] - b[held] - a[held][:, free] @ out[free]
+        out[held] = np.linalg.solve(np.ascontiguousarray(a[held][:, held]), rhs)
+        tau = a @ out + b
+    return out, bits

@@ -10,8 +10,8 @@ import math
 
 import numpy as np
 
-from uam_sim.model.newton_euler import inverse_dynamics, positions, system_cog
-from uam_sim.model.snapshot import snapshot
+from uam_sim.models.planar.newton_euler import inverse_dynamics, positions, system_cog
+from uam_sim.models.planar.snapshot import snapshot
 from uam_sim.params import ParameterError, UamParams, vector
 from uam_sim.vectors import Vector
 

@@ -1,1 +1,0 @@
-"""The plant's model: kinematics, the Newton-Euler recursion, dynamics, the step."""

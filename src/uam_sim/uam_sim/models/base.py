@@ -1,0 +1,87 @@
+"""The plant-model interface: what the simulation, the nodes, recording and the controllers ask
+of a plant model, and the state and inputs it works on (docs/architecture.md, "Plant models").
+
+A model is one object built from the plant's parameters (`uam_sim.models.registry.make_model`,
+by the scenario key `plant.model`): its dimensions, its compiled data for the controllers'
+kernels (`chain`, dispatched by uam_sim.models.compiled), and its algorithms, as pinocchio's
+Model carries its dimensions and the algorithms work on the matrices it returns.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, ClassVar, NamedTuple, Protocol
+
+import numpy as np
+
+from uam_sim.models.compiled import ModelTerms
+from uam_sim.vectors import Vector
+
+
+@dataclasses.dataclass(slots=True)
+class PlantState:
+    """State of the plant at one instant (SI units, angles in rad)."""
+
+    base_pose: np.ndarray    # the model's base coordinates (Dimensions.base_pose)
+    base_twist: np.ndarray   # their rates (Dimensions.base_twist)
+    q: np.ndarray            # (n,)
+    dq: np.ndarray           # (n,)
+
+
+@dataclasses.dataclass(slots=True)
+class PlantInputs:
+    """What acts on the plant during one step, held constant over it."""
+
+    actuation: Any          # the model's actuation (the planar model's Thrust: U1, U2)
+    ddq: np.ndarray         # joint accelerations [rad/s^2]
+    wind_force: np.ndarray  # on the base CoG [N]
+    ee_force: np.ndarray    # on the end-effector [N]
+
+
+@dataclasses.dataclass(slots=True)
+class Observation:
+    """Ground truth derived from a state and the inputs acting on it (UamState fields)."""
+
+    base_acceleration: np.ndarray   # the base twist's rate
+    tau: np.ndarray                 # joint torques of the prescribed motion [N m]
+    ee_position: np.ndarray         # (t,)
+    ee_velocity: np.ndarray         # (t,)
+    cog_position: np.ndarray        # the whole system's CoG [m]
+    momentum: np.ndarray            # (m,) about the base CoG
+
+
+class Dimensions(NamedTuple):
+    """The names of a model's coordinates, which size every array of its messages and records."""
+
+    base_pose: tuple[str, ...]     # e.g. ('x', 'z', 'pitch')
+    base_twist: tuple[str, ...]    # e.g. ('vx', 'vz', 'pitch_rate')
+    task: tuple[str, ...]          # the end-effector's coordinates, e.g. ('x', 'z')
+    momentum: tuple[str, ...]      # e.g. ('px', 'pz', 'K')
+    joints: int
+
+
+class PlantModel(Protocol):
+    """A plant model (docs/architecture.md, "Plant models"); the planar one is
+    uam_sim.models.planar.model.PlanarModel."""
+
+    name: ClassVar[str]           # its value of plant.model
+    dimensions: Dimensions
+    chain: Any                    # its compiled data, a NamedTuple of its own type (models/compiled.py)
+
+    def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
+        """The state at (base_pose, q) with every rate zero."""
+
+    def step(self, state: PlantState, inputs: PlantInputs, dt: float) -> PlantState:
+        """The state dt [s] later with `inputs` held over the step."""
+
+    def observe(self, state: PlantState, inputs: PlantInputs) -> Observation:
+        """Everything the plant publishes about `state` while `inputs` act on it."""
+
+    def torque_map(self, state: PlantState, inputs: PlantInputs) -> tuple[np.ndarray, np.ndarray]:
+        """(A, b): the joint torques tau = A q_ddot + b in `state` under `inputs` (the servo's rule 4)."""
+
+    def terms(self, base_pose: Vector, q: Vector) -> ModelTerms:
+        """J_b, J, H_b, H_bm, the end-effector and the link CoGs of a configuration."""
+
+    def base_position(self, state: PlantState) -> np.ndarray:
+        """The base CoG's position [m] (what the divergence check measures)."""
