@@ -189,7 +189,7 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
                              str(tmp_path / 'figures')], capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert 'comparison of the path phase' in result.stdout
-    rows = [line for line in result.stdout.splitlines() if line.startswith(('synthetic (', 'other ('))]
+    rows = [line for line in result.stdout.splitlines() if line.startswith(('synthetic ', 'other '))]
     assert len(rows) == 2 and '2.000' in rows[0] and '4.000' in rows[1]
     data = json.loads(out.read_text())
     assert [d['scenario'] for d in data] == ['synthetic', 'other']

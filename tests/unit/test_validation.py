@@ -80,6 +80,19 @@ def test_a_broken_scenario_file_is_named(capsys, tmp_path, content, message):
     assert message in refused(capsys, 'run', str(path), '--in-process', '--out', str(tmp_path / 'bag'))
 
 
+@pytest.mark.parametrize('name', ['missing.yaml', 'sub/missing.yaml', 'sub/missing'])
+def test_a_missing_scenario_file_is_named_as_a_file(capsys, tmp_path, name):
+    # A path is a file the user named: the scenario directory is not where it was looked for.
+    path = tmp_path / name
+    err = refused(capsys, 'run', str(path), '--in-process', '--out', str(tmp_path / 'bag'))
+    assert err == f'uam: no such file {path}\n'
+
+
+def test_an_unknown_scenario_name_lists_the_known_ones(capsys):
+    err = refused(capsys, 'run', 'fig99', '--in-process')
+    assert f"no scenario 'fig99' in {SCENARIOS}; known: fig07_vel_open, " in err and 'fig14_acc_impulse' in err
+
+
 def test_a_directory_is_not_a_scenario(capsys, tmp_path):
     folder = tmp_path / 'folder.yaml'
     folder.mkdir()

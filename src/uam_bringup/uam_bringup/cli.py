@@ -19,6 +19,8 @@ from uam_sim.termination import ExitStatus, RunEnd
 
 if TYPE_CHECKING:
     from uam_bringup.scenario import Scenario
+    from uam_bringup.scoring.bag_reader import Recording
+    from uam_bringup.scoring.score import Score
 
 SMOKE_MESSAGES = 200
 
@@ -33,8 +35,12 @@ def scenario_dir() -> Path:
 
 
 def scenario_path(name: str) -> Path:
+    """The file of a scenario: `name` itself where it is a path (it ends in .yaml or names a
+    folder), else `name`.yaml in the scenario directory."""
     path = Path(name)
-    if path.suffix == '.yaml' and path.exists():
+    if path.suffix == '.yaml' or path.parent != Path('.'):
+        if not path.exists():
+            raise ParameterError(f'no such file {path}')
         return path
     path = scenario_dir() / f'{name}.yaml'
     if not path.exists():
@@ -290,46 +296,70 @@ def _write(target: str, text: str) -> None:
 
 def reproduce(args: argparse.Namespace) -> int:
     """Run the eight paper scenarios (through the node graph unless --in-process), score them,
-    and write docs/results.md and docs/figures/."""
+    and write the results table (docs/results.md; with --in-process bags/reproduce_<time>/results.md)
+    and the figures beside it."""
     from uam_bringup.report import PAPER_SCENARIOS, results_markdown, write_section
     from uam_bringup.scenario import load_scenario
     from uam_bringup.scoring.score import score_recording
     scored = []
-    figures = Path(args.out).parent / 'figures'
     bags = Path(args.bags) if args.bags else repository_root() / 'bags' / f'reproduce_{time.strftime("%Y%m%d-%H%M%S")}'
+    out = Path(args.out) if args.out else reproduce_default_out(args.in_process, bags)
+    figures = out.parent / 'figures'
     for i, name in enumerate(PAPER_SCENARIOS, 1):
         scenario = load_scenario(scenario_path(name))
         how = 'in-process' if args.in_process else 'node graph'
         print(f'[{i}/{len(PAPER_SCENARIOS)}] {name}: {scenario.duration:g} s simulated ({how})', flush=True)
-        if args.in_process:
-            from uam_bringup.runner import run_scenario
-            scored.append((scenario, score_recording(run_scenario(scenario).recording())))
-            continue
-        from uam_bringup.launcher import run_graph
-        from uam_bringup.scoring.bag_reader import read_recording
-        from uam_bringup.scoring.figures import error_figure, plane_figure
-        bag = bags / name
-        run = run_graph(scenario, bag, logs_of(bag), repository_root(),
-                        progress=lambda line: print(f'    {line}', flush=True))
-        if not run.completed:
-            print(f'uam reproduce: {name} failed: {run.reason}', file=sys.stderr)
+        recording = _reproduced_in_process(scenario) if args.in_process else _reproduced_in_graph(scenario, bags)
+        if recording is None:
             return 1
-        recording = read_recording(bag)
         score = score_recording(recording)
-        figures.mkdir(parents=True, exist_ok=True)
-        error_figure(recording, score, figures / f'{name}_error.png')
-        plane_figure(recording, score, figures / f'{name}_plane.png')
-        print(f'    real-time factor {run.real_time_factor:.2f}; bag {bag}', flush=True)
+        _paper_figures(recording, score, figures)
         scored.append((scenario, score))
-    source = ('in-process runner (`uam reproduce --in-process`), seed 1' if args.in_process else
+    source = ('in-process runner (`uam reproduce --in-process`), seed 1; figures in [figures/](figures/)'
+              if args.in_process else
               f'the node graph with recording (`uam reproduce`), seed 1; bags in `{bags.name}/`, figures in '
               '[figures/](figures/)')
     table = results_markdown(scored, source)
-    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
     write_section(out, 'results', table)
     print(table)
-    print(f'wrote {out}')
+    print(f'wrote {out} and the figures in {figures}')
     return 0
+
+
+def reproduce_default_out(in_process: bool, bags: Path) -> Path:
+    """Where `uam reproduce` writes its table without --out: the tracked docs/results.md for the
+    graph, whose runs it documents; for --in-process, beside the bags' folder, so that a quick
+    run never overwrites the documented results."""
+    return bags / 'results.md' if in_process else repository_root() / 'docs' / 'results.md'
+
+
+def _reproduced_in_process(scenario: Scenario) -> Recording:
+    from uam_bringup.runner import run_scenario
+    return run_scenario(scenario).recording()
+
+
+def _reproduced_in_graph(scenario: Scenario, bags: Path) -> Recording | None:
+    """The scenario through the node graph, recorded into bags/NAME and read back; None (and a
+    line on stderr) where the graph failed."""
+    from uam_bringup.launcher import run_graph
+    from uam_bringup.scoring.bag_reader import read_recording
+    bag = bags / scenario.name
+    run = run_graph(scenario, bag, logs_of(bag), repository_root(),
+                    progress=lambda line: print(f'    {line}', flush=True))
+    if not run.completed:
+        print(f'uam reproduce: {scenario.name} failed: {run.reason}', file=sys.stderr)
+        return None
+    print(f'    real-time factor {run.real_time_factor:.2f}; bag {bag}', flush=True)
+    return read_recording(bag)
+
+
+def _paper_figures(recording: Recording, score: Score, figures: Path) -> None:
+    """The two figures of a paper experiment, NAME_error.png and NAME_plane.png, into `figures`."""
+    from uam_bringup.scoring.figures import error_figure, plane_figure
+    figures.mkdir(parents=True, exist_ok=True)
+    error_figure(recording, score, figures / f'{score.scenario}_error.png')
+    plane_figure(recording, score, figures / f'{score.scenario}_plane.png')
 
 
 def campaign(args: argparse.Namespace) -> int:
@@ -433,8 +463,12 @@ def main(argv: list[str] | None = None) -> int:
     urdf_parser.set_defaults(func=print_urdf)
     reproduce_parser = commands.add_parser('reproduce', help=reproduce.__doc__)
     reproduce_parser.add_argument('--in-process', action='store_true', help='run in one process, not the graph')
-    reproduce_parser.add_argument('--out', default=str(repository_root() / 'docs' / 'results.md'))
-    reproduce_parser.add_argument('--bags', help='folder for the eight bags (default: bags/reproduce_<time>)')
+    reproduce_parser.add_argument('--out', metavar='FILE.md',
+                                  help='the results table (default: docs/results.md through the graph; with '
+                                  '--in-process, results.md in the bags folder, so the tracked file is kept); '
+                                  'the figures go into figures/ beside it')
+    reproduce_parser.add_argument('--bags', help='folder for the eight bags of a graph run, and for the '
+                                  'table of an --in-process one (default: bags/reproduce_<time>)')
     reproduce_parser.set_defaults(func=reproduce)
     score_parser = commands.add_parser('score', help=score.__doc__)
     score_parser.add_argument('bags', nargs='+', metavar='BAG', help='rosbag2 directories (or .mcap files)')

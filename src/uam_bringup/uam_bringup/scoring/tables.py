@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import io
 from collections.abc import Sequence
+from pathlib import Path
 
 from uam_bringup.scoring.score import Score
 
@@ -48,15 +49,26 @@ def score_table(score: Score) -> str:
     return '\n'.join(lines)
 
 
+def bag_labels(scores: Sequence[Score]) -> list[str]:
+    """What names each run in a comparison: its bag's folder name, or its whole path where two
+    bags share a folder name, so that two different bags never print as the same row."""
+    names = [Path(score.bag).name for score in scores]
+    return [score.bag if names.count(name) > 1 else name for score, name in zip(scores, names)]
+
+
 def comparison_table(scores: Sequence[Score], phase: str = 'path') -> str:
-    """One row per run: the error statistics of `phase` [mm]."""
-    header = f'{"run":40s} {"status":9s} ' + ' '.join(f'{s:>9s}' for s in STATS[:-1]) + f' {"< thr":>7s}'
+    """One row per run, named by its bag (`bag_labels`): the error statistics of `phase` [mm]."""
+    labels = bag_labels(scores)
+    runs = [f'{score.scenario} ({score.algorithm}, seed {score.seed})' for score in scores]
+    # Columns as wide as their longest entry: a cut name could make two rows read the same.
+    bag_width, run_width = max(map(len, ['bag', *labels])), max(map(len, ['run', *runs]))
+    header = (f'{"bag":{bag_width}s} {"run":{run_width}s} {"status":9s} ' + ' '.join(f'{s:>9s}' for s in STATS[:-1])
+              + f' {"< thr":>7s}')
     lines = [f'comparison of the {phase} phase, end-effector error [mm]', header]
-    for score in scores:
+    for score, label, run in zip(scores, labels, runs):
         stats = score.phases.get(phase) or score.phases['whole']
-        name = f'{score.scenario} ({score.algorithm}, seed {score.seed})'
-        lines.append(f'{name[:40]:40s} {score.status:9s} ' + ' '.join(_mm(getattr(stats, s)) for s in STATS[:-1])
-                     + f' {stats.fraction_under:7.1%}')
+        lines.append(f'{label:{bag_width}s} {run:{run_width}s} {score.status:9s} '
+                     + ' '.join(_mm(getattr(stats, s)) for s in STATS[:-1]) + f' {stats.fraction_under:7.1%}')
     return '\n'.join(lines)
 
 
