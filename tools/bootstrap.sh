@@ -37,7 +37,10 @@ fi
 # build (manifests, messages, entry points) call for a new colcon build.
 build_inputs=$(find src -type f \( -name package.xml -o -name CMakeLists.txt -o -name setup.py \
   -o -name setup.cfg -o -name '*.msg' -o -path '*/resource/*' \) | sort)
-build_stamp=$(stamp_of requirements.txt $build_inputs)
+# config/ is installed file by file (src/uam_bringup/setup.py) as links to the checkout: a file
+# added or removed calls for a build, an edit does not.
+config_names=$(find config -type f | sort | sha256sum | cut -d' ' -f1)
+build_stamp=$(printf '%s %s\n' "$(stamp_of requirements.txt $build_inputs)" "$config_names" | sha256sum | cut -d' ' -f1)
 if [ "$(cat install/.build.stamp 2>/dev/null)" != "$build_stamp" ]; then
   say "building the workspace with colcon"
   mkdir -p log

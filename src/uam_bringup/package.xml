@@ -22,6 +22,10 @@
   <exec_depend>python3-distributed</exec_depend>
   <exec_depend>python3-pyarrow-pip</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
+  <!-- uam layout (foxglove_layout.py) -->
+  <exec_depend>python3-foxglove-sdk-pip</exec_depend>
+  <!-- uam animate writes GIFs with matplotlib's PillowWriter -->
+  <exec_depend>python3-pil</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-mypy</test_depend>

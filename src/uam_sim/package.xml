@@ -13,11 +13,17 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <!-- uam/markers of uam export and the live view (uam_sim/recording/standard.py) -->
+  <exec_depend>visualization_msgs</exec_depend>
+  <!-- /tf of the standard_topics node where it is installed (it has no wheel on PyPI) -->
+  <exec_depend>tf2_msgs</exec_depend>
   <exec_depend>uam_interfaces</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
 
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-numba</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-rosbags-pip</exec_depend>
   <exec_depend>python3-foxglove-sdk-pip</exec_depend>

@@ -13,6 +13,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from uam_bringup.paths import repository_root, scenario_dir, use_installed_fastdds_profile
 from uam_clik.algorithms import ALGORITHMS
 from uam_sim.params import ParameterError, check_number
 from uam_sim.termination import ExitStatus, RunEnd
@@ -23,15 +24,6 @@ if TYPE_CHECKING:
     from uam_bringup.scoring.score import Score
 
 SMOKE_MESSAGES = 200
-
-
-def repository_root() -> Path:
-    """The checkout this command runs from (UAM_ROOT, set by tools/env.sh, or the cwd)."""
-    return Path(os.environ.get('UAM_ROOT', os.getcwd()))
-
-
-def scenario_dir() -> Path:
-    return repository_root() / 'config' / 'scenarios'
 
 
 def scenario_path(name: str) -> Path:
@@ -76,7 +68,7 @@ def smoke(args: argparse.Namespace) -> int:
 
 
 def list_scenarios(_: argparse.Namespace) -> int:
-    """The scenarios in config/scenarios with their descriptions."""
+    """The scenarios in config/scenarios (or the installed copy, uam_bringup.paths) with their descriptions."""
     from uam_bringup.scenario import load_scenario
     for path in sorted(scenario_dir().glob('*.yaml')):
         print(f'{path.stem:20s} {load_scenario(path).description}')
@@ -518,6 +510,7 @@ def main(argv: list[str] | None = None) -> int:
                                     '(between its controllers:table markers)')
     controllers_parser.set_defaults(func=controllers)
     args = parser.parse_args(argv)
+    use_installed_fastdds_profile()
     try:
         return args.func(args)
     except ParameterError as error:

@@ -1,0 +1,57 @@
+"""Where the project's files are: the checkout's `config/` (UAM_ROOT, set by tools/env.sh, or the
+current directory), else the copy that setup.py installs into uam_bringup's share directory,
+found through the ament index, so that an installed workspace works from any directory.
+
+The checkout comes first so that an edited scenario is used without a rebuild (colcon's
+`--symlink-install` links the share copy to the checkout anyway).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+SHARE_PACKAGE = 'uam_bringup'    # whose share directory holds config/ (src/uam_bringup/setup.py)
+FASTDDS_PROFILE = Path('fastdds') / 'graph.xml'
+
+
+def repository_root() -> Path:
+    """The checkout this command runs from (UAM_ROOT, set by tools/env.sh, or the cwd)."""
+    return Path(os.environ.get('UAM_ROOT', os.getcwd()))
+
+
+def installed_config() -> Path | None:
+    """share/uam_bringup/config of the installed package, None without the ament index (no ROS,
+    as in the unit tests) or without the package."""
+    try:
+        from ament_index_python.packages import PackageNotFoundError, get_package_share_directory
+    except ImportError:
+        return None
+    try:
+        folder = Path(get_package_share_directory(SHARE_PACKAGE)) / 'config'
+    except PackageNotFoundError:
+        return None
+    return folder if folder.is_dir() else None
+
+
+def config_dir() -> Path:
+    """The checkout's config/ where it has scenarios, else the installed one; the checkout's
+    (missing) folder when neither is there, so that a message names where it looked."""
+    checkout = repository_root() / 'config'
+    if (checkout / 'scenarios').is_dir():
+        return checkout
+    return installed_config() or checkout
+
+
+def scenario_dir() -> Path:
+    return config_dir() / 'scenarios'
+
+
+def use_installed_fastdds_profile() -> None:
+    """Point Fast DDS at the installed discovery profile where the checkout has none: the launcher
+    keeps a `FASTDDS_DEFAULT_PROFILES_FILE` that is set already (docs/architecture.md, Start-up)."""
+    if 'FASTDDS_DEFAULT_PROFILES_FILE' in os.environ or (repository_root() / 'config' / FASTDDS_PROFILE).is_file():
+        return
+    installed = installed_config()
+    if installed is not None and (installed / FASTDDS_PROFILE).is_file():
+        os.environ['FASTDDS_DEFAULT_PROFILES_FILE'] = str(installed / FASTDDS_PROFILE)
