@@ -371,17 +371,30 @@ def campaign(args: argparse.Namespace) -> int:
 
 def export(args: argparse.Namespace) -> int:
     """A recorded run with standard ROS 2 messages beside its own (joint_states, end-effector poses
-    and wrench, /tf, robot_description), for evo, Foxglove and RViz (docs/viewing.md)."""
+    and wrench, /tf, robot_description), for evo, Foxglove and RViz (docs/viewing.md); or, with
+    --mat, its recorded topics as a MATLAB file."""
     from uam_bringup.scoring.bag_reader import BagError
-    from uam_bringup.standard_export import export as export_bag
     bag = Path(args.bag)
-    out = Path(args.out) if args.out else bag.with_name(f'{bag.name}_standard')
     try:
-        export_bag(bag, out, args.tf_rate)
+        if args.mat:
+            out = _export_mat(bag, Path(args.mat), args)
+        else:
+            from uam_bringup.standard_export import export as export_bag
+            out = Path(args.out) if args.out else bag.with_name(f'{bag.name}_standard')
+            export_bag(bag, out, args.tf_rate)
     except BagError as error:
         raise ParameterError(str(error)) from None
     print(f'wrote {out}')
     return 0
+
+
+def _export_mat(bag: Path, out: Path, args: argparse.Namespace) -> Path:
+    """`uam export BAG --mat FILE`: the run's topics as MATLAB structs (scoring/mat_export.py)."""
+    from uam_bringup.scoring.bag_reader import read_recording
+    from uam_bringup.scoring.mat_export import write_mat
+    if args.out:
+        raise ParameterError('--out: with --mat, FILE names what is written; no bag is')
+    return write_mat(read_recording(bag), out)
 
 
 def animate(args: argparse.Namespace) -> int:
@@ -493,6 +506,8 @@ def main(argv: list[str] | None = None) -> int:
     export_parser.add_argument('bag', help='a recorded run (a rosbag2 directory)')
     export_parser.add_argument('--out', help='the new bag directory (default: BAG_standard beside it)')
     export_parser.add_argument('--tf-rate', type=float, default=100.0, metavar='HZ', help='rate of /tf (default 100)')
+    export_parser.add_argument('--mat', metavar='FILE.mat', help='write the recorded topics as a MATLAB file instead '
+                               '(scipy.io.savemat: a struct per topic, run_info as text)')
     export_parser.set_defaults(func=export)
     commands.add_parser('layout', help=print_layout.__doc__).set_defaults(func=print_layout)
     animate_parser = commands.add_parser('animate', help=animate.__doc__)

@@ -1,0 +1,62 @@
+"""`uam export BAG --mat FILE`: the bag's recorded topics, read back with scipy.io.loadmat, equal
+the bag reader's arrays; the run info comes along as text."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.io import loadmat
+
+from uam_bringup.cli import main
+from uam_bringup.run_info import RunInfo
+from uam_bringup.runner import run_scenario
+from uam_bringup.scenario import load_scenario
+from uam_bringup.scoring.bag_export import write_bag
+from uam_bringup.scoring.bag_reader import read_recording
+
+ROOT = Path(__file__).resolve().parents[2]
+# A short Fig 14: the path, then a push the run is still answering when it ends.
+SHORT = ('trajectory.t_path=0.3', 'trajectory.t_post=0.5', 'impulses.0.start=0.4')
+
+
+@pytest.fixture(scope='module')
+def bag(tmp_path_factory) -> Path:
+    scenario = load_scenario(ROOT / 'config' / 'scenarios' / 'fig14_acc_impulse.yaml', SHORT)
+    return write_bag(tmp_path_factory.mktemp('export') / 'fig14', run_scenario(scenario).topics, RunInfo(scenario))
+
+
+def test_mat_file_holds_every_recorded_topic(bag, tmp_path, capsys):
+    out = tmp_path / 'run.mat'
+    assert main(['export', str(bag), '--mat', str(out)]) == 0
+    assert f'wrote {out}' in capsys.readouterr().out
+    recording = read_recording(bag)
+    data = loadmat(out)
+    names = {topic.rsplit('/', 1)[-1]: table for topic, table in recording.topics.items()}
+    assert set(names) == {'state', 'disturbance', 'measured', 'thrust', 'joint_command', 'ee_reference',
+                          'clik_status', 'impulse_applied', 'run_end'}
+    for name, table in names.items():
+        struct = data[name][0, 0]
+        assert set(struct.dtype.names) == {*table, 't'}, name
+        for field, values in table.items():
+            loaded = struct[field]
+            if values.dtype.kind == 'U':      # text: a char row per message
+                assert [str(row) for row in loaded] == values.tolist(), (name, field)
+                continue
+            # A time series is a column; flags are stored as uint8, as MATLAB's savemat readers expect.
+            np.testing.assert_array_equal(loaded.reshape(values.shape), values.astype(loaded.dtype), f'{name}.{field}')
+        np.testing.assert_allclose(struct['t'].ravel(), table['step'] * recording.dt, rtol=0, atol=1e-12)
+    assert str(data['run_info'][0]) == recording.run_info.to_yaml()
+    assert data['dt'][0, 0] == recording.dt == 1e-3
+    assert data['run_end'][0, 0]['status'][0] == 'completed'
+
+
+@pytest.mark.parametrize('name, extra, message', [
+    ('run.txt', [], '--mat: run.txt must end in .mat'),
+    ('run.mat', ['--out', 'x'], '--out: with --mat'),
+])
+def test_mat_options_are_checked(bag, tmp_path, capsys, name, extra, message):
+    assert main(['export', str(bag), '--mat', str(tmp_path / name), *extra]) == 2
+    assert message in capsys.readouterr().err
+    assert not any(tmp_path.iterdir())
