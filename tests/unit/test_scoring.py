@@ -249,6 +249,7 @@ def test_in_process_run_needs_no_ros(tmp_path):
                              '--in-process', '--out', str(bag))
     assert result.returncode == 0, result.stderr
     assert f'bag {bag} (in-process' in result.stdout and 'scenario fig12_acc' in result.stdout
+    assert 'uam run: 400/400 steps' in result.stderr      # its progress, on stderr
     recording = read_recording(bag)
     assert recording.partial is None and recording.run_info.scenario.trajectory.t_path == 0.3
     np.testing.assert_array_equal(recording.topics['uam/state']['step'], np.arange(401))

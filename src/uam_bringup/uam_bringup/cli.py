@@ -170,10 +170,12 @@ def _check_out(bag: Path) -> None:
 def run_in_process(scenario: Scenario, bag: Path) -> int:
     """The scenario in this process: the bag a graph run records (same topics, same messages), and its score."""
     from uam_bringup.run_info import RunInfo, git_revision
+    from uam_bringup.run_progress import steps_shown
     from uam_bringup.runner import run_scenario
     from uam_bringup.scoring.bag_export import write_bag
     start = time.perf_counter()
-    record = run_scenario(scenario)
+    with steps_shown(scenario.steps, label='uam run'):
+        record = run_scenario(scenario)
     stepped = time.perf_counter() - start
     write_bag(bag, record.topics, RunInfo(scenario, git_revision(repository_root())))
     print(f'uam run: bag {bag} (in-process: {stepped:.2f} s for {scenario.duration:g} s simulated, '
@@ -381,7 +383,7 @@ def export(args: argparse.Namespace) -> int:
         else:
             from uam_bringup.standard_export import export as export_bag
             out = Path(args.out) if args.out else bag.with_name(f'{bag.name}_standard')
-            export_bag(bag, out, args.tf_rate)
+            export_bag(bag, out, args.tf_rate, shown=True)
     except BagError as error:
         raise ParameterError(str(error)) from None
     print(f'wrote {out}')
@@ -400,6 +402,7 @@ def _export_mat(bag: Path, out: Path, args: argparse.Namespace) -> Path:
 def animate(args: argparse.Namespace) -> int:
     """The run in the x-z plane as a GIF or MP4: base, arm, desired path, end-effector trace,
     the impulse's force."""
+    from uam_bringup.progress_bar import FrameCallback
     from uam_bringup.scoring.animation import animate as write_animation
     from uam_bringup.scoring.bag_reader import BagError, read_recording
     bag = Path(args.bag)
@@ -408,7 +411,11 @@ def animate(args: argparse.Namespace) -> int:
         recording = read_recording(bag)
     except BagError as error:
         raise ParameterError(str(error)) from None
-    write_animation(recording, out, args.fps, args.speed)
+    progress = FrameCallback('uam animate', 'frame')
+    try:
+        write_animation(recording, out, args.fps, args.speed, progress)
+    finally:
+        progress.close()
     print(f'wrote {out}')
     return 0
 

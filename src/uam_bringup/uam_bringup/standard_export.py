@@ -16,6 +16,7 @@ import numpy as np
 from rosbags.rosbag2 import Reader
 from rosbags.typesys.store import Typestore
 
+from uam_bringup.progress_bar import ProgressBar
 from uam_bringup.run_info import METADATA_KEY
 from uam_bringup.scoring.bag_reader import Recording, read_recording
 from uam_sim import topics as contract
@@ -26,6 +27,7 @@ from uam_sim.recording.standard import INPUTS, StandardMessages, StepValues
 
 TF_RATE = 100.0          # [Hz] what a viewer needs; crazyswarm2 settled on the same
 MARKER_EVERY = 10        # /tf messages between two of uam/markers (10 Hz at the default rate)
+WRITTEN_EVERY = 1000     # messages written between two updates of the progress bar (100,000 a run)
 
 Message = tuple[int, str, bytes]    # (stamp [ns], bag topic name, CDR)
 
@@ -71,9 +73,10 @@ def standard_messages(recording: Recording, store: Typestore, tf_rate: float = T
                                                                       state['ee_position'][:i + 1:every])
 
 
-def export(bag: Path, out: Path, tf_rate: float = TF_RATE) -> Path:
+def export(bag: Path, out: Path, tf_rate: float = TF_RATE, shown: bool = False) -> Path:
     """Write the bag at `out`: every message of `bag`, and the standard topics derived from it
-    that it does not hold already (a graph run with `--standard` has the per-step ones)."""
+    that it does not hold already (a graph run with `--standard` has the per-step ones).
+    `shown`: progress on stderr, the steps derived and then the messages written (progress_bar)."""
     if not 1.0 <= tf_rate <= 10_000.0:
         raise ParameterError(f'--tf-rate: {tf_rate:g} Hz is outside the allowed range [1, 10000]')
     if out.exists():
@@ -84,13 +87,22 @@ def export(bag: Path, out: Path, tf_rate: float = TF_RATE) -> Path:
         recorded = {connection.topic: connection.msgtype for connection in reader.connections}
         messages: list[Message] = [(stamp, connection.topic, bytes(data))
                                    for connection, stamp, data in reader.messages()]
-    messages += [message for message in standard_messages(recording, store, tf_rate) if message[1] not in recorded]
+    with ProgressBar('uam export: deriving', len(recording.topics[contract.STATE.name]['step']), 'step',
+                     shown=shown) as bar:
+        for message in standard_messages(recording, store, tf_rate):
+            if message[1] == contract.JOINT_STATES.bag_name:    # one a step
+                bar.update()
+            if message[1] not in recorded:
+                messages.append(message)
     assert recording.run_info is not None     # standard_messages has checked it
     topics = {**recorded, **{topic.bag_name: topic.msgtype for topic in contract.STANDARD}}
     writer = BagWriter(out, topics, store, {METADATA_KEY: recording.run_info.to_yaml()})
     try:
-        for stamp, name, data in sorted(messages, key=lambda message: (message[0], message[1])):
-            writer.write(name, stamp, data)
+        with ProgressBar('uam export: writing', len(messages), 'message', shown=shown) as bar:
+            for n, (stamp, name, data) in enumerate(sorted(messages, key=lambda message: (message[0], message[1]))):
+                writer.write(name, stamp, data)
+                if n % WRITTEN_EVERY == 0 or n == len(messages) - 1:
+                    bar.to(n + 1)
     finally:
         writer.close()
     return out

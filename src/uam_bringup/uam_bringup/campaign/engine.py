@@ -17,18 +17,17 @@ import itertools
 import logging
 import math
 import os
-import sys
 import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
 import dask
 from distributed import Client, Future, LocalCluster, as_completed
-from tqdm import tqdm
 
 from uam_bringup.campaign.results import Journal
 from uam_bringup.campaign.spec import PlannedRun
 from uam_bringup.campaign.task import Row, error_row, run_one
+from uam_bringup.progress_bar import ProgressBar
 from uam_sim.params import ParameterError
 
 RETRIES = 1              # re-runs of a run that raised
@@ -80,25 +79,15 @@ def disconnect(client: Client) -> None:
 
 
 class Progress:
-    """Runs done, failures and the time left: a bar on a terminal, a line per tenth otherwise."""
+    """Runs done, failures and the time left (uam_bringup.progress_bar)."""
 
     def __init__(self, total: int, done: int) -> None:
-        self.total, self.failures = total, 0
-        self.bar = tqdm(total=total, initial=done, unit='run', file=sys.stderr, disable=None, smoothing=0.1)
-        self._next_line = done + max(1, total // 10)
-        self._done, self._start, self._first = done, time.monotonic(), done
+        self.failures = 0
+        self.bar = ProgressBar('campaign', total, 'run', done)
 
     def update(self, row: Row) -> None:
-        self._done += 1
         self.failures += row['status'] == 'error'
-        self.bar.update(1)
-        self.bar.set_postfix(errors=self.failures, refresh=False)
-        if self.bar.disable and (self._done >= self._next_line or self._done == self.total):
-            self._next_line += max(1, self.total // 10)
-            rate = (self._done - self._first) / max(time.monotonic() - self._start, 1e-9)
-            left = (self.total - self._done) / rate if rate > 0 else float('nan')
-            print(f'campaign: {self._done}/{self.total} runs, {self.failures} errors, ~{left:.0f} s left',
-                  file=sys.stderr, flush=True)
+        self.bar.update(1, errors=self.failures)
 
     def close(self) -> None:
         self.bar.close()

@@ -7,6 +7,7 @@ an arrow. Played at the run's own pace times `speed`.
 from __future__ import annotations
 
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 import matplotlib
@@ -34,8 +35,10 @@ def _frames(recording: Recording, fps: float, speed: float) -> np.ndarray:
     return np.searchsorted(times, shown).clip(0, len(steps) - 1)
 
 
-def animate(recording: Recording, out: Path, fps: float = 20.0, speed: float = 1.0) -> Path:
-    """Write the animation of `recording` to `out` (.gif or .mp4)."""
+def animate(recording: Recording, out: Path, fps: float = 20.0, speed: float = 1.0,
+            progress: Callable[[int, int], None] | None = None) -> Path:
+    """Write the animation of `recording` to `out` (.gif or .mp4); `progress(frame, frames)` is
+    called as each frame is drawn (matplotlib's progress_callback)."""
     if out.suffix not in WRITERS:
         raise ParameterError(f'--out: {out.name} must end in {" or ".join(WRITERS)}')
     if out.suffix == '.mp4' and not shutil.which('ffmpeg'):
@@ -85,6 +88,6 @@ def animate(recording: Recording, out: Path, fps: float = 20.0, speed: float = 1
         return [base, arm, trace, arrow, clock]
 
     animation = FuncAnimation(fig, draw, frames=len(frames), blit=False)
-    animation.save(out, writer=WRITERS[out.suffix](fps=fps), dpi=80)
+    animation.save(out, writer=WRITERS[out.suffix](fps=fps), dpi=80, progress_callback=progress)
     plt.close(fig)
     return out
