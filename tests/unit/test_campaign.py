@@ -514,6 +514,33 @@ def test_report_figures_of_a_grid_and_of_an_envelope(tmp_path):
     assert '| fig10_vel_impulse (impulses.0.direction=0.0) | 3 | 12 [12, 12] |' in text
 
 
+def test_a_flag_or_a_name_is_drawn_as_categories(tmp_path):
+    # pid.control_x is true or false: a figure each for the grid and the envelope, two named ticks,
+    # the series beside each other, no line joining the categories.
+    grid = {'pid.control_x': [False, True], 'clik.algorithm': ['velocity', 'acceleration']}
+    spec = spec_from_mapping(small_spec(scenarios=['fig12_acc'], compare=[], realizations=3, grid=grid))
+    rows = [{**identity(run), 'status': 'completed', 'claim_holds': run.realization < 2, 'max_error': 0.001,
+             'path.rmse': 0.0005, 'trace': [0.0, 0.001], 'trace_dt': 0.1} for run in plan(spec, files('fig12_acc'))]
+    groups = report.groups_of(spec, rows)
+    written = report.write_figures(spec, groups, tmp_path / 'grid')
+    assert {'test_pid_control_x.png', 'test_clik_algorithm.png'} <= {path.name for path in written}
+    assert [(key, numeric) for key, _, numeric in report._varied_keys(spec, groups)] == [
+        ('pid.control_x', False), ('clik.algorithm', False)]
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots()
+    report._categories(ax, [False, True], 'pid.control_x')
+    assert [label.get_text() for label in ax.get_xticklabels()] == ['false', 'true']
+    assert ax.get_xlabel() == 'pid.control_x (categories)'
+    plt.close(fig)
+    # Two series per category, a quarter of a tick apart; a numeric key keeps its values.
+    np.testing.assert_allclose(report._positions([False, True], False, [True, False], 1, 2), [1.125, 0.125])
+    np.testing.assert_allclose(report._positions([0.5, 2.0], True, [2.0, 0.5], 1, 2), [2.0, 0.5])
+    assert report.with_unit('impulses.0.peak') == 'impulses.0.peak [N]' and report.with_unit('clik.kp') == 'clik.kp'
+    # A polar curve is closed only where the directions go round the circle.
+    assert not report._around(np.array([0.0, 1.5707963, 3.141592653589793]))
+    assert report._around(np.array([0.0, 1.6, 3.2, 4.8]))
+
+
 def test_a_search_finds_the_threshold_within_its_tolerance():
     # fig10 without wind and noise at the maximum model error is deterministic: the bisection's
     # threshold must fail and the value one tolerance below must not.

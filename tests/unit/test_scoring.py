@@ -219,8 +219,8 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
     assert csv_lines[0] == 'bag,scenario,algorithm,seed,status,phase,max,rmse,mean,median,std,min,fraction_under'
     assert len(csv_lines) == 1 + 2 * 4
     figures = sorted(p.name for p in (tmp_path / 'figures').iterdir())
-    assert figures == ['comparison_error.png', 'other_error.png', 'other_plane.png', 'synthetic_error.png',
-                       'synthetic_plane.png']
+    assert figures == ['comparison_error.png', *(f'{bag}_{kind}.png' for bag in ('other', 'synthetic')
+                                                 for kind in ('components', 'error', 'plane', 'states'))]
 
 
 def uam_without_ros(*args: str) -> subprocess.CompletedProcess:

@@ -232,13 +232,11 @@ def score(args: argparse.Namespace) -> int:
     if args.csv and scores:
         _write(args.csv, scores_csv(scores))
     if args.plot and scores:
-        from uam_bringup.scoring.figures import error_figure, overlay_figure, plane_figure
+        from uam_bringup.scoring.figures import overlay_figure, run_figures
         out = Path(args.plot)
         out.mkdir(parents=True, exist_ok=True)
         for recording, result in zip(recordings, scores):
-            stem = Path(result.bag).name
-            error_figure(recording, result, out / f'{stem}_error.png')
-            plane_figure(recording, result, out / f'{stem}_plane.png')
+            run_figures(recording, result, out, args.log)
         if len(scores) > 1:
             overlay_figure(recordings, scores, out / 'comparison_error.png')
         print(f'figures in {out}')
@@ -486,7 +484,8 @@ def main(argv: list[str] | None = None) -> int:
     score_parser.add_argument('bags', nargs='+', metavar='BAG', help='rosbag2 directories (or .mcap files)')
     score_parser.add_argument('--json', metavar='FILE', help="write the scores as JSON ('-': stdout)")
     score_parser.add_argument('--csv', metavar='FILE', help="write the scores as CSV ('-': stdout)")
-    score_parser.add_argument('--plot', metavar='DIR', help='write PNG figures into DIR')
+    score_parser.add_argument('--plot', metavar='DIR', help='write PNG figures into DIR (docs/scoring.md, Figures)')
+    score_parser.add_argument('--log', action='store_true', help='with --plot: the error figure on a log scale')
     score_parser.add_argument('--threshold', type=float, default=5.0, help='error threshold [mm] (default 5)')
     score_parser.add_argument('--band', type=float, default=0.1, help='settling band [mm] (default 0.1)')
     score_parser.add_argument('--phase', default='path', help='phase of the comparison table (default path)')

@@ -23,6 +23,7 @@ import numpy as np
 from uam_bringup.campaign import stats
 from uam_bringup.campaign.spec import CampaignSpec, override
 from uam_bringup.campaign.task import Row
+from uam_bringup.scoring.figures import legible_log_axis
 
 FIGURES = (('max_error', 'max error', 'mm', 1e3), ('path.rmse', 'rms error on the path', 'mm', 1e3),
            ('impulse_0.peak', 'impulse peak error', 'mm', 1e3),
@@ -157,46 +158,109 @@ def _save(fig: Any, path: Path) -> Path:
     return path
 
 
-def _numeric_keys(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
-    """The varied grid keys whose values are all numbers (not flags, not names)."""
+# The unit of a scenario key, by its last part (the keys a campaign varies or bisects).
+UNITS = {'peak': 'N', 'direction': 'rad', 'start': 's', 'duration': 's', 't_path': 's', 't_post': 's', 'dt': 's',
+         'mass': 'kg', 'length': 'm', 'mean_speed': 'm/s'}
+
+
+def unit_of(key: str) -> str | None:
+    return UNITS.get(key.rsplit('.', 1)[-1])
+
+
+def with_unit(key: str) -> str:
+    """`impulses.0.peak [N]`; the key alone where its unit is not known."""
+    unit = unit_of(key)
+    return f'{key} [{unit}]' if unit else key
+
+
+def _varied_keys(spec: CampaignSpec, groups: Sequence[Group]) -> list[tuple[str, tuple[Any, ...], bool]]:
+    """The grid keys with more than one value: (key, values, whether every value is a number;
+    a flag or a name is a category)."""
     varied = groups[0].varied if groups else frozenset()
-    return [key for key, values in spec.grid if key in varied and len(values) > 1
-            and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)]
+    return [(key, values, all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values))
+            for key, values in spec.grid if key in varied and len(values) > 1]
+
+
+def _categories(ax: Any, values: Sequence[Any], key: str) -> None:
+    """The x axis of a category key: one tick per value, named (`false`, `true`, `velocity`)."""
+    ax.set_xticks(range(len(values)), [str(v).lower() if isinstance(v, bool) else str(v) for v in values])
+    ax.set_xlim(-0.5, len(values) - 0.5)
+    ax.set_xlabel(f'{key} (categories)')
+
+
+def _positions(values: Sequence[Any], numeric: bool, x: Sequence[Any], series: int, count: int) -> np.ndarray:
+    """Where a series' points go on x: the values of a numeric key; a category's index, each series
+    a little to the side of the others, so that their bars do not hide each other."""
+    if numeric:
+        return np.asarray(x, dtype=float)
+    offset = 0.0 if count == 1 else 0.25 * (series / (count - 1) - 0.5)
+    return np.array([list(values).index(v) for v in x], dtype=float) + offset
+
+
+def _series(groups: Sequence[Group], key: str) -> dict[str, list[Group]]:
+    """The groups drawn against `key`, one series per scenario and value of the other varied keys."""
+    series: dict[str, list[Group]] = {}
+    for group in groups:
+        others = ', '.join(override(k, v) for k, v in group.point if k in group.varied and k != key)
+        series.setdefault(f'{group.scenario} ({others})' if others else group.scenario, []).append(group)
+    return series
+
+
+def _around(angles: np.ndarray) -> bool:
+    """Whether directions go round the circle (no gap of half a turn or more between neighbours),
+    so that the polar curve is closed; else the chord back to the first would cross the centre."""
+    ordered = np.sort(np.mod(angles, 2 * np.pi))
+    gaps = np.diff(np.append(ordered, ordered[0] + 2 * np.pi))
+    return len(angles) > 2 and bool(gaps.max() < np.pi)
 
 
 def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> list[Path]:
-    """The threshold against each numeric varied key (polar for a direction), one line per scenario
-    and value of the other varied keys, and the settling time against the bisected value over
-    every survived attempt."""
+    """The threshold against each varied key (polar for a direction, categories for a flag or a
+    name), one series per scenario and value of the other varied keys, and the settling time
+    against the bisected value over every survived attempt."""
     import matplotlib.pyplot as plt
     assert spec.bisect is not None
     written = []
-    for key in _numeric_keys(spec, groups):
-        polar = key.endswith('direction')
-        fig = plt.figure(figsize=(5.5, 5) if polar else (7, 3.5))
-        ax = fig.add_subplot(projection='polar' if polar else None)
-        series: dict[str, list[Group]] = {}
-        for group in groups:
-            others = ', '.join(override(k, v) for k, v in group.point if k in group.varied and k != key)
-            series.setdefault(f'{group.scenario} ({others})' if others else group.scenario, []).append(group)
-        for label, members in series.items():
-            rows = sorted(((dict(g.point)[key], g.column('threshold')) for g in members), key=lambda item: item[0])
-            x = np.array([value for value, _ in rows], dtype=float)
+    for key, values, numeric in _varied_keys(spec, groups):
+        polar = numeric and key.endswith('direction')
+        fig = plt.figure(figsize=(6, 5.5) if polar else (7, 3.8))
+        ax: Any = fig.add_subplot(projection='polar' if polar else None)   # PolarAxes where polar
+        series = _series(groups, key)
+        for n, (label, members) in enumerate(series.items()):
+            rows = sorted(((dict(g.point)[key], g.column('threshold')) for g in members),
+                          key=lambda item: item[0] if numeric else values.index(item[0]))
+            x = _positions(values, numeric, [value for value, _ in rows], n, len(series))
             median, low, high = (np.array([_nan_quantile(v, q) for _, v in rows]) for q in (0.5, 0.05, 0.95))
             # A point where no run failed is drawn at the search's upper end, hollow: "at least this".
             never = np.isnan(median)
             median, low, high = (np.where(never, spec.bisect.high, a) for a in (median, low, high))
-            if polar:
+            if polar and _around(x):
                 x, median, low, high, never = (np.append(a, a[0]) for a in (x, median, low, high, never))
-            line, = ax.plot(x, median, marker='o', label=f'{label}: median')
-            ax.fill_between(x, low, high, alpha=0.2, color=line.get_color())
+            if numeric:
+                line, = ax.plot(x, median, marker='o', label=f'{label}: median')
+                ax.fill_between(x, low, high, alpha=0.2, color=line.get_color())
+            else:   # categories have no order between them: no line joins them
+                spread = [np.maximum(0.0, median - low), np.maximum(0.0, high - median)]
+                line, _, _ = ax.errorbar(x, median, yerr=spread, fmt='o', capsize=3, label=f'{label}: median')
             if never.any():
                 ax.plot(x[never], median[never], 'o', mfc='white', color=line.get_color(),
                         label=f'{label}: none failed up to {spec.bisect.high:g}')
-        ax.set_title(f'{spec.bisect.key} at which the run fails, against {key} (5-95 % band)', fontsize=9)
-        if not polar:
-            ax.set_xlabel(key)
-        ax.legend(fontsize=7, loc='lower left')
+        threshold = with_unit(spec.bisect.key)
+        if polar:
+            ax.set_title(f'{threshold} at which the run fails (radius, 5-95 % band)\nagainst {key} '
+                         '(angle, shown in degrees)', fontsize=9)
+            ax.set_rlabel_position(67.5)      # the radius' numbers, with their unit beyond the last
+            ax.text(np.radians(67.5), ax.get_rmax() * 1.12, f'[{unit_of(spec.bisect.key) or "-"}]', fontsize=8,
+                    ha='center')
+            ax.legend(fontsize=7, loc='upper center', bbox_to_anchor=(0.5, -0.06))
+        else:
+            ax.set_title(f'{spec.bisect.key} at which the run fails, against {key} (5-95 % band)', fontsize=9)
+            ax.set_ylabel(threshold)
+            if numeric:
+                ax.set_xlabel(with_unit(key))
+            else:
+                _categories(ax, values, key)
+            ax.legend(fontsize=7, loc='best')
         written.append(_save(fig, folder / f'{spec.name}_threshold_{key.replace(".", "_")}.png'))
         plt.close(fig)
     fig, ax = plt.subplots(figsize=(7, 3.5))
@@ -206,7 +270,7 @@ def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) 
         if attempts:
             values, settling = zip(*attempts)
             ax.scatter(values, settling, s=8, alpha=0.5, label=scenario)
-    ax.set_xlabel(spec.bisect.key)
+    ax.set_xlabel(with_unit(spec.bisect.key))
     ax.set_ylabel('settling time [s]')
     ax.set_title('settling time under the band after the impulse, runs that did not fail', fontsize=9)
     ax.legend(fontsize=7)
@@ -224,10 +288,12 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> 
         return envelope_figures(spec, groups, folder)
     written = []
 
-    fig, ax = plt.subplots(figsize=(8, 0.45 * len(groups) + 1.5))
+    # As wide as the group names need beside a plot of 5 inches, so that neither is cut.
+    width = 5.5 + 0.075 * max(len(group.label) for group in groups)
+    fig, ax = plt.subplots(figsize=(width, 0.45 * len(groups) + 1.5))
     ax.boxplot([group.column('max_error')[np.isfinite(group.column('max_error'))] * 1e3 for group in groups],
                orientation='horizontal', tick_labels=[group.label for group in groups], whis=(5, 95))
-    ax.set_xscale('log')
+    legible_log_axis(ax, 'x')
     ax.set_xlabel('max end-effector error [mm]; box: quartiles, whiskers: 5-95 %')
     ax.set_title(f'{spec.name}: {spec.realizations} realizations per group')
     written.append(_save(fig, folder / f'{spec.name}_max_error.png'))
@@ -250,16 +316,24 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> 
     written.append(_save(fig, folder / f'{spec.name}_error_band.png'))
     plt.close(fig)
 
-    for key in _numeric_keys(spec, groups):
+    for key, values, numeric in _varied_keys(spec, groups):
         fig, ax = plt.subplots(figsize=(7, 3.5))
-        for scenario in spec.scenarios:
-            points = [(dict(g.point)[key], g) for g in groups if g.scenario == scenario]
+        series = _series(groups, key)
+        for n, (label, members) in enumerate(series.items()):
+            points = sorted(((dict(g.point)[key], g) for g in members),
+                            key=lambda item: item[0] if numeric else values.index(item[0]))
             shares = [stats.wilson(sum(bool(r['claim_holds']) for r in g.results), len(g.results)) for _, g in points]
-            x = [value for value, _ in points]
-            ax.errorbar(x, [s.value for s in shares], yerr=[[s.value - s.low for s in shares],
-                                                            [s.high - s.value for s in shares]],
-                        marker='o', capsize=3, label=scenario)
-        ax.set_xlabel(key)
+            x = _positions(values, numeric, [value for value, _ in points], n, len(series))
+            value = np.array([s.value for s in shares])
+            # Clipped at 0: at 0 or n of n, Wilson's bound equals the share up to rounding.
+            below, above = (np.maximum(0.0, a) for a in (value - [s.low for s in shares],
+                                                         np.array([s.high for s in shares]) - value))
+            ax.errorbar(x, value, yerr=[below, above], marker='o', capsize=3, label=label,
+                        ls='-' if numeric else 'none')
+        if numeric:
+            ax.set_xlabel(with_unit(key))
+        else:
+            _categories(ax, values, key)
         ax.set_ylabel('claim holds (95 % CI)')
         ax.set_ylim(-0.02, 1.02)
         ax.legend(fontsize=7)

@@ -48,11 +48,18 @@ class ImpulseResponse:
     settling_time: float | None   # [s] after the start, after which e stays inside the band; None: never
 
 
-def ee_error(topics: Topics) -> tuple[np.ndarray, np.ndarray]:
-    """(steps, e) over the steps present in both the state and the reference."""
+def ee_error_components(topics: Topics) -> tuple[np.ndarray, np.ndarray]:
+    """(steps, x_e,des - x_e: steps x 2, its x and z) over the steps present in both the state and
+    the reference."""
     state, reference = topics[STATE.name], topics[EE_REFERENCE.name]
     steps, i, j = np.intersect1d(state['step'], reference['step'], return_indices=True)
-    return steps, np.linalg.norm(state['ee_position'][i] - reference['position'][j], axis=1)
+    return steps, reference['position'][j] - state['ee_position'][i]
+
+
+def ee_error(topics: Topics) -> tuple[np.ndarray, np.ndarray]:
+    """(steps, e) over the steps present in both the state and the reference."""
+    steps, components = ee_error_components(topics)
+    return steps, np.linalg.norm(components, axis=1)
 
 
 def impulse_response(t: np.ndarray, e: np.ndarray, start: float, band: float = SETTLING_BAND) -> ImpulseResponse:
