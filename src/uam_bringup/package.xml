@@ -22,6 +22,8 @@
   <exec_depend>python3-distributed</exec_depend>
   <exec_depend>python3-pyarrow-pip</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
+  <!-- the Python API's DataFrames (api.py) -->
+  <exec_depend>python3-pandas</exec_depend>
   <!-- uam layout (foxglove_layout.py) -->
   <exec_depend>python3-foxglove-sdk-pip</exec_depend>
   <!-- uam animate writes GIFs with matplotlib's PillowWriter -->

@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from uam_bringup.paths import repository_root, scenario_dir, use_installed_fastdds_profile
+from uam_bringup.paths import repository_root, scenario_dir, scenario_path, use_installed_fastdds_profile
 from uam_clik.algorithms import ALGORITHMS
 from uam_sim.params import ParameterError, check_number
 from uam_sim.termination import ExitStatus, RunEnd
@@ -24,21 +24,6 @@ if TYPE_CHECKING:
     from uam_bringup.scoring.score import Score
 
 SMOKE_MESSAGES = 200
-
-
-def scenario_path(name: str) -> Path:
-    """The file of a scenario: `name` itself where it is a path (it ends in .yaml or names a
-    folder), else `name`.yaml in the scenario directory."""
-    path = Path(name)
-    if path.suffix == '.yaml' or path.parent != Path('.'):
-        if not path.exists():
-            raise ParameterError(f'no such file {path}')
-        return path
-    path = scenario_dir() / f'{name}.yaml'
-    if not path.exists():
-        known = ', '.join(sorted(p.stem for p in scenario_dir().glob('*.yaml')))
-        raise ParameterError(f"no scenario '{name}' in {scenario_dir()}; known: {known}")
-    return path
 
 
 def smoke(args: argparse.Namespace) -> int:

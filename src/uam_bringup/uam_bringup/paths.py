@@ -11,6 +11,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from uam_sim.params import ParameterError
+
 SHARE_PACKAGE = 'uam_bringup'    # whose share directory holds config/ (src/uam_bringup/setup.py)
 FASTDDS_PROFILE = Path('fastdds') / 'graph.xml'
 
@@ -45,6 +47,21 @@ def config_dir() -> Path:
 
 def scenario_dir() -> Path:
     return config_dir() / 'scenarios'
+
+
+def scenario_path(name: str) -> Path:
+    """The file of a scenario: `name` itself where it is a path (it ends in .yaml or names a
+    folder), else `name`.yaml in the scenario directory."""
+    path = Path(name)
+    if path.suffix == '.yaml' or path.parent != Path('.'):
+        if not path.exists():
+            raise ParameterError(f'no such file {path}')
+        return path
+    path = scenario_dir() / f'{name}.yaml'
+    if not path.exists():
+        known = ', '.join(sorted(p.stem for p in scenario_dir().glob('*.yaml')))
+        raise ParameterError(f"no scenario '{name}' in {scenario_dir()}; known: {known}")
+    return path
 
 
 def use_installed_fastdds_profile() -> None:
