@@ -16,9 +16,9 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -45,7 +45,7 @@ class Result:
     bag: Path | None
 
 
-def frame(table: dict[str, object]) -> pd.DataFrame:
+def frame(table: Mapping[str, Any]) -> pd.DataFrame:
     """One topic's arrays as a DataFrame: a column per scalar field, an array field expanded into
     `field_0`, `field_1`, ... (`base_pose_0` is x)."""
     import numpy as np
