@@ -359,7 +359,8 @@ def markdown(spec: CampaignSpec, rows: Sequence[Row], claims: dict[str, str], fi
                   *envelope_table(spec, groups), '']
     else:
         lines += ['**Claims.** The share of realizations in which the scenario\'s claim holds by its own '
-                  'thresholds (the claim line of `uam score`), with its 95 % Wilson interval.', '',
+                  'thresholds (`uam_bringup/claims.py`, as `uam reproduce` judges it), with its 95 % Wilson '
+                  'interval.', '',
                   *claims_table(groups, claims), '',
                   '**Figures.** Median and 5 % / 95 % quantiles over realizations, each with its 95 % bootstrap '
                   'interval.', '', *figures_table(groups), '']
