@@ -189,7 +189,7 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
                              str(tmp_path / 'figures')], capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert 'comparison of the path phase' in result.stdout
-    rows = [line for line in result.stdout.splitlines() if line.startswith(('synthetic (', 'other ('))]
+    rows = [line for line in result.stdout.splitlines() if line.startswith(('synthetic ', 'other '))]
     assert len(rows) == 2 and '2.000' in rows[0] and '4.000' in rows[1]
     data = json.loads(out.read_text())
     assert [d['scenario'] for d in data] == ['synthetic', 'other']
@@ -219,8 +219,8 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
     assert csv_lines[0] == 'bag,scenario,algorithm,seed,status,phase,max,rmse,mean,median,std,min,fraction_under'
     assert len(csv_lines) == 1 + 2 * 4
     figures = sorted(p.name for p in (tmp_path / 'figures').iterdir())
-    assert figures == ['comparison_error.png', 'other_error.png', 'other_plane.png', 'synthetic_error.png',
-                       'synthetic_plane.png']
+    assert figures == ['comparison_error.png', *(f'{bag}_{kind}.png' for bag in ('other', 'synthetic')
+                                                 for kind in ('components', 'error', 'plane', 'states'))]
 
 
 def uam_without_ros(*args: str) -> subprocess.CompletedProcess:
@@ -249,6 +249,7 @@ def test_in_process_run_needs_no_ros(tmp_path):
                              '--in-process', '--out', str(bag))
     assert result.returncode == 0, result.stderr
     assert f'bag {bag} (in-process' in result.stdout and 'scenario fig12_acc' in result.stdout
+    assert 'uam run: 400/400 steps' in result.stderr      # its progress, on stderr
     recording = read_recording(bag)
     assert recording.partial is None and recording.run_info.scenario.trajectory.t_path == 0.3
     np.testing.assert_array_equal(recording.topics['uam/state']['step'], np.arange(401))

@@ -13,34 +13,17 @@ import time
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from uam_bringup.paths import default_bag, repository_root, scenario_dir, scenario_path, use_installed_fastdds_profile
 from uam_clik.algorithms import ALGORITHMS
 from uam_sim.params import ParameterError, check_number
 from uam_sim.termination import ExitStatus, RunEnd
 
 if TYPE_CHECKING:
     from uam_bringup.scenario import Scenario
+    from uam_bringup.scoring.bag_reader import Recording
+    from uam_bringup.scoring.score import Score
 
 SMOKE_MESSAGES = 200
-
-
-def repository_root() -> Path:
-    """The checkout this command runs from (UAM_ROOT, set by tools/env.sh, or the cwd)."""
-    return Path(os.environ.get('UAM_ROOT', os.getcwd()))
-
-
-def scenario_dir() -> Path:
-    return repository_root() / 'config' / 'scenarios'
-
-
-def scenario_path(name: str) -> Path:
-    path = Path(name)
-    if path.suffix == '.yaml' and path.exists():
-        return path
-    path = scenario_dir() / f'{name}.yaml'
-    if not path.exists():
-        known = ', '.join(sorted(p.stem for p in scenario_dir().glob('*.yaml')))
-        raise ParameterError(f"no scenario '{name}' in {scenario_dir()}; known: {known}")
-    return path
 
 
 def smoke(args: argparse.Namespace) -> int:
@@ -70,7 +53,7 @@ def smoke(args: argparse.Namespace) -> int:
 
 
 def list_scenarios(_: argparse.Namespace) -> int:
-    """The scenarios in config/scenarios with their descriptions."""
+    """The scenarios in config/scenarios (or the installed copy, uam_bringup.paths) with their descriptions."""
     from uam_bringup.scenario import load_scenario
     for path in sorted(scenario_dir().glob('*.yaml')):
         print(f'{path.stem:20s} {load_scenario(path).description}')
@@ -89,8 +72,7 @@ def run(args: argparse.Namespace) -> int:
         from uam_bringup.scenario import load_scenario
         overrides = list(args.set) + ([f'clik.algorithm={args.algorithm}'] if args.algorithm else [])
         scenario = load_scenario(scenario_path(args.scenario), overrides, args.seed)
-    run_name = f'{scenario.name}_{time.strftime("%Y%m%d-%H%M%S")}_{scenario.clik.algorithm}_s{scenario.seed}'
-    bag = Path(args.out) if args.out else repository_root() / 'bags' / run_name
+    bag = Path(args.out) if args.out else default_bag(scenario)
     check_number('--command-timeout', args.command_timeout, 0.01, 3600.0)
     if args.live is not None:
         _check_live_port(args.live, args.in_process)
@@ -172,10 +154,12 @@ def _check_out(bag: Path) -> None:
 def run_in_process(scenario: Scenario, bag: Path) -> int:
     """The scenario in this process: the bag a graph run records (same topics, same messages), and its score."""
     from uam_bringup.run_info import RunInfo, git_revision
+    from uam_bringup.run_progress import steps_shown
     from uam_bringup.runner import run_scenario
     from uam_bringup.scoring.bag_export import write_bag
     start = time.perf_counter()
-    record = run_scenario(scenario)
+    with steps_shown(scenario.steps, label='uam run') as on_step:
+        record = run_scenario(scenario, on_step=on_step)
     stepped = time.perf_counter() - start
     write_bag(bag, record.topics, RunInfo(scenario, git_revision(repository_root())))
     print(f'uam run: bag {bag} (in-process: {stepped:.2f} s for {scenario.duration:g} s simulated, '
@@ -232,13 +216,11 @@ def score(args: argparse.Namespace) -> int:
     if args.csv and scores:
         _write(args.csv, scores_csv(scores))
     if args.plot and scores:
-        from uam_bringup.scoring.figures import error_figure, overlay_figure, plane_figure
+        from uam_bringup.scoring.figures import overlay_figure, run_figures
         out = Path(args.plot)
         out.mkdir(parents=True, exist_ok=True)
         for recording, result in zip(recordings, scores):
-            stem = Path(result.bag).name
-            error_figure(recording, result, out / f'{stem}_error.png')
-            plane_figure(recording, result, out / f'{stem}_plane.png')
+            run_figures(recording, result, out, args.log)
         if len(scores) > 1:
             overlay_figure(recordings, scores, out / 'comparison_error.png')
         print(f'figures in {out}')
@@ -290,46 +272,70 @@ def _write(target: str, text: str) -> None:
 
 def reproduce(args: argparse.Namespace) -> int:
     """Run the eight paper scenarios (through the node graph unless --in-process), score them,
-    and write docs/results.md and docs/figures/."""
+    and write the results table (docs/results.md; with --in-process bags/reproduce_<time>/results.md)
+    and the figures beside it."""
     from uam_bringup.report import PAPER_SCENARIOS, results_markdown, write_section
     from uam_bringup.scenario import load_scenario
     from uam_bringup.scoring.score import score_recording
     scored = []
-    figures = Path(args.out).parent / 'figures'
     bags = Path(args.bags) if args.bags else repository_root() / 'bags' / f'reproduce_{time.strftime("%Y%m%d-%H%M%S")}'
+    out = Path(args.out) if args.out else reproduce_default_out(args.in_process, bags)
+    figures = out.parent / 'figures'
     for i, name in enumerate(PAPER_SCENARIOS, 1):
         scenario = load_scenario(scenario_path(name))
         how = 'in-process' if args.in_process else 'node graph'
         print(f'[{i}/{len(PAPER_SCENARIOS)}] {name}: {scenario.duration:g} s simulated ({how})', flush=True)
-        if args.in_process:
-            from uam_bringup.runner import run_scenario
-            scored.append((scenario, score_recording(run_scenario(scenario).recording())))
-            continue
-        from uam_bringup.launcher import run_graph
-        from uam_bringup.scoring.bag_reader import read_recording
-        from uam_bringup.scoring.figures import error_figure, plane_figure
-        bag = bags / name
-        run = run_graph(scenario, bag, logs_of(bag), repository_root(),
-                        progress=lambda line: print(f'    {line}', flush=True))
-        if not run.completed:
-            print(f'uam reproduce: {name} failed: {run.reason}', file=sys.stderr)
+        recording = _reproduced_in_process(scenario) if args.in_process else _reproduced_in_graph(scenario, bags)
+        if recording is None:
             return 1
-        recording = read_recording(bag)
         score = score_recording(recording)
-        figures.mkdir(parents=True, exist_ok=True)
-        error_figure(recording, score, figures / f'{name}_error.png')
-        plane_figure(recording, score, figures / f'{name}_plane.png')
-        print(f'    real-time factor {run.real_time_factor:.2f}; bag {bag}', flush=True)
+        _paper_figures(recording, score, figures)
         scored.append((scenario, score))
-    source = ('in-process runner (`uam reproduce --in-process`), seed 1' if args.in_process else
+    source = ('in-process runner (`uam reproduce --in-process`), seed 1; figures in [figures/](figures/)'
+              if args.in_process else
               f'the node graph with recording (`uam reproduce`), seed 1; bags in `{bags.name}/`, figures in '
               '[figures/](figures/)')
     table = results_markdown(scored, source)
-    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
     write_section(out, 'results', table)
     print(table)
-    print(f'wrote {out}')
+    print(f'wrote {out} and the figures in {figures}')
     return 0
+
+
+def reproduce_default_out(in_process: bool, bags: Path) -> Path:
+    """Where `uam reproduce` writes its table without --out: the tracked docs/results.md for the
+    graph, whose runs it documents; for --in-process, beside the bags' folder, so that a quick
+    run never overwrites the documented results."""
+    return bags / 'results.md' if in_process else repository_root() / 'docs' / 'results.md'
+
+
+def _reproduced_in_process(scenario: Scenario) -> Recording:
+    from uam_bringup.runner import run_scenario
+    return run_scenario(scenario).recording()
+
+
+def _reproduced_in_graph(scenario: Scenario, bags: Path) -> Recording | None:
+    """The scenario through the node graph, recorded into bags/NAME and read back; None (and a
+    line on stderr) where the graph failed."""
+    from uam_bringup.launcher import run_graph
+    from uam_bringup.scoring.bag_reader import read_recording
+    bag = bags / scenario.name
+    run = run_graph(scenario, bag, logs_of(bag), repository_root(),
+                    progress=lambda line: print(f'    {line}', flush=True))
+    if not run.completed:
+        print(f'uam reproduce: {scenario.name} failed: {run.reason}', file=sys.stderr)
+        return None
+    print(f'    real-time factor {run.real_time_factor:.2f}; bag {bag}', flush=True)
+    return read_recording(bag)
+
+
+def _paper_figures(recording: Recording, score: Score, figures: Path) -> None:
+    """The two figures of a paper experiment, NAME_error.png and NAME_plane.png, into `figures`."""
+    from uam_bringup.scoring.figures import error_figure, plane_figure
+    figures.mkdir(parents=True, exist_ok=True)
+    error_figure(recording, score, figures / f'{score.scenario}_error.png')
+    plane_figure(recording, score, figures / f'{score.scenario}_plane.png')
 
 
 def campaign(args: argparse.Namespace) -> int:
@@ -349,22 +355,36 @@ def campaign(args: argparse.Namespace) -> int:
 
 def export(args: argparse.Namespace) -> int:
     """A recorded run with standard ROS 2 messages beside its own (joint_states, end-effector poses
-    and wrench, /tf, robot_description), for evo, Foxglove and RViz (docs/viewing.md)."""
+    and wrench, /tf, robot_description), for evo, Foxglove and RViz (docs/viewing.md); or, with
+    --mat, its recorded topics as a MATLAB file."""
     from uam_bringup.scoring.bag_reader import BagError
-    from uam_bringup.standard_export import export as export_bag
     bag = Path(args.bag)
-    out = Path(args.out) if args.out else bag.with_name(f'{bag.name}_standard')
     try:
-        export_bag(bag, out, args.tf_rate)
+        if args.mat:
+            out = _export_mat(bag, Path(args.mat), args)
+        else:
+            from uam_bringup.standard_export import export as export_bag
+            out = Path(args.out) if args.out else bag.with_name(f'{bag.name}_standard')
+            export_bag(bag, out, args.tf_rate, shown=True)
     except BagError as error:
         raise ParameterError(str(error)) from None
     print(f'wrote {out}')
     return 0
 
 
+def _export_mat(bag: Path, out: Path, args: argparse.Namespace) -> Path:
+    """`uam export BAG --mat FILE`: the run's topics as MATLAB structs (scoring/mat_export.py)."""
+    from uam_bringup.scoring.bag_reader import read_recording
+    from uam_bringup.scoring.mat_export import write_mat
+    if args.out:
+        raise ParameterError('--out: with --mat, FILE names what is written; no bag is')
+    return write_mat(read_recording(bag), out)
+
+
 def animate(args: argparse.Namespace) -> int:
     """The run in the x-z plane as a GIF or MP4: base, arm, desired path, end-effector trace,
     the impulse's force."""
+    from uam_bringup.progress_bar import FrameCallback
     from uam_bringup.scoring.animation import animate as write_animation
     from uam_bringup.scoring.bag_reader import BagError, read_recording
     bag = Path(args.bag)
@@ -373,7 +393,11 @@ def animate(args: argparse.Namespace) -> int:
         recording = read_recording(bag)
     except BagError as error:
         raise ParameterError(str(error)) from None
-    write_animation(recording, out, args.fps, args.speed)
+    progress = FrameCallback('uam animate', 'frame')
+    try:
+        write_animation(recording, out, args.fps, args.speed, progress)
+    finally:
+        progress.close()
     print(f'wrote {out}')
     return 0
 
@@ -433,14 +457,19 @@ def main(argv: list[str] | None = None) -> int:
     urdf_parser.set_defaults(func=print_urdf)
     reproduce_parser = commands.add_parser('reproduce', help=reproduce.__doc__)
     reproduce_parser.add_argument('--in-process', action='store_true', help='run in one process, not the graph')
-    reproduce_parser.add_argument('--out', default=str(repository_root() / 'docs' / 'results.md'))
-    reproduce_parser.add_argument('--bags', help='folder for the eight bags (default: bags/reproduce_<time>)')
+    reproduce_parser.add_argument('--out', metavar='FILE.md',
+                                  help='the results table (default: docs/results.md through the graph; with '
+                                  '--in-process, results.md in the bags folder, so the tracked file is kept); '
+                                  'the figures go into figures/ beside it')
+    reproduce_parser.add_argument('--bags', help='folder for the eight bags of a graph run, and for the '
+                                  'table of an --in-process one (default: bags/reproduce_<time>)')
     reproduce_parser.set_defaults(func=reproduce)
     score_parser = commands.add_parser('score', help=score.__doc__)
     score_parser.add_argument('bags', nargs='+', metavar='BAG', help='rosbag2 directories (or .mcap files)')
     score_parser.add_argument('--json', metavar='FILE', help="write the scores as JSON ('-': stdout)")
     score_parser.add_argument('--csv', metavar='FILE', help="write the scores as CSV ('-': stdout)")
-    score_parser.add_argument('--plot', metavar='DIR', help='write PNG figures into DIR')
+    score_parser.add_argument('--plot', metavar='DIR', help='write PNG figures into DIR (docs/scoring.md, Figures)')
+    score_parser.add_argument('--log', action='store_true', help='with --plot: the error figure on a log scale')
     score_parser.add_argument('--threshold', type=float, default=5.0, help='error threshold [mm] (default 5)')
     score_parser.add_argument('--band', type=float, default=0.1, help='settling band [mm] (default 0.1)')
     score_parser.add_argument('--phase', default='path', help='phase of the comparison table (default path)')
@@ -467,6 +496,8 @@ def main(argv: list[str] | None = None) -> int:
     export_parser.add_argument('bag', help='a recorded run (a rosbag2 directory)')
     export_parser.add_argument('--out', help='the new bag directory (default: BAG_standard beside it)')
     export_parser.add_argument('--tf-rate', type=float, default=100.0, metavar='HZ', help='rate of /tf (default 100)')
+    export_parser.add_argument('--mat', metavar='FILE.mat', help='write the recorded topics as a MATLAB file instead '
+                               '(scipy.io.savemat: a struct per topic, run_info as text)')
     export_parser.set_defaults(func=export)
     commands.add_parser('layout', help=print_layout.__doc__).set_defaults(func=print_layout)
     animate_parser = commands.add_parser('animate', help=animate.__doc__)
@@ -484,6 +515,7 @@ def main(argv: list[str] | None = None) -> int:
                                     '(between its controllers:table markers)')
     controllers_parser.set_defaults(func=controllers)
     args = parser.parse_args(argv)
+    use_installed_fastdds_profile()
     try:
         return args.func(args)
     except ParameterError as error:

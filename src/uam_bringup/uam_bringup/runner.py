@@ -16,6 +16,7 @@ last one included (its commands are never applied).
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -87,11 +88,13 @@ class _Recorder:
                 for topic, table in self.rows.items()}
 
 
-def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) -> RunRecord:
+def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
+                 on_step: Callable[[int], None] | None = None) -> RunRecord:
     """Run `scenario` until it ends (uam_sim.termination: its last step, or the state where it
     failed) and record every topic; every node answers the state that ends it, as in the graph.
 
-    `initial` is the scenario's solved initial condition, when the caller has it already.
+    `initial` is the scenario's solved initial condition, when the caller has it already;
+    `on_step` is told each step reached (a progress display).
     """
     dt, seeds = scenario.dt, scenario.seeds
     trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start)
@@ -130,6 +133,8 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None) ->
         if simulation.end is not None:
             break
         simulation.advance(thrust, out.ddq)
+        if on_step is not None:
+            on_step(simulation.step)
     end = simulation.end
     recorder.add(contract.RUN_END, end.step, end)
     reasons = []
