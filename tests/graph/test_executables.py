@@ -12,6 +12,7 @@ import time
 import pytest
 
 from uam_bringup.executables import executable_dir, find_executable, list_executables
+from uam_sim.graph import NODES as GRAPH_NODES
 
 EXPECTED = {
     'uam_sim': ['state_talker', 'plant', 'sensor', 'pid_hover', 'recorder'],
@@ -47,12 +48,29 @@ def test_state_crosses_processes(start_node):
     assert talker.returncode == 0, talker.stderr.read()
 
 
+def _wait_for_node(name: str, process: subprocess.Popen, env: dict[str, str], timeout: float = 60.0) -> None:
+    """Until the node is in the graph: past its imports and rclpy.init (a signal during an import
+    ends any Python program with a traceback), and into its construction or its spin."""
+    import rclpy
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=int(env['ROS_DOMAIN_ID']))
+    try:
+        probe = rclpy.create_node('probe', context=context)
+        deadline = time.monotonic() + timeout
+        while name not in probe.get_node_names() and process.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        probe.destroy_node()
+    finally:
+        rclpy.shutdown(context=context)
+
+
 @pytest.mark.parametrize('package,name', NODES)
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
-def test_clean_shutdown(start_node, tmp_path, package, name, sig):
+def test_clean_shutdown(start_node, ros_env, tmp_path, package, name, sig):
     args = ('-p', f'bag_path:={tmp_path / "bag"}') if name == 'recorder' else ()
     process = start_node(package, name, *args)
-    time.sleep(3.0)  # past rclpy.init and node construction
+    _wait_for_node(name, process, ros_env)
+    time.sleep(1.5)   # past its construction: the shutdown of a running node
     assert process.poll() is None, f'{name} exited early: {process.stderr.read()}'
     process.send_signal(sig)
     _, err = process.communicate(timeout=20)
@@ -102,4 +120,4 @@ def test_a_container_names_the_nodes_it_can_run(ros_env, names):
     result = subprocess.run([str(find_executable('uam_bringup', 'container')), *names, '--ros-args'], env=ros_env,
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
-    assert 'name each node once, from: plant, sensor, pid_hover, clik, recorder, standard_topics' in result.stderr
+    assert f'name each node once, from: {", ".join(GRAPH_NODES)}' in result.stderr

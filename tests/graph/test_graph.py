@@ -135,7 +135,9 @@ def test_a_diverging_run_ends_as_in_process_at_the_same_step_with_one_line(tmp_p
                      '--out', str(bag))
         runs[mode] = result
         assert result.returncode == 4, result.stdout + result.stderr   # ExitStatus.DIVERGED
-        assert result.stderr.splitlines() == ['uam run: diverged at t = 0.938 s (step 938): base beyond 100 m']
+        # The one line naming the end, last (an in-process run shows its progress before it).
+        line = 'uam run: diverged at t = 0.938 s (step 938): base beyond 100 m'
+        assert result.stderr.splitlines()[-1] == line and result.stderr.count('diverged') == 1
         assert 'Traceback' not in result.stdout + result.stderr
         recording = read_recording(bag)
         assert recording.partial is None and recording.end.step == 938

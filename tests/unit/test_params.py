@@ -13,13 +13,12 @@ from uam_sim.params import (
     ModelErrorParams,
     NoiseParams,
     ParameterError,
-    PlantConfig,
     UamParams,
     UavParams,
     WindParams,
     from_mapping,
-    load_plant_config,
 )
+from uam_sim.plant_config import PlantConfig, load_plant_config
 
 CONFIG = Path(__file__).resolve().parents[2] / 'config' / 'plant.yaml'
 

@@ -110,7 +110,8 @@ def test_uam_run_in_process_names_the_end_in_one_line_and_fails(tmp_path, capsys
                      *(arg for override in DIVERGING for arg in ('--set', override))])
     out, err = capsys.readouterr()
     assert code == ExitStatus.DIVERGED.exit_code
-    assert err.splitlines() == [f'uam run: {diverging.verdict.end.line()}']
+    # The one line naming the end, last (the progress lines come before it).
+    assert err.splitlines()[-1] == f'uam run: {diverging.verdict.end.line()}' and err.count('diverged') == 1
     assert 'Traceback' not in out + err
     # The bag is whole: a failed run, not a partial one; scored from the end it records.
     recording = read_recording(bag)

@@ -1,7 +1,8 @@
 """Several of the graph's nodes in one process: `ros2 run uam_bringup container plant sensor
 pid_hover clik --ros-args --params-file ...`.
 
-Each node is the same rclpy node its own executable runs (its `MAIN`), built in the order
+Each node is the same rclpy node its own executable runs (its `MAIN`, in the module the graph's
+registry names: uam_sim.graph), built in the order
 given and spun in one executor; they still talk only through their topics. The launcher
 runs the lock-step loop this way: its nodes take turns anyway, and messages between nodes
 of one process skip the inter-process transport (docs/architecture.md, "Processes"). Node
@@ -11,25 +12,24 @@ applies to every node of the process.
 
 from __future__ import annotations
 
+import importlib
 import sys
 
-from uam_clik.nodes import clik_node
-from uam_sim.nodes import pid_hover_node, plant_node, recorder_node, sensor_node, standard_topics_node
+from uam_sim.graph import NODES
 from uam_sim.nodes.runtime import run_nodes
-
-MAINS = {main.name: main for main in (plant_node.MAIN, sensor_node.MAIN, pid_hover_node.MAIN, clik_node.MAIN,
-                                      recorder_node.MAIN, standard_topics_node.MAIN)}
 
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     names = args[:args.index('--ros-args')] if '--ros-args' in args else args
-    unknown = [name for name in names if name not in MAINS]
+    unknown = [name for name in names if name not in NODES]
     if not names or unknown or len(set(names)) != len(names):
         print(f'container: nodes: {" ".join(names) or "none"} given; name each node once, from: '
-              f'{", ".join(MAINS)}', file=sys.stderr)
+              f'{", ".join(NODES)}', file=sys.stderr)
         return 2
-    return run_nodes([MAINS[name] for name in names])
+    # Only the nodes asked for are imported (the recorder's and the observer's pull in the bag and
+    # Foxglove libraries).
+    return run_nodes([importlib.import_module(NODES[name].module).MAIN for name in names])
 
 
 if __name__ == '__main__':

@@ -28,22 +28,18 @@ from uam_bringup.domain_id import reserved_domain_id
 from uam_bringup.executables import find_executable
 from uam_bringup.run_info import RunInfo, git_revision
 from uam_bringup.scenario import Scenario
-from uam_sim import progress as status, topics as contract
+from uam_sim import progress as status
+from uam_sim.graph import CLIK, ENDPOINTS, GRAPH, LOOP, NODES, OBSERVER, PLANT, RECORDER, SENSOR, NodeSpec
 from uam_sim.models.planar.initial_condition import InitialCondition, initial_condition
 from uam_sim.params import ParameterError, flat_parameters, unflatten
 from uam_sim.termination import ExitStatus, RunEnd
 from uam_sim.topics import subscribers_parameter
 
-# In the order they start: the plant last, so that the others are up when it looks for them.
-NODES = (('recorder', 'uam_sim'), ('sensor', 'uam_sim'), ('pid_hover', 'uam_sim'), ('clik', 'uam_clik'),
-         ('plant', 'uam_sim'))
-OBSERVER_NODE = (contract.OBSERVER, 'uam_sim')   # started with `standard`
 # The lock-step loop's nodes take turns, so one process runs them as fast as four, and their
 # messages to each other skip the inter-process transport: real-time factor 1.2-1.5 against
 # 1.0-1.1 (docs/architecture.md, "Processes"). The recorder and the observer keep processes of
 # their own, on the other core.
-CONTROL_LOOP = 'control_loop'
-LOOP_NODES = ('plant', 'sensor', 'pid_hover', 'clik')
+CONTROL_LOOP = 'control_loop'   # the process of uam_sim.graph.LOOP
 CONTAINER = ('uam_bringup', 'container')
 STOP_TIMEOUT_S = 10.0
 POLL_S = 0.05   # [s] between looks at the plant's progress and the processes
@@ -51,7 +47,7 @@ POLL_S = 0.05   # [s] between looks at the plant's progress and the processes
 # for yield the cores to the four on its critical path; they catch up in its gaps, with a second
 # of QoS history as slack (docs/architecture.md). Not before: at start-up they would come up last.
 # With the loop in one process the recorder has the other core, and yielding slowed the loop.
-NICENESS = {'recorder': 10, contract.OBSERVER: 10}
+NICENESS = {RECORDER.name: 10, OBSERVER.name: 10}
 # Fast DDS announces each participant every 0.25 s instead of 3 s: discovery of nodes started
 # together takes that long at most (the file says why).
 FASTDDS_PROFILE = Path('config/fastdds/graph.xml')
@@ -83,35 +79,45 @@ class GraphRun:
 
 def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path, command_timeout_s: float,
                     live_port: int = 0, standard: bool = False) -> dict[str, dict[str, Any]]:
-    """Each node's ROS 2 parameters, derived from the scenario and its solved initial condition."""
+    """Each node's ROS 2 parameters: the scenario sections it takes (uam_sim.graph), derived from the
+    scenario and its solved initial condition, and its own."""
     seeds = scenario.seeds
     # Every node that needs the posture is handed the one solved here, so none solves it again.
     start = dataclasses.replace(scenario.initial, base_pose=tuple(initial.base_pose), q=tuple(initial.q))
+    sections = {'plant': scenario.plant, 'initial': start, 'wind': scenario.wind, 'noise': scenario.noise,
+                'model_error': scenario.model_error, 'pid': scenario.pid, 'clik': scenario.clik,
+                'trajectory': scenario.trajectory}
     # No node needs /clock as its time source: each takes a step's time from its messages' stamps,
     # and a time source is one more 1 kHz subscription per node (docs/architecture.md).
     common = {'use_sim_time': False, 'dt': scenario.dt}
-    posture = {**flat_parameters(scenario.plant, 'plant'), **flat_parameters(start, 'initial')}
-    plant = {**common, 'steps': scenario.steps, 'wind_seed': seeds.wind, 'command_timeout_s': command_timeout_s,
-             **posture, **flat_parameters(scenario.wind, 'wind')}
-    if scenario.impulses:  # an empty list has no type in a parameter file, so none is written
-        for name in ('start', 'duration', 'peak', 'direction', 'profile'):
-            plant[f'impulses.{name}'] = [getattr(impulse, name) for impulse in scenario.impulses]
-    pid = {**common, **posture, **flat_parameters(scenario.pid, 'pid')}
-    clik = {**common, 'model_error_seed': seeds.model_error, **posture,
-            **flat_parameters(scenario.model_error, 'model_error'), **flat_parameters(scenario.clik, 'clik'),
-            **flat_parameters(scenario.trajectory, 'trajectory')}
-    sensor = {**common, 'noise_seed': seeds.noise, **flat_parameters(scenario.noise, 'noise')}
-    recorder = {**common, 'bag_path': str(bag), 'steps': scenario.steps, 'live_port': live_port,
-                **(flat_parameters(scenario.plant, 'plant') if live_port else {})}
-    parameters = {'plant': plant, 'pid_hover': pid, 'clik': clik, 'sensor': sensor, 'recorder': recorder}
+    own: dict[NodeSpec, dict[str, Any]] = {
+        PLANT: {'steps': scenario.steps, 'wind_seed': seeds.wind, 'command_timeout_s': command_timeout_s,
+                **_impulse_parameters(scenario)},
+        SENSOR: {'noise_seed': seeds.noise},
+        CLIK: {'model_error_seed': seeds.model_error},
+        RECORDER: {'bag_path': str(bag), 'steps': scenario.steps, 'live_port': live_port,
+                   # the live view draws the plant's frames
+                   **(flat_parameters(scenario.plant, 'plant') if live_port else {})}}
+    nodes = GRAPH + ((OBSERVER,) if standard else ())
+    parameters = {spec.name: {**common, **own.get(spec, {}),
+                              **{name: value for section in spec.sections if section in sections
+                                 for name, value in flat_parameters(sections[section], section).items()}}
+                  for spec in nodes}
     if standard:
         # The observer's subscriptions are awaited like the graph's own before the first message.
-        for topic in contract.OBSERVED:
-            publisher, listeners = contract.ENDPOINTS[topic]
+        for topic in OBSERVER.inputs:
+            publisher, listeners = ENDPOINTS[topic]
             parameters[publisher][subscribers_parameter(topic)] = len(listeners) + 1
-        parameters[contract.OBSERVER] = {**common, **flat_parameters(scenario.plant, 'plant')}
-        recorder['standard'] = True
+        parameters[RECORDER.name]['standard'] = True
     return parameters
+
+
+def _impulse_parameters(scenario: Scenario) -> dict[str, list[Any]]:
+    """The plant's `impulses` section: one list per field, an entry per impulse; none for no
+    impulse (an empty list has no type in a parameter file)."""
+    fields = ('start', 'duration', 'peak', 'direction', 'profile')
+    return {f'impulses.{name}': [getattr(impulse, name) for impulse in scenario.impulses]
+            for name in fields} if scenario.impulses else {}
 
 
 class Stopped(KeyboardInterrupt):
@@ -172,10 +178,11 @@ def _tail(path: Path, lines: int = 8) -> str:
 def processes_of(standard: bool = False, process_per_node: bool = False) -> dict[str, tuple[str, ...]]:
     """The run's processes by name, each with the nodes it runs, in the order they start; each
     logs to `<name>.log` in the run's log folder."""
-    nodes = [node for node, _ in NODES + ((OBSERVER_NODE,) if standard else ())]
+    nodes = [spec.name for spec in GRAPH + ((OBSERVER,) if standard else ())]
     if process_per_node:
         return {node: (node,) for node in nodes}
-    return {**{node: (node,) for node in nodes if node not in LOOP_NODES}, CONTROL_LOOP: LOOP_NODES}
+    loop = tuple(spec.name for spec in LOOP)
+    return {**{node: (node,) for node in nodes if node not in loop}, CONTROL_LOOP: loop}
 
 
 def process_of(node: str, layout: dict[str, tuple[str, ...]]) -> str:
@@ -187,8 +194,7 @@ def _command(nodes: tuple[str, ...], params: Callable[[str], Path]) -> list[str]
     """The command line of a process running `nodes`, each node's parameters in its own file."""
     files = [arg for node in nodes for arg in ('--params-file', str(params(node)))]
     if len(nodes) == 1:
-        package = dict(NODES + (OBSERVER_NODE,))[nodes[0]]
-        return [str(find_executable(package, nodes[0])), '--ros-args', *files]
+        return [str(find_executable(NODES[nodes[0]].package, nodes[0])), '--ros-args', *files]
     return [str(find_executable(*CONTAINER)), *nodes, '--ros-args', *files]
 
 
@@ -212,7 +218,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
     start = time.monotonic()
     parameters = node_parameters(scenario, initial_condition(scenario.plant, scenario.initial), bag,
                                  command_timeout_s, live_port, standard)
-    parameters['recorder']['run_info'] = RunInfo(scenario, git_revision(root), parameters).to_yaml()
+    parameters[RECORDER.name]['run_info'] = RunInfo(scenario, git_revision(root), parameters).to_yaml()
     layout = processes_of(standard, process_per_node)
     processes: dict[str, subprocess.Popen[bytes]] = {}
     with reserved_domain_id() as reservation, _signals_stop_the_run():
@@ -248,7 +254,7 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
     Returns (how the run ended, monotonic time the graph connected (None: never), wall seconds
     spent stepping).
     """
-    plant = process_of('plant', layout)
+    plant = process_of(PLANT.name, layout)
     plant_log = logs / f'{plant}.log'
     follower = _LogFollower(plant_log)
     steps, last_change, last_report = 0, time.monotonic(), 0.0
@@ -287,20 +293,20 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
         for name, process in processes.items():
             code = process.poll()
             # The recorder exits 0 once it holds the whole run, possibly before the plant has exited.
-            if code is None or name == plant or (name == 'recorder' and code == 0) or name in released:
+            if code is None or name == plant or (name == RECORDER.name and code == 0) or name in released:
                 continue
             return failed(f'{_what(name, layout[name])} exited with code {code} during the run:\n'
                           f'{_tail(logs / f"{name}.log")}')
-        if ended is not None and not released and processes['recorder'].poll() == 0:
+        if ended is not None and not released and processes[RECORDER.name].poll() == 0:
             # The bag holds the whole run: the other processes stop while the plant's exits, not after.
-            released = set(processes) - {plant, 'recorder'}
+            released = set(processes) - {plant, RECORDER.name}
             for name in released:
                 processes[name].send_signal(signal.SIGTERM)
         if plant_code is not None:
             # A plant that published the run's end exits with its status's code.
             if ended is None or plant_code != ended.status.exit_code:
                 return failed(f'{_what(plant, layout[plant])} exited with code {plant_code}:\n{_tail(plant_log)}')
-            recorded = _wait_for_recorder(processes['recorder'], logs)
+            recorded = _wait_for_recorder(processes[RECORDER.name], logs)
             return (ended, t0, stepping) if recorded is None else failed(recorded)
         if now - last_change > stall_timeout_s:
             return failed(f'no progress for {stall_timeout_s:g} s (stuck at step {steps}):\n{_tail(plant_log)}')
@@ -338,7 +344,8 @@ def _wait_for_recorder(recorder: subprocess.Popen[bytes], logs: Path) -> str | N
 
 def _stop_all(processes: dict[str, subprocess.Popen[bytes]]) -> None:
     """SIGTERM every node still running (the recorder last, so it closes the bag), then SIGKILL."""
-    order = [n for n in processes if n != 'recorder'] + (['recorder'] if 'recorder' in processes else [])
+    recorder = RECORDER.name
+    order = [n for n in processes if n != recorder] + ([recorder] if recorder in processes else [])
     for node in order:
         if processes[node].poll() is None:
             processes[node].send_signal(signal.SIGTERM)

@@ -13,7 +13,6 @@ import math
 import reprlib
 import typing
 from collections.abc import Mapping
-from pathlib import Path
 from typing import Any, TypeVar
 
 KNOTS_TO_MPS = 0.514444
@@ -366,20 +365,3 @@ def flat_parameters(instance: Any, prefix: str) -> dict[str, Any]:
         else:
             values[name] = value
     return values
-
-
-@dataclasses.dataclass(frozen=True)
-class PlantConfig:
-    """Everything a config file of the plant holds."""
-
-    plant: UamParams = dataclasses.field(default_factory=UamParams)
-    wind: WindParams = dataclasses.field(default_factory=WindParams)
-    noise: NoiseParams = dataclasses.field(default_factory=NoiseParams)
-    model_error: ModelErrorParams = dataclasses.field(default_factory=ModelErrorParams)
-
-
-def load_plant_config(path: str | Path) -> PlantConfig:
-    """Read a YAML file with the sections plant, wind, noise, model_error (all optional)."""
-    # Imported here: the loader's module raises this module's ParameterError (a cycle at import).
-    from uam_sim.yaml_loading import load_yaml
-    return from_mapping(PlantConfig, load_yaml(Path(path)))

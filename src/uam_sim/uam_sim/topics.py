@@ -105,29 +105,9 @@ TF = Topic('/tf', 'tf2_msgs/msg/TFMessage')
 # The desired path and the end-effector's trace so far, as two line strips (exports, the live view).
 MARKERS = Topic('uam/markers', 'visualization_msgs/msg/MarkerArray')
 STANDARD = (ROBOT_DESCRIPTION, JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH, TF, MARKERS)
-# The node that publishes them live watches the lock-step without taking part in it: it is
-# started on request, and the publishers of its inputs then wait for it too (ENDPOINTS).
-OBSERVER = 'standard_topics'
+# What the node that publishes them live (uam_sim.graph.OBSERVER) takes, and gives.
 OBSERVED = (STATE, EE_REFERENCE, THRUST, DISTURBANCE)
 STANDARD_STEPPED = (JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH)   # one message per step, live
-# Who talks to whom: each stepped topic's publishing node and its subscribing nodes (the
-# launcher's node names). Before a node publishes a topic for the first time, it waits until
-# that many subscribers are matched (docs/architecture.md, "Start-up"): a reader that matches
-# after the first messages depends on transient-local history, which Fast DDS does not always
-# deliver to a late joiner.
-ENDPOINTS: dict[Topic, tuple[str, tuple[str, ...]]] = {
-    CLOCK: ('plant', ('recorder',)),
-    STATE: ('plant', ('sensor', 'pid_hover', 'recorder')),
-    DISTURBANCE: ('plant', ('recorder',)),
-    MEASURED: ('sensor', ('clik', 'recorder')),
-    THRUST: ('pid_hover', ('plant', 'clik', 'recorder')),
-    JOINT_COMMAND: ('clik', ('plant', 'recorder')),
-    EE_REFERENCE: ('clik', ('recorder',)),
-    CLIK_STATUS: ('clik', ('recorder',)),
-    **{topic: (OBSERVER, ('recorder',)) for topic in STANDARD_STEPPED},
-}
-
-
 def subscribers_parameter(topic: Topic) -> str:
     """The publishing node's parameter that holds how many subscribers of `topic` to wait for."""
     return f'subscribers.{topic.name.rsplit("/", 1)[-1]}'

@@ -18,6 +18,7 @@ from uam_clik.algorithms import ALGORITHMS, make_clik
 from uam_clik.params import ClikParams
 from uam_clik.trajectory import Trajectory, TrajectoryParams
 from uam_sim import topics as contract
+from uam_sim.graph import CLIK
 from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
@@ -29,14 +30,13 @@ from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ModelErrorParams
 from uam_sim.sensors.noise import BaseState
 
-INPUTS = (contract.MEASURED, contract.THRUST)
-OUTPUTS = (contract.JOINT_COMMAND, contract.EE_REFERENCE, contract.CLIK_STATUS)
+INPUTS, OUTPUTS = CLIK.inputs, CLIK.outputs
 
 
 class ClikNode(Node):
 
     def __init__(self) -> None:
-        super().__init__('clik')
+        super().__init__(CLIK.name)
         self.dt = declare_dt(self, 'control step [s]')
         self.declare_parameter('model_error_seed', 0, ParameterDescriptor(
             description="seed of a sampled model error (model_error.mode: sampled)"))
@@ -95,7 +95,7 @@ class ClikNode(Node):
             self.publishers_[topic].publish(topic_codec(topic).encode({**header, **fields}))
 
 
-MAIN = NodeMain('clik', ClikNode)
+MAIN = NodeMain(CLIK.name, ClikNode)
 
 
 def main() -> int:

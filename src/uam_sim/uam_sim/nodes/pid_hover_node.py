@@ -15,6 +15,7 @@ from rclpy.node import Node
 
 from uam_sim import topics as contract
 from uam_sim.control.pid_hover import PidGains, PidHover
+from uam_sim.graph import PID_HOVER
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
@@ -29,7 +30,7 @@ INPUTS = {topic.name: topic for topic in (contract.STATE, contract.MEASURED)}
 class PidHoverNode(Node):
 
     def __init__(self) -> None:
-        super().__init__('pid_hover')
+        super().__init__(PID_HOVER.name)
         self.declare_parameter('input_topic', contract.STATE.name, ParameterDescriptor(
             description=f"base state to hold: {' or '.join(INPUTS)}"))
         self.dt = declare_dt(self, 'step of the integrals [s]')
@@ -64,7 +65,7 @@ class PidHoverNode(Node):
             {**header_fields(step, self.dt_ns), **contract.values(contract.THRUST, thrust)}))
 
 
-MAIN = NodeMain('pid_hover', PidHoverNode)
+MAIN = NodeMain(PID_HOVER.name, PidHoverNode)
 
 
 def main() -> int:

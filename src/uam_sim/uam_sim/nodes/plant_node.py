@@ -25,6 +25,7 @@ from rclpy.parameter import Parameter
 
 from uam_sim import progress, topics as contract
 from uam_sim.disturbances.impulse import Impulse
+from uam_sim.graph import PLANT
 from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.urdf import WORLD, urdf
 from uam_sim.nodes.initial import declare_initial, read_initial
@@ -48,14 +49,14 @@ from uam_sim.termination import ExitStatus
 IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction')
 PROGRESS_EVERY = 250   # steps between progress events on stdout
 FOREIGN_CHECK_S = 0.5  # [s] wall time between looks for publishers that are not the graph's
-OUTPUTS = (contract.STATE, contract.CLOCK, contract.DISTURBANCE)
+OUTPUTS = PLANT.outputs
 EVENT_OUTPUTS = (contract.IMPULSE_APPLIED, contract.RUN_END)
 
 
 class PlantNode(Node):
 
     def __init__(self) -> None:
-        super().__init__('plant')
+        super().__init__(PLANT.name)
         self.dt = declare_dt(self, 'integration step [s]')
         self.declare_parameter('steps', 8000, ParameterDescriptor(
             description='steps to simulate; the last state published is step `steps`',
@@ -241,7 +242,7 @@ def _finish(node: PlantNode, interrupted: bool) -> int:
     return 0
 
 
-MAIN = NodeMain('plant', PlantNode, done=PlantNode.poll, finish=_finish)
+MAIN = NodeMain(PLANT.name, PlantNode, done=PlantNode.poll, finish=_finish)
 
 
 def main() -> int:

@@ -27,6 +27,7 @@ from rclpy.node import Node
 
 from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
+from uam_sim.graph import RECORDER
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, MATCH_POLL_S, NodeMain, run_nodes
@@ -53,7 +54,7 @@ class Channel:
 class RecorderNode(Node):
 
     def __init__(self) -> None:
-        super().__init__('recorder')
+        super().__init__(RECORDER.name)
         self.declare_parameter('bag_path', '', ParameterDescriptor(description='new rosbag2 directory to write'))
         self.declare_parameter('steps', 0, ParameterDescriptor(
             description='stop once the whole run of this many steps is recorded (0: record until stopped)',
@@ -76,22 +77,27 @@ class RecorderNode(Node):
                          for topic in (*contract.RECORDED, *standard)]
         self.bag = BagWriter(Path(path), {channel.name: channel.topic.msgtype for channel in self.channels},
                              project_typestore(message_dir()), {'run_info': run_info} if run_info else {})
-        if run_info:
-            self.bag.write_run_info(run_info)
-        self.last_step = self.steps   # the run's last step: `steps`, or where its RunEnd says it ended
-        self.ended = False            # the RunEnd has arrived
-        self._unfinished = sum(channel.stepped for channel in self.channels)   # stepped topics not yet whole
-        self.live = self._start_live(self.bag.typestore)
-        # Subscribed last, once the bag is open. No publisher sends before these readers are matched,
-        # and each stepped topic is subscribed once its publisher is known, so its reader matches
-        # the writer at once (docs/architecture.md, "Start-up"). A run of N steps has N + 1
-        # messages on every lock-stepped topic: every node answers every state.
-        self._unsubscribed = [channel for channel in self.channels if channel.stepped]
-        for channel in self.channels:
-            if not channel.stepped:
-                self._subscribe(channel)
-        self._subscriber = self.create_timer(MATCH_POLL_S, self._subscribe_known,
-                                             clock=Clock(clock_type=ClockType.STEADY_TIME))
+        try:   # however the node's start ends, the bag it opened is closed (readable)
+            if run_info:
+                self.bag.write_run_info(run_info)
+            self.last_step = self.steps   # the run's last step: `steps`, or where its RunEnd says it ended
+            self.ended = False            # the RunEnd has arrived
+            # The stepped topics not yet whole.
+            self._unfinished = sum(channel.stepped for channel in self.channels)
+            self.live = self._start_live(self.bag.typestore)
+            # Subscribed last, once the bag is open. No publisher sends before these readers are
+            # matched, and each stepped topic is subscribed once its publisher is known, so its reader
+            # matches the writer at once (docs/architecture.md, "Start-up"). A run of N steps has N + 1
+            # messages on every lock-stepped topic: every node answers every state.
+            self._unsubscribed = [channel for channel in self.channels if channel.stepped]
+            for channel in self.channels:
+                if not channel.stepped:
+                    self._subscribe(channel)
+            self._subscriber = self.create_timer(MATCH_POLL_S, self._subscribe_known,
+                                                 clock=Clock(clock_type=ClockType.STEADY_TIME))
+        except BaseException:
+            self.bag.close()
+            raise
         self.get_logger().info(f'recording {len(self.channels)} topics into {path}')
 
     def _subscribe(self, channel: Channel) -> None:
@@ -180,7 +186,7 @@ class RecorderNode(Node):
         super().destroy_node()
 
 
-MAIN = NodeMain('recorder', RecorderNode, done=lambda node: node.complete)
+MAIN = NodeMain(RECORDER.name, RecorderNode, done=lambda node: node.complete)
 
 
 def main() -> int:

@@ -19,9 +19,10 @@ from rclpy.node import Node
 from rclpy.publisher import Publisher
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
+from uam_sim.graph import ENDPOINTS
 from uam_sim.nodes.step_inputs import LockStepError
 from uam_sim.params import ParameterError
-from uam_sim.topics import ENDPOINTS, QOS_DEPTH, Topic, subscribers_parameter
+from uam_sim.topics import QOS_DEPTH, Topic, subscribers_parameter
 
 # Reliable, keep-last with room for a full second at 1 kHz: a subscriber that
 # falls behind by less than that loses nothing. Transient local: a node that
@@ -55,7 +56,7 @@ MATCH_LOG_S = 5.0       # [s] between log lines naming what a node still waits f
 
 def declare_subscriber_counts(node: Node, topics: tuple[Topic, ...]) -> dict[Topic, int]:
     """For each topic `node` publishes, the parameter of how many subscribers to wait for: by
-    default the graph's (uam_sim.topics.ENDPOINTS); fewer for a graph without some of its nodes."""
+    default the graph's (uam_sim.graph.ENDPOINTS); fewer for a graph without some of its nodes."""
     counts = {}
     for topic in topics:
         name = subscribers_parameter(topic)
@@ -191,6 +192,16 @@ def run_nodes(mains: Sequence[NodeMain]) -> int:
         print(f'{main.name}: invalid parameter: {error}', file=sys.stderr)
         _destroy(nodes)
         return 2
+    except KeyboardInterrupt:   # SIGINT while a node was being built (loading its kernels): nothing ran yet
+        _destroy(nodes)
+        return 0
+    except Exception:
+        # SIGTERM while a node was being built: rclpy's handler shut the context down, so its calls
+        # fail from then on; a clean stop as well. Any other failure is the node's own.
+        if rclpy.ok():
+            raise
+        _destroy(nodes)
+        return 0
     ending = [(main.done, node) for main, node in zip(mains, nodes) if main.done]
     try:
         interrupted = spin_until_shutdown(nodes, done=lambda: bool(ending) and all(done(node) for done, node in ending))

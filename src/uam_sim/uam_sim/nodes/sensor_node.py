@@ -13,6 +13,7 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from uam_sim import topics as contract
+from uam_sim.graph import SENSOR
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
@@ -25,7 +26,7 @@ from uam_sim.sensors.noise import BaseSensor
 class SensorNode(Node):
 
     def __init__(self) -> None:
-        super().__init__('sensor')
+        super().__init__(SENSOR.name)
         self.declare_parameter('noise_seed', 0, ParameterDescriptor(description='seed of the noise streams'))
         self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
         self.states = StepInputs(self.get_name(), (contract.STATE,), self.dt_ns)
@@ -50,7 +51,7 @@ class SensorNode(Node):
             {**header_fields(step, self.dt_ns), **contract.values(contract.MEASURED, measured)}))
 
 
-MAIN = NodeMain('sensor', SensorNode)
+MAIN = NodeMain(SENSOR.name, SensorNode)
 
 
 def main() -> int:

@@ -18,6 +18,7 @@ from rclpy.node import Node
 
 from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
+from uam_sim.graph import OBSERVER
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
@@ -33,7 +34,7 @@ TF_RATE = 100.0    # [Hz]
 class StandardTopicsNode(Node):
 
     def __init__(self) -> None:
-        super().__init__(contract.OBSERVER)
+        super().__init__(OBSERVER.name)
         self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
         declare_section(self, UamParams, 'plant')
         self.build = StandardMessages(project_typestore(message_dir()), read_section(self, UamParams, 'plant'))
@@ -77,7 +78,7 @@ class StandardTopicsNode(Node):
             self.tf.publish(self.build.tf(step * self.dt_ns, state['base_pose'], state['q']))
 
 
-MAIN = NodeMain(contract.OBSERVER, StandardTopicsNode)
+MAIN = NodeMain(OBSERVER.name, StandardTopicsNode)
 
 
 def main() -> int:
