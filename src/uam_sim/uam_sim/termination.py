@@ -59,9 +59,13 @@ class RunEnd:
         return f'{self.status.value} at t = {self.time:.3f} s (step {self.step}): {self.reason}'
 
 
-def _finite(*arrays: np.ndarray | float) -> bool:
-    # A sum of floats is finite exactly when every one of them is (short of overflowing 1e308).
-    return math.isfinite(sum(float(np.sum(a)) for a in arrays))
+def _finite(*values: np.ndarray | float) -> bool:
+    # A sum of floats is finite exactly when every one of them is (short of overflowing 1e308);
+    # summed as Python floats, which for a few small arrays costs less than numpy's calls.
+    total = 0.0
+    for value in values:
+        total += sum(value.tolist()) if isinstance(value, np.ndarray) else value
+    return math.isfinite(total)
 
 
 def end_of_step(position: np.ndarray, state: tuple[np.ndarray, ...], commands: tuple[np.ndarray | float, ...],
