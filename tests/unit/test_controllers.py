@@ -36,8 +36,8 @@ def test_snapshot_matches_the_jacobian_built_terms(n):
         terms = snapshot(params, base_pose, q)
         h = dyn.mass_matrix(params, base_pose, q)
         jb, jm = kin.ee_jacobians(params, base_pose, q)
-        np.testing.assert_allclose(terms.momentum_rows, h[:3], atol=1e-13)
-        np.testing.assert_allclose(terms.ee_jacobian, np.hstack([jb, jm]), atol=1e-14)
+        np.testing.assert_allclose(np.hstack([terms.hb, terms.hbm]), h[:3], atol=1e-13)
+        np.testing.assert_allclose(np.hstack([terms.jb, terms.jm]), np.hstack([jb, jm]), atol=1e-14)
         np.testing.assert_allclose(terms.cogs, kin.configuration(params, base_pose, q).cogs, atol=1e-15)
 
 

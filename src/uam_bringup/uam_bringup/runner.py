@@ -43,10 +43,14 @@ from uam_sim.termination import RunEnd
 class Verdict:
     completed: bool
     reason: str                          # 'completed', or why the run failed
-    end_time: float                      # [s] simulated time reached
     first_singular_time: float | None    # [s] first step flagged singular
     singular_steps: int
     end: RunEnd                          # how the simulation ended (uam_sim.termination)
+
+    @property
+    def end_time(self) -> float:
+        """[s] the simulated time reached."""
+        return self.end.time
 
     @property
     def status(self) -> str:
@@ -144,5 +148,5 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
                        f'manipulability below {threshold:.3g} m^2; damped least squares used)')
     if end.status.failed:
         reasons.append(f'{end.reason} at t = {end.time:.3f} s')
-    verdict = Verdict(not reasons, '; '.join(reasons) or 'completed', end.time, first_singular, singular_steps, end)
+    verdict = Verdict(not reasons, '; '.join(reasons) or 'completed', first_singular, singular_steps, end)
     return RunRecord(scenario, initial, recorder.arrays(), verdict)

@@ -139,13 +139,14 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
     limits = {where: counts for where, counts in (
         ('servo', limit_counts(state['step'] * dt, state['saturation'], dt)),
         ('clik', limit_counts(status_topic['step'] * dt, status_topic['saturation'], dt))) if counts}
+    end = recording.end
     if recording.corrupt:
         status, verdict = 'corrupt', f'corrupt: {recording.corrupt}' + (f'; {recording.partial}' if recording.partial
                                                                        else '')
     elif recording.partial:
         status, verdict = 'partial', f'partial: {recording.partial}'
-    elif recording.end is not None and recording.end.status.failed:
-        status, verdict = 'failed', f'failed: {recording.end.line()}'
+    elif end is not None and end.status.failed:
+        status, verdict = 'failed', f'failed: {end.line()}'
     elif events:
         status, verdict = 'failed', f'failed: arm singular from t = {events[0]["time"]:.3f} s'
     elif not np.all(np.isfinite(state['base_pose'])):

@@ -26,6 +26,7 @@ from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.planar import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.newton_euler import chain
+from uam_sim.models.planar.snapshot import snapshot
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
@@ -75,9 +76,8 @@ class PlanarModel:
         return Observation(*kernels.observe(*self._arguments(state, inputs)))
 
     def terms(self, base_pose: Vector, q: Vector) -> ModelTerms:
-        """The model terms of the configuration (base_pose, q) (kernels.snapshot, Eqs 3, 5, 6)."""
-        return ModelTerms(*kernels.snapshot(self.chain.base, self.chain.links, np.asarray(base_pose, dtype=np.float64),
-                                            np.asarray(q, dtype=np.float64)))
+        """The model terms of the configuration (base_pose, q) (snapshot.py, Eqs 3, 5, 6)."""
+        return snapshot(self.params, base_pose, q)
 
     def base_position(self, state: PlantState) -> np.ndarray:
         """(x, z) of the base CoG [m]."""
