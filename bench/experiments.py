@@ -17,7 +17,7 @@ from pathlib import Path
 from uam_bringup.report import PAPER_SCENARIOS
 from uam_bringup.runner import run_scenario
 from uam_bringup.scenario import load_scenario
-from uam_sim.models.planar.initial_condition import initial_condition
+from uam_sim.models.registry import initial_condition
 
 SCENARIOS = Path(__file__).resolve().parents[1] / 'config' / 'scenarios'
 

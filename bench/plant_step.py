@@ -15,7 +15,6 @@ import numpy as np
 from uam_sim.disturbances import wind
 from uam_sim.disturbances.impulse import Impulse, ee_force
 from uam_sim.models.base import PlantInputs, PlantState
-from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.model import PlanarModel
 from uam_sim.params import ArmParams, UamParams, WindParams
 
@@ -38,13 +37,13 @@ def setup(n: int):
     rng = np.random.default_rng(0)
     state = PlantState(np.array([0.0, 0.0, 0.02]), rng.normal(size=3) * 0.1, rng.uniform(-2, 0, n),
                        rng.normal(size=n))
-    inputs = PlantInputs(Thrust(47.0, 0.05), rng.normal(size=n), np.array([0.1, 0.02]), np.zeros(2))
+    inputs = PlantInputs(np.array([47.0, 0.05]), rng.normal(size=n), np.array([0.1, 0.02]), np.zeros(2))
     return plant, state, inputs
 
 
 def scenario_seconds(n: int = 2, seconds: float = 8.0) -> float:
     plant, state, inputs = setup(n)
-    gust = wind.DrydenGust.realize(WindParams(), seed=0)
+    gust = wind.SumOfSinesGust.realize(WindParams(), seed=0)
     impulses = [Impulse(start=7.0)]
     start = time.perf_counter()
     for k in range(int(round(seconds / DT))):
@@ -65,7 +64,7 @@ def main() -> None:
         observe = per_call_us(lambda: plant.observe(state, inputs), calls=500)
         print(f'  n = {n}: step {steps[n]:6.1f} us   observe (tau, ee, CoG, momentum) {observe:6.1f} us')
     print(f'  growth: step(6) / step(2) = {steps[6] / steps[2]:.2f} for 3x the links')
-    gust = wind.DrydenGust.realize(WindParams(), seed=0)
+    gust = wind.SumOfSinesGust.realize(WindParams(), seed=0)
     wind_us = per_call_us(lambda: wind.wind_force(gust.params, gust.velocity(1.0)))
     print(f'  wind velocity + force per step: {wind_us:.1f} us')
     runs = [scenario_seconds() for _ in range(3)]

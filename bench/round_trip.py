@@ -61,7 +61,7 @@ def ping(qos, executor_kind: str, count: int) -> list[float]:
     for i in range(count):
         sent = time.perf_counter()
         before = len(received)
-        publisher.publish(ThrustCommand(u1=float(i)))
+        publisher.publish(ThrustCommand(actuation=[float(i), 0.0]))
         while len(received) == before:
             executor.spin_once(timeout_sec=1.0)
         samples.append(received[-1] - sent)

@@ -141,8 +141,9 @@ def test_bad_input_is_named():
         state.encode({path: value for path, value in values.items() if path != 'q'})
     with pytest.raises(KeyError, match=r"not fields of the type \['extra'\]"):
         state.encode({**values, 'extra': 1.0})
-    with pytest.raises(ValueError, match='UamState.base_pose: 3 elements expected, got 2'):
-        state.encode({**values, 'base_pose': np.zeros(2)})
+    imu = _class('sensor_msgs/msg/Imu')   # the contract's arrays are sequences; a fixed one of ROS's
+    with pytest.raises(ValueError, match='Imu.orientation_covariance: 9 elements expected, got 2'):
+        codec(imu).encode({**_random_values(imu, np.random.default_rng(8), 2), 'orientation_covariance': np.zeros(2)})
     with pytest.raises(ValueError, match='UamState: a value out of its field'):
         state.encode({**values, 'saturation': np.array([1, 300])})
     with pytest.raises(TypeError, match='JointState.name: field type sequence<string> is not supported'):

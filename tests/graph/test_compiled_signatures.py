@@ -21,8 +21,7 @@ SCRIPT = textwrap.dedent('''
     from uam_clik.trajectory import Trajectory
     from uam_sim import topics as contract
     from uam_sim.models.planar import kernels as plant
-    from uam_sim.models.planar.actuation import Thrust
-    from uam_sim.models.planar.initial_condition import initial_condition
+    from uam_sim.models.registry import initial_condition
     from uam_sim.nodes.messages import topic_codec
     from uam_sim.nodes.stamps import header_fields
     from uam_sim.sensors.noise import BaseState
@@ -43,17 +42,17 @@ SCRIPT = textwrap.dedent('''
         trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start)
         # The plant node's path: the commands decoded, as its _advance_if_ready does.
         simulation = PlantSimulation(scenario.plant, scenario.wind, 1, (), (initial.base_pose, initial.q),
-                                     Thrust(initial.u1, initial.u2), scenario.dt, scenario.steps)
+                                     initial.actuation, scenario.dt, scenario.steps)
         for k in range(scenario.steps):
             measured = through_codec(contract.MEASURED, {name: record[contract.MEASURED.name][name][k]
                                                          for name in contract.MEASURED.fields}, k)
-            thrust = through_codec(contract.THRUST, {name: float(record[contract.THRUST.name][name][k])
+            thrust = through_codec(contract.THRUST, {name: record[contract.THRUST.name][name][k]
                                                      for name in contract.THRUST.fields}, k)
             out = controller.step(BaseState(measured['base_pose'], measured['base_twist']),
-                                  Thrust(thrust['u1'], thrust['u2']), trajectory(k * scenario.dt))
+                                  thrust['actuation'], trajectory(k * scenario.dt))
             joint = through_codec(contract.JOINT_COMMAND, {'q': out.q, 'dq': out.dq, 'ddq': out.ddq}, k)
             simulation.sample()
-            simulation.advance(Thrust(thrust['u1'], thrust['u2']), joint['ddq'])
+            simulation.advance(thrust['actuation'], joint['ddq'])
     hot = {'plant.rk4_step': plant.rk4_step, 'plant.observe': plant.observe,
            **{f'clik.{name}': getattr(clik, name) for name in
               ('velocity_step', 'acceleration_step', 'fixed_base_step', 'frozen_step')}}

@@ -359,7 +359,7 @@ step = int(sys.argv[2])
 end = time.monotonic() + 20
 while time.monotonic() < end:
     if step >= 0 and publisher.get_subscription_count():
-        message = ThrustCommand(u1=99.0)
+        message = ThrustCommand(actuation=[99.0, 0.0])
         message.header.stamp.sec, message.header.stamp.nanosec = divmod(step * 1_000_000, 1_000_000_000)
         publisher.publish(message)
         step = -1

@@ -15,7 +15,7 @@ import pytest
 from uam_bringup.launcher import _params_file, node_parameters
 from uam_bringup.scenario import load_scenario
 from uam_sim.graph import NODES, RECORDER
-from uam_sim.models.planar.initial_condition import initial_condition
+from uam_sim.models.registry import initial_condition
 
 SCENARIO_SECTIONS = ('plant', 'initial', 'wind', 'noise', 'model_error', 'pid', 'clik', 'trajectory', 'impulses')
 

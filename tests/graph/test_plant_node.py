@@ -45,7 +45,7 @@ def test_injected_impulse_acts_from_the_next_step(plant):
     assert impulse.start == pytest.approx(1e-3) and impulse.profile == 'rectangular'
     plant._on_impulse(ImpulseRequest(start=1.0, duration=-1.0, peak=1.0))   # rejected, logged
     assert len(plant.simulation.impulses) == 1
-    hover = ThrustCommand(u1=47.088)
+    hover = ThrustCommand(actuation=[47.088, 0.0])
     hover.header.stamp = _stamp(0)
     hold = JointCommand(ddq=[0.0, 0.0])
     hold.header.stamp = _stamp(0)
@@ -58,7 +58,7 @@ def test_injected_impulse_acts_from_the_next_step(plant):
 
 def test_watchdog_names_the_missing_topic(plant):
     plant.start()
-    hover = ThrustCommand(u1=47.088)
+    hover = ThrustCommand(actuation=[47.088, 0.0])
     hover.header.stamp = _stamp(0)
     plant._on_command(THRUST, serialize_message(hover))
     plant._waiting_since -= 1.0

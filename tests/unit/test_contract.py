@@ -43,7 +43,7 @@ def test_values_take_each_field_from_the_first_source_that_has_it():
 
     assert contract.values(contract.MEASURED, Pose(), Other()) == {'base_pose': Pose.base_pose,
                                                                    'base_twist': Pose.base_twist}
-    with pytest.raises(AttributeError, match="uam/thrust: no source has the field 'u1'"):
+    with pytest.raises(AttributeError, match="uam/thrust: no source has the field 'actuation'"):
         contract.values(contract.THRUST, Pose())
 
 

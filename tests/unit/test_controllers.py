@@ -16,7 +16,6 @@ from uam_clik.momentum import known_wrench
 from uam_clik.params import ClikParams
 from uam_clik.singularity import manipulability, robust_solve
 from uam_clik.trajectory import Reference
-from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.snapshot import snapshot
 from uam_sim.params import ParameterError, UamParams
 from uam_sim.sensors.noise import BaseState
@@ -61,14 +60,14 @@ def test_acceleration_solution_satisfies_eqs_21_and_22(n):
         u1, u2 = 47.0 + rng.normal(), rng.normal()
         # Random postures include near-singular ones: the exact solve is what is tested here.
         clik = _controller('acceleration', params, q, dq, kp=100.0, kd=20.0, singular_threshold=0.0)
-        out = clik.step(BaseState(base_pose, twist), Thrust(u1, u2), Reference(*reference))
+        out = clik.step(BaseState(base_pose, twist), np.array([u1, u2]), Reference(*reference))
 
         xi_dot = np.concatenate([twist, dq])
         h = dyn.mass_matrix(params, base_pose, q)
         h_dot0 = (dyn.mass_matrix_rate(params, base_pose, q, twist, dq) @ xi_dot)[:3]
         p = (h[:3] @ xi_dot)[:2]
         force_x, force_z, moment = known_wrench(params, base_pose, kin.configuration(params, base_pose, q).cogs,
-                                                Thrust(u1, u2))
+                                                np.array([u1, u2]))
         z1 = np.array([force_x, force_z, moment - kin.cross(twist[:2], p)]) - h_dot0
         jb, jm = kin.ee_jacobians(params, base_pose, q)
         ee = kin.configuration(params, base_pose, q).ee
@@ -96,7 +95,7 @@ def test_velocity_solution_reproduces_the_commanded_ee_velocity(n):
         v_des = rng.normal(size=2)
         clik = _controller('velocity', params, q, np.zeros(n), kp=0.0, singular_threshold=0.0)
         clik.h = momentum.copy()
-        out = clik.step(BaseState(base_pose, np.zeros(3)), Thrust(47.0, 0.0), Reference(np.zeros(2), v_des,
+        out = clik.step(BaseState(base_pose, np.zeros(3)), np.array([47.0, 0.0]), Reference(np.zeros(2), v_des,
                         np.zeros(2)))
         h = dyn.mass_matrix(params, base_pose, q)
         twist = np.linalg.solve(h[:3, :3], momentum - h[:3, 3:] @ out.dq)
@@ -114,10 +113,10 @@ def test_momentum_propagation_follows_eq14():
     clik = _controller('velocity', params, np.array([-1.3, -1.1]), np.zeros(2))
     pose, twist = np.array([0.0, 0.0, 0.1]), np.array([0.2, -0.1, 0.0])
     reference = (clik.q * 0 + np.array([-0.1, -0.5]), np.zeros(2), np.zeros(2))
-    clik.step(BaseState(pose, twist), Thrust(50.0, 0.3), Reference(*reference))
+    clik.step(BaseState(pose, twist), np.array([50.0, 0.3]), Reference(*reference))
     cogs = snapshot(params, pose, np.array([-1.3, -1.1])).cogs
-    force_x, force_z, moment = known_wrench(params, pose, cogs, Thrust(50.0, 0.3))
-    clik.step(BaseState(pose, twist), Thrust(50.0, 0.3), Reference(*reference))
+    force_x, force_z, moment = known_wrench(params, pose, cogs, np.array([50.0, 0.3]))
+    clik.step(BaseState(pose, twist), np.array([50.0, 0.3]), Reference(*reference))
     # p_1 = f_0 dt; K_1 = (-v_B x p_0 + m_0) dt with p_0 = 0.
     np.testing.assert_allclose(clik.h, [force_x * DT, force_z * DT, moment * DT], atol=1e-15)
     assert force_z == pytest.approx(50.0 * np.cos(0.1) - params.total_mass * params.gravity)
@@ -142,7 +141,7 @@ def test_one_singularity_measure_for_every_algorithm(algorithm):
     q = _singular_configuration(params)
     clik = _controller(algorithm, params, q, np.zeros(2), kp=100.0, kd=20.0)
     reference = (snapshot(params, np.zeros(3), q).ee + np.array([0.01, 0.0]), np.array([0.1, 0.0]), np.zeros(2))
-    out = clik.step(BaseState(np.zeros(3), np.zeros(3)), Thrust(47.088, 0.0), Reference(*reference))
+    out = clik.step(BaseState(np.zeros(3), np.zeros(3)), np.array([47.088, 0.0]), Reference(*reference))
     assert out.arm_manipulability == pytest.approx(lengths[0] * lengths[1] * abs(np.sin(q[1])), rel=1e-12)
     assert out.arm_manipulability < arm_threshold(ClikParams(), params) == 0.05 * (sum(lengths) / 2) ** 2
     assert out.singular and np.all(np.isfinite(out.dq)) and np.all(np.isfinite(out.ddq))
@@ -180,7 +179,7 @@ def test_the_fixed_base_baseline_inverts_the_arm_jacobian_alone(n):
         x_des, v_des = rng.normal(size=2) * 0.1, rng.normal(size=2)
         clik = _controller('fixed_base', params, q, np.zeros(n), kp=50.0, singular_threshold=0.0)
         clik.h = rng.normal(size=3)
-        out = clik.step(BaseState(base_pose, rng.normal(size=3)), Thrust(47.0, 0.0), Reference(x_des, v_des,
+        out = clik.step(BaseState(base_pose, rng.normal(size=3)), np.array([47.0, 0.0]), Reference(x_des, v_des,
                         np.zeros(2)))
         error = x_des - kin.configuration(params, base_pose, q).ee
         np.testing.assert_allclose(out.error, error, atol=1e-14)
@@ -195,7 +194,7 @@ def test_the_frozen_baseline_holds_the_start_posture():
     pose = np.array([0.05, -0.02, 0.1])
     reference = (np.array([-0.1, -0.5]), np.array([0.3, 0.0]), np.zeros(2))
     for _ in range(3):
-        out = clik.step(BaseState(pose, np.array([0.2, 0.0, 0.1])), Thrust(47.0, 0.0), Reference(*reference))
+        out = clik.step(BaseState(pose, np.array([0.2, 0.0, 0.1])), np.array([47.0, 0.0]), Reference(*reference))
         np.testing.assert_array_equal(out.q, q0)
         assert not out.dq.any() and not out.ddq.any() and not out.singular
     np.testing.assert_allclose(out.error, reference[0] - kin.configuration(params, pose, q0).ee, atol=1e-14)
@@ -229,7 +228,7 @@ def test_the_null_space_task_leaves_the_end_effector_alone(algorithm, task):
         for name in ('none', task):
             clik = _controller(algorithm, params, q, dq, singular_threshold=0.0, null_space=name,
                                null_space_gain=100.0)
-            outs[name] = clik.step(BaseState(base_pose, twist), Thrust(47.0, 0.0), Reference(*reference))
+            outs[name] = clik.step(BaseState(base_pose, twist), np.array([47.0, 0.0]), Reference(*reference))
         h = dyn.mass_matrix(params, base_pose, q)
         jb, jm = kin.ee_jacobians(params, base_pose, q)
         j_gen = jm - jb @ np.linalg.solve(h[:3, :3], h[:3, 3:])

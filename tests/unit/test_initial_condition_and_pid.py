@@ -7,14 +7,9 @@ import pytest
 
 from uam_sim.control.pid_hover import PidGains, PidHover
 from uam_sim.models.base import PlantInputs
-from uam_sim.models.planar.actuation import Thrust
-from uam_sim.models.planar.initial_condition import (
-    InitialConditionError,
-    InitialParams,
-    initial_condition,
-    solve_initial_condition,
-)
+from uam_sim.models.planar.initial_condition import InitialConditionError, initial_condition, solve_initial_condition
 from uam_sim.models.planar.model import PlanarModel
+from uam_sim.models.start import InitialParams
 from uam_sim.params import ArmParams, ParameterError, UamParams
 
 from oracle.dynamics import gravity_forces
@@ -30,14 +25,15 @@ def test_start_posture_is_aligned_and_in_equilibrium(n):
     config = configuration(params, ic.base_pose, ic.q)
     np.testing.assert_allclose(config.ee, START, atol=1e-9)
     assert abs(system_cog(params, config)[0] - ic.base_pose[0]) <= 0.005
-    assert ic.manipulability > 1e-3
-    assert ic.u1 == pytest.approx(params.total_mass * 9.81)
-    assert ic.u2 == pytest.approx(gravity_forces(params, ic.base_pose, ic.q)[2], abs=1e-15)
+    jm = PlanarModel(params).terms(ic.base_pose, ic.q).jm
+    assert np.sqrt(np.linalg.det(jm @ jm.T)) > 1e-3
+    assert ic.actuation[0] == pytest.approx(params.total_mass * 9.81)
+    assert ic.actuation[1] == pytest.approx(gravity_forces(params, ic.base_pose, ic.q)[2], abs=1e-15)
     # Hover: with the feed-forward the system stays put (drift < 1e-9 m over 1 s).
     plant = PlanarModel(params)
     state = plant.at_rest(ic.base_pose, ic.q)
     for _ in range(1000):
-        state = plant.step(state, PlantInputs(Thrust(ic.u1, ic.u2), np.zeros(n), np.zeros(2), np.zeros(2)), 1e-3)
+        state = plant.step(state, PlantInputs(ic.actuation, np.zeros(n), np.zeros(2), np.zeros(2)), 1e-3)
     assert np.max(np.abs(state.base_pose - ic.base_pose)) < 1e-9
 
 
@@ -61,9 +57,9 @@ def test_out_of_reach_and_unalignable_starts_fail_clearly():
 
 def test_pid_equilibrium_and_signs():
     pid = PidHover(PidGains(), 47.088, 0.01)
-    assert pid.update([0.0, 0.0, 0.0], [0.0, 0.0, 0.0], 1e-3) == (47.088, 0.01)
+    assert pid.update([0.0, 0.0, 0.0], [0.0, 0.0, 0.0], 1e-3).actuation.tolist() == [47.088, 0.01]
     pid = PidHover(PidGains(), 47.088, 0.0)
-    u1, u2 = pid.update([0.0, 0.1, 0.02], [0.0, 0.5, 0.3], 1e-3)
+    u1, u2 = pid.update([0.0, 0.1, 0.02], [0.0, 0.5, 0.3], 1e-3).actuation
     # Above the reference and rising: less thrust; pitched and pitching up: negative torque.
     assert u1 == pytest.approx(47.088 - 37 * 0.1 - 18 * 0.5 - 8 * 0.1e-3)
     assert u2 == pytest.approx(-40 * 0.02 - 3 * 0.3 - 35 * 0.02e-3)
@@ -76,12 +72,13 @@ def test_the_base_position_loop_tilts_toward_the_reference():
     # negative torque, which by m x_ddot = -U1 sin(pitch) pushes the base back toward -x.
     plain = PidHover(PidGains(), 47.088, 0.0)
     loop = PidHover(PidGains(control_x=True), 47.088, 0.0, x_ref=0.1)
-    assert plain.update([0.3, 0.0, 0.0], [0.2, 0.0, 0.0], 1e-3) == (47.088, 0.0)   # the paper: x ignored
-    _, u2 = loop.update([0.3, 0.0, 0.0], [0.2, 0.0, 0.0], 1e-3)
+    # The paper: x ignored.
+    assert plain.update([0.3, 0.0, 0.0], [0.2, 0.0, 0.0], 1e-3).actuation.tolist() == [47.088, 0.0]
+    _, u2 = loop.update([0.3, 0.0, 0.0], [0.2, 0.0, 0.0], 1e-3).actuation
     tilt = 0.2 * 0.2 + 0.3 * 0.2
     assert u2 == pytest.approx(40 * tilt + 35 * tilt * 1e-3)
     far = PidHover(PidGains(control_x=True), 47.088, 0.0)
-    _, u2 = far.update([-50.0, 0.0, 0.0], [0.0, 0.0, 0.0], 1e-3)
+    _, u2 = far.update([-50.0, 0.0, 0.0], [0.0, 0.0, 0.0], 1e-3).actuation
     assert u2 == pytest.approx(-(40 + 35e-3) * 0.3)     # the tilt asked for is clipped at max_tilt
     with pytest.raises(ParameterError, match=r'pid.max_tilt: 2 is outside the allowed range \[0, 1\]'):
         PidGains(max_tilt=2.0)
@@ -93,7 +90,7 @@ def test_a_given_posture_is_the_solved_one_and_must_reach_the_start():
     params = UamParams()
     solved = solve_initial_condition(params, InitialParams().ee_start)
     given = initial_condition(params, InitialParams(q=tuple(solved.q)))
-    assert (given.u1, given.u2) == (solved.u1, solved.u2)
+    assert given.actuation.tolist() == solved.actuation.tolist()
     np.testing.assert_array_equal(given.q, solved.q)
     assert initial_condition(params, InitialParams()).q.tolist() == solved.q.tolist()
     moved = r'initial.q: puts the end-effector at \(-0.088928, -0.509946\), not at initial.ee_start'

@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from uam_sim.models.base import PlantInputs, PlantState
-from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.model import PlanarModel
 from uam_sim.models.planar.newton_euler import forward_recursion, inverse_dynamics
 
@@ -34,11 +33,11 @@ def test_base_acceleration_matches_the_full_equation_of_motion(n):
     rng = np.random.default_rng(n)
     for _ in range(20):
         base_pose, q, twist, dq = random_state(rng, n)
-        inputs = PlantInputs(Thrust(rng.uniform(0, 80), rng.normal()), rng.normal(size=n), rng.normal(size=2),
+        inputs = PlantInputs(np.array([rng.uniform(0, 80), rng.normal()]), rng.normal(size=n), rng.normal(size=2),
                              rng.normal(size=2))
         h = dyn.mass_matrix(params, base_pose, q)
         motion = forward_recursion(params, base_pose, twist, np.zeros(3), q, dq, inputs.ddq)
-        rhs = thrust_wrench(inputs.actuation.u1, inputs.actuation.u2, base_pose[2])
+        rhs = thrust_wrench(inputs.actuation[0], inputs.actuation[1], base_pose[2])
         rhs[:2] += inputs.wind_force
         rhs -= inverse_dynamics(params, motion, inputs.ee_force)[:3]
         expected = np.linalg.solve(h[:3, :3], rhs)
@@ -54,7 +53,7 @@ def _free_floating_run(n: int, seconds: float):
     state = PlantState(base_pose, 0.3 * twist, q, 0.5 * dq)
     history = [state]
     for k in range(int(round(seconds / DT))):
-        state = plant.step(state, PlantInputs(Thrust(0.0, 0.0), _joint_motion(n, k * DT), np.zeros(2), np.zeros(2)), DT)
+        state = plant.step(state, PlantInputs(np.zeros(2), _joint_motion(n, k * DT), np.zeros(2), np.zeros(2)), DT)
         history.append(state)
     return params, history
 
@@ -95,16 +94,16 @@ def test_whole_system_newton_step_by_step():
     state = PlantState(np.array([0.0, 0.0, 0.05]), np.array([0.1, -0.2, 0.3]), np.array([-1.4, 0.6]),
                        np.array([0.5, -0.4]))
     for k in range(300):
-        inputs = PlantInputs(Thrust(47.0 + rng.normal(), rng.normal(0, 0.2)), rng.normal(size=2),
+        inputs = PlantInputs(np.array([47.0 + rng.normal(), rng.normal(0, 0.2)]), rng.normal(size=2),
                              rng.normal(size=2), rng.normal(size=2))
         new = plant.step(state, inputs, DT)
         p0 = dyn.momentum_from_bodies(params, state.base_pose, state.q, state.base_twist, state.dq)[:2]
         p1 = dyn.momentum_from_bodies(params, new.base_pose, new.q, new.base_twist, new.dq)[:2]
-        thrust = 0.5 * (thrust_wrench(inputs.actuation.u1, 0, state.base_pose[2])
-                        + thrust_wrench(inputs.actuation.u1, 0, new.base_pose[2]))[:2]
+        thrust = 0.5 * (thrust_wrench(inputs.actuation[0], 0, state.base_pose[2])
+                        + thrust_wrench(inputs.actuation[0], 0, new.base_pose[2]))[:2]
         external = thrust + np.array([0.0, -params.total_mass * params.gravity]) + inputs.wind_force + inputs.ee_force
         pitch_acc = plant.base_acceleration(state, inputs)[2]
-        bound = 2 * DT ** 2 / 12 * inputs.actuation.u1 * (abs(pitch_acc) + state.base_twist[2] ** 2) + 1e-9
+        bound = 2 * DT ** 2 / 12 * inputs.actuation[0] * (abs(pitch_acc) + state.base_twist[2] ** 2) + 1e-9
         np.testing.assert_allclose((p1 - p0) / DT, external, rtol=0, atol=bound)
         state = new
 
@@ -152,7 +151,7 @@ def test_hover_feed_forward_holds_the_system_at_rest():
     state = plant.at_rest(np.zeros(3), q)
     u2 = dyn.gravity_forces(params, state.base_pose, q)[2]
     assert abs(u2) > 0.1
-    inputs = PlantInputs(Thrust(params.total_mass * params.gravity, u2), np.zeros(2), np.zeros(2), np.zeros(2))
+    inputs = PlantInputs(np.array([params.total_mass * params.gravity, u2]), np.zeros(2), np.zeros(2), np.zeros(2))
     for _ in range(8000):
         state = plant.step(state, inputs, DT)
     assert np.max(np.abs(state.base_pose)) < 1e-9
@@ -167,9 +166,9 @@ def test_observation_torques_reproduce_the_motion():
     rng = np.random.default_rng(5)
     base_pose, q, twist, dq = random_state(rng, 3)
     state = PlantState(base_pose, twist, q, dq)
-    inputs = PlantInputs(Thrust(45.0, 0.2), rng.normal(size=3), rng.normal(size=2), rng.normal(size=2))
+    inputs = PlantInputs(np.array([45.0, 0.2]), rng.normal(size=3), rng.normal(size=2), rng.normal(size=2))
     obs = plant.observe(state, inputs)
-    wrench = thrust_wrench(inputs.actuation.u1, inputs.actuation.u2, base_pose[2])
+    wrench = thrust_wrench(inputs.actuation[0], inputs.actuation[1], base_pose[2])
     wrench[:2] += inputs.wind_force
     acc = dyn.forward_dynamics(params, base_pose, q, twist, dq, np.concatenate([wrench, obs.tau]), inputs.ee_force)
     np.testing.assert_allclose(acc, np.concatenate([obs.base_acceleration, inputs.ddq]), atol=1e-9)

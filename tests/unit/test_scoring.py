@@ -60,7 +60,7 @@ def synthetic_topics(error: np.ndarray, singular_from: int | None = None):
                        'saturation': servo_bits},
         'uam/disturbance': {'step': steps, 'wind_velocity': zeros2, 'wind_force': zeros2, 'ee_force': zeros2},
         'uam/measured': {'step': steps, 'base_pose': zeros3, 'base_twist': zeros3},
-        'uam/thrust': {'step': steps, 'u1': np.full(n, 47.0), 'u2': np.where(steps % 2, 1.0, -1.0)},
+        'uam/thrust': {'step': steps, 'actuation': np.column_stack([np.full(n, 47.0), np.where(steps % 2, 1.0, -1.0)])},
         'uam/joint_command': {'step': steps, 'q': np.zeros((n, 2)), 'dq': np.zeros((n, 2)), 'ddq': np.zeros((n, 2))},
         'uam/ee_reference': {'step': steps, 'position': zeros2, 'velocity': zeros2, 'acceleration': zeros2},
         'uam/clik_status': {'step': steps, 'error': ee, 'error_norm': error, 'manipulability': np.ones(n),
@@ -196,10 +196,11 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
     # The schema documented in docs/scoring.md.
     assert set(data[0]) == {'schema_version', 'bag', 'scenario', 'algorithm', 'seed', 'status', 'verdict',
                             'duration', 't_path', 'threshold', 'band', 'phases', 'impulses', 'base', 'effort',
-                            'events', 'limits'}
-    assert data[0]['schema_version'] == SCHEMA_VERSION == 2
+                            'events', 'limits', 'units'}
+    assert data[0]['schema_version'] == SCHEMA_VERSION == 3
     assert set(data[0]['phases']) == {'whole', 'path', 'hold', 'impulse_0'}
     assert set(data[0]['phases']['path']) == {'max', 'rmse', 'mean', 'median', 'std', 'min', 'fraction_under'}
+    assert data[0]['units'] == {'x': 'm', 'z': 'm', 'pitch': 'rad'}
     assert set(data[0]['impulses'][0]) == {'start', 'peak', 'peak_time', 'settling_time'}
     assert set(data[0]['base']) == {'max_abs_x', 'max_abs_z', 'max_abs_pitch', 'x_drift', 'max_cog_offset'}
     assert set(data[0]['effort']) == {'u1', 'u2', 'joint_rate', 'joint_acceleration', 'joint_torque'}

@@ -13,7 +13,6 @@ from uam_bringup.runner import run_scenario
 from uam_bringup.scenario import load_scenario
 from uam_sim.models import servo
 from uam_sim.models.base import PlantInputs, PlantState
-from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.model import PlanarModel
 from uam_sim.params import JointLimits, ParameterError, UamParams
 
@@ -83,7 +82,7 @@ def test_torque_rule_against_the_inverse_dynamics(n):
     for _ in range(50):
         state = PlantState(np.array([0.1, 2.0, rng.uniform(-0.2, 0.2)]), rng.normal(0, 0.3, 3),
                            rng.uniform(-2.5, -0.5, n), rng.normal(0, 1.0, n))
-        inputs = PlantInputs(Thrust(rng.uniform(40, 52), rng.normal(0, 0.5)), rng.normal(0, 40.0, n),
+        inputs = PlantInputs(np.array([rng.uniform(40, 52), rng.normal(0, 0.5)]), rng.normal(0, 40.0, n),
                              rng.normal(0, 2, 2), rng.normal(0, 2, 2))
         applied, bits = servo.apply(plant, limits, state, inputs, DT)
         tau = plant.observe(state, applied).tau
@@ -98,7 +97,7 @@ def test_torque_rule_against_the_inverse_dynamics(n):
 def test_torque_map_is_the_inverse_dynamics():
     plant, rng = PlanarModel(UamParams()), np.random.default_rng(9)
     state = PlantState(np.array([0.0, 1.0, 0.1]), rng.normal(0, 0.3, 3), np.array([-1.2, -0.9]), rng.normal(0, 1, 2))
-    inputs = PlantInputs(Thrust(47.0, 0.2), rng.normal(0, 30, 2), np.array([1.0, -0.5]), np.array([-3.0, 0.0]))
+    inputs = PlantInputs(np.array([47.0, 0.2]), rng.normal(0, 30, 2), np.array([1.0, -0.5]), np.array([-3.0, 0.0]))
     a, b = plant.torque_map(state, inputs)
     np.testing.assert_allclose(a @ inputs.ddq + b, plant.observe(state, inputs).tau, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(a, a.T, atol=1e-12)                 # an effective inertia ...

@@ -15,8 +15,7 @@ from uam_bringup.scenario import load_scenario
 from uam_bringup.scoring.bag_reader import read_recording
 from uam_bringup.scoring.score import score_recording
 from uam_sim import topics as contract
-from uam_sim.models.planar.actuation import Thrust
-from uam_sim.models.planar.initial_condition import initial_condition
+from uam_sim.models.registry import initial_condition
 from uam_sim.simulation import PlantSimulation
 from uam_sim.termination import DIVERGENCE_LIMIT, ExitStatus, end_of_step
 
@@ -56,22 +55,22 @@ def _simulation(steps: int) -> PlantSimulation:
     scenario = load_scenario(SCENARIOS / 'fig12_acc.yaml')
     initial = initial_condition(scenario.plant, scenario.initial)
     return PlantSimulation(scenario.plant, scenario.wind, 1, (), (initial.base_pose, initial.q),
-                           Thrust(initial.u1, initial.u2), scenario.dt, steps)
+                           initial.actuation, scenario.dt, steps)
 
 
 def test_the_simulation_ends_at_its_last_step_and_takes_no_step_after():
     simulation = _simulation(3)
     for _ in range(3):
         assert simulation.end is None
-        simulation.advance(Thrust(*HOVER[:2]), np.zeros(2))
+        simulation.advance(np.array(HOVER[:2]), np.zeros(2))
     assert simulation.end is not None and simulation.end.status is ExitStatus.COMPLETED and simulation.end.step == 3
     with pytest.raises(RuntimeError, match='the run has ended at step 3'):
-        simulation.advance(Thrust(*HOVER[:2]), np.zeros(2))
+        simulation.advance(np.array(HOVER[:2]), np.zeros(2))
 
 
 def test_a_command_that_is_not_finite_ends_the_run_as_singular():
     simulation = _simulation(100)
-    simulation.advance(Thrust(*HOVER[:2]), np.array([np.nan, 0.0]))
+    simulation.advance(np.array(HOVER[:2]), np.array([np.nan, 0.0]))
     assert simulation.end is not None and simulation.end.status is ExitStatus.SINGULAR
     assert simulation.end.step == 1 and 'commands of step 0' in simulation.end.reason
 

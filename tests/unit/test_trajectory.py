@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from uam_clik.trajectory import Abscissa, Trajectory, TrajectoryParams
-from uam_sim.models.planar.initial_condition import InitialParams
+from uam_sim.models.start import InitialParams
 from uam_sim.params import ParameterError
 
 H = 1e-6

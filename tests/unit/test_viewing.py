@@ -110,7 +110,7 @@ def test_the_export_holds_the_run_and_its_standard_topics(exported):
     np.testing.assert_array_equal([j.position for j in joints], np.hstack([state['base_pose'], state['q']]))
     np.testing.assert_array_equal([j.effort[3:] for j in joints], state['tau'])
     thrust = record.topics[contract.THRUST.name]
-    assert joints[5].effort[2] == thrust['u2'][4]                     # the moment of the interval ending there
+    assert joints[5].effort[2] == thrust['actuation'][4, 1]                   # the moment of the interval ending there
     wrench = [store.deserialize_cdr(data, contract.EE_WRENCH.msgtype).wrench.force for _, data in new['/uam/ee_wrench']]
     np.testing.assert_array_equal([(f.x, f.z) for f in wrench], record.topics[contract.DISTURBANCE.name]['ee_force'])
     assert max(abs(f.x) for f in wrench) == pytest.approx(12.0, rel=1e-3)

@@ -27,7 +27,7 @@ def test_turbulence_scales_from_eq33():
 
 def test_amplitudes_follow_the_psd():
     # Eq 31 with Eq 32 written out independently here.
-    gust = wind.DrydenGust.realize(PARAMS, seed=1)
+    gust = wind.SumOfSinesGust.realize(PARAMS, seed=1)
     omega = np.linspace(0.1, 1.5, 40)
     d_omega = 1.4 / 39
     lh, lv = wind.length_scales(PARAMS)
@@ -42,7 +42,7 @@ def test_amplitudes_follow_the_psd():
 def test_long_record_variance_and_spectrum():
     # Time-averaged variance of a sum of sines with distinct frequencies is sum a_i^2 / 2;
     # cross terms average out as 1 / (T dOmega) ~ 3e-3 for T = 10^4 s, so 1 % is safe.
-    gust = wind.DrydenGust.realize(PARAMS, seed=3)
+    gust = wind.SumOfSinesGust.realize(PARAMS, seed=3)
     t = np.arange(0.0, 10_000.0, 0.25)
     w = np.array([gust.velocity(tk) for tk in t[:8]])  # the public call, spot-checked
     phase = gust.omega[None, :, None] * t + gust.phases[:, :, None]
@@ -59,9 +59,9 @@ def test_long_record_variance_and_spectrum():
 
 
 def test_seeds():
-    a = wind.DrydenGust.realize(PARAMS, 11)
-    b = wind.DrydenGust.realize(PARAMS, 11)
-    c = wind.DrydenGust.realize(PARAMS, 12)
+    a = wind.SumOfSinesGust.realize(PARAMS, 11)
+    b = wind.SumOfSinesGust.realize(PARAMS, 11)
+    c = wind.SumOfSinesGust.realize(PARAMS, 12)
     t = 3.21
     np.testing.assert_array_equal(a.velocity(t), b.velocity(t))
     assert np.linalg.norm(a.velocity(t) - c.velocity(t)) > 1e-3
@@ -70,9 +70,9 @@ def test_seeds():
 
 def test_static_wind_and_disabled():
     steady = dataclasses.replace(PARAMS, static_wind=(2.0, -0.5), n_sines=1, w20_knots=0.0)
-    np.testing.assert_allclose(wind.DrydenGust.realize(steady, 0).velocity(5.0), [2.0, -0.5], atol=1e-15)
+    np.testing.assert_allclose(wind.SumOfSinesGust.realize(steady, 0).velocity(5.0), [2.0, -0.5], atol=1e-15)
     off = dataclasses.replace(PARAMS, enabled=False)
-    np.testing.assert_array_equal(wind.DrydenGust.realize(off, 0).velocity(1.0), [0.0, 0.0])
+    np.testing.assert_array_equal(wind.SumOfSinesGust.realize(off, 0).velocity(1.0), [0.0, 0.0])
 
 
 def test_force_model_eq35_as_printed():
@@ -91,6 +91,6 @@ def test_force_model_eq35_as_printed():
 @pytest.mark.parametrize('seed', [0, 1, 2])
 def test_gust_force_is_of_the_papers_order(seed):
     # Fig 6 shows forces of a few tenths of a newton: check the order of magnitude only.
-    gust = wind.DrydenGust.realize(PARAMS, seed)
+    gust = wind.SumOfSinesGust.realize(PARAMS, seed)
     forces = np.array([wind.wind_force(PARAMS, gust.velocity(t)) for t in np.arange(0, 8, 0.01)])
     assert 0.01 < np.abs(forces).max() < 5.0

@@ -42,7 +42,7 @@ def layout() -> fl.Layout:
         follow_tf=WORLD, fixed_frame=WORLD, layers={ROBOT_LAYER: robot}, topics=poses))
     state, status, thrust = contract.STATE.bag_name, contract.CLIK_STATUS.bag_name, contract.THRUST.bag_name
     plots = [_plot('end-effector error [m]', f'{status}.error_norm'),
-             _plot('thrust U1 [N], U2 [N m]', f'{thrust}.u1', f'{thrust}.u2'),
+             _plot('thrust U1 [N], U2 [N m]', f'{thrust}.actuation[0]', f'{thrust}.actuation[1]'),
              _plot('joint angles [rad]', f'{state}.q[0]', f'{state}.q[1]'),
              fl.SplitItem(content=fl.PublishPanel(title='push the end-effector (live)', config=fl.PublishConfig(
                  topic_name=contract.IMPULSE.bag_name, datatype=contract.IMPULSE.msgtype.replace('/msg/', '/'),

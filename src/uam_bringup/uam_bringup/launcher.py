@@ -30,7 +30,8 @@ from uam_bringup.run_info import RunInfo, git_revision
 from uam_bringup.scenario import Scenario
 from uam_sim import progress as status
 from uam_sim.graph import CLIK, ENDPOINTS, GRAPH, LOOP, NODES, OBSERVER, PLANT, RECORDER, SENSOR, NodeSpec
-from uam_sim.models.planar.initial_condition import InitialCondition, initial_condition
+from uam_sim.models.registry import initial_condition
+from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError, flat_parameters, unflatten
 from uam_sim.termination import ExitStatus, RunEnd
 from uam_sim.topics import subscribers_parameter
@@ -82,8 +83,9 @@ def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path, co
     """Each node's ROS 2 parameters: the scenario sections it takes (uam_sim.graph), derived from the
     scenario and its solved initial condition, and its own."""
     seeds = scenario.seeds
-    # Every node that needs the posture is handed the one solved here, so none solves it again.
-    start = dataclasses.replace(scenario.initial, base_pose=tuple(initial.base_pose), q=tuple(initial.q))
+    # Every node that needs the posture is handed the joint angles solved here, so none solves it
+    # again (the model derives the same start from them: its initial_condition with initial.q).
+    start = dataclasses.replace(scenario.initial, q=tuple(initial.q))
     sections = {'plant': scenario.plant, 'initial': start, 'wind': scenario.wind, 'noise': scenario.noise,
                 'model_error': scenario.model_error, 'pid': scenario.pid, 'clik': scenario.clik,
                 'trajectory': scenario.trajectory}

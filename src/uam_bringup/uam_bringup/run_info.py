@@ -2,6 +2,9 @@
 filled in, so a run is reproducible from its bag alone), the git revision of the code,
 and the parameters each node of a graph run was given.
 
+With them, for readers without this code, the plant model's name and the coordinates that size
+every array of the bag's messages (`model`: name, dimensions; uam_sim.models.base.Dimensions).
+
 It is stored as YAML in the bag's `uam/run_info` message (std_msgs/String at t = 0) and
 in metadata.yaml under `custom_data.run_info`; the in-process runner and the graph
 launcher write it, scoring reads it.
@@ -18,6 +21,7 @@ from typing import Any
 import yaml
 
 from uam_bringup.scenario import Scenario, scenario_from_mapping
+from uam_sim.models.registry import make_model
 from uam_sim.params import ParameterError, to_mapping
 
 METADATA_KEY = 'run_info'   # the key under metadata.yaml's custom_data
@@ -31,8 +35,8 @@ class RunInfo:
 
     def to_yaml(self) -> str:
         return yaml.safe_dump({'scenario': to_mapping(self.scenario), 'git_revision': self.git_revision,
-                               'node_parameters': {name: dict(p) for name, p in self.node_parameters.items()}},
-                              sort_keys=False)
+                               'node_parameters': {name: dict(p) for name, p in self.node_parameters.items()},
+                               'model': model_description(self.scenario)}, sort_keys=False)
 
     @classmethod
     def from_yaml(cls, text: str) -> RunInfo:
@@ -46,6 +50,14 @@ class RunInfo:
         nodes = data.get('node_parameters') or {}
         return cls(scenario_from_mapping(data['scenario']), str(data.get('git_revision', 'unknown')),
                    nodes if isinstance(nodes, dict) else {})
+
+
+def model_description(scenario: Scenario) -> dict[str, Any]:
+    """The run's plant model: its name and the names of its coordinates, as plain YAML values."""
+    dimensions = make_model(scenario.plant).dimensions
+    return {'name': scenario.plant.model, 'dimensions': {
+        name: sorted(value) if isinstance(value, frozenset) else list(value) if isinstance(value, tuple) else value
+        for name, value in dimensions._asdict().items()}}
 
 
 def git_revision(root: Path) -> str:

@@ -30,10 +30,10 @@ from uam_clik.algorithms import make_clik
 from uam_clik.controller import arm_threshold
 from uam_clik.trajectory import Trajectory
 from uam_sim import topics as contract
-from uam_sim.control.pid_hover import PidHover
-from uam_sim.models.planar.actuation import Thrust
-from uam_sim.models.planar.initial_condition import InitialCondition, initial_condition
+from uam_sim.control.registry import make_hover
 from uam_sim.models.planar.model_error import controller_model
+from uam_sim.models.registry import initial_condition
+from uam_sim.models.start import InitialCondition
 from uam_sim.sensors.noise import BaseSensor
 from uam_sim.simulation import PlantSimulation
 from uam_sim.termination import RunEnd
@@ -105,10 +105,9 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
     if initial is None:
         initial = initial_condition(scenario.plant, scenario.initial)
     simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
-                                 (initial.base_pose, initial.q), Thrust(initial.u1, initial.u2), dt, scenario.steps)
-    sensor = BaseSensor(scenario.noise, seeds.noise)
-    pid = PidHover(scenario.pid, initial.u1, initial.u2, z_ref=float(initial.base_pose[1]),
-                   pitch_ref=float(initial.base_pose[2]), x_ref=float(initial.base_pose[0]))
+                                 (initial.base_pose, initial.q), initial.actuation, dt, scenario.steps)
+    sensor = BaseSensor(scenario.noise, seeds.noise, simulation.plant.dimensions)
+    pid = make_hover(simulation.plant, scenario.pid, initial)
     model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
     gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model
     clik = make_clik(scenario.clik, model, gravity_model, initial.q, dt)
@@ -127,7 +126,7 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
         recorder.add(contract.THRUST, k, thrust)
         reference = trajectory(k * dt)
         recorder.add(contract.EE_REFERENCE, k, reference)
-        out = clik.step(measured, thrust, reference)
+        out = clik.step(measured, thrust.actuation, reference)
         recorder.add(contract.JOINT_COMMAND, k, out)
         recorder.add(contract.CLIK_STATUS, k, out)
         if out.singular:
@@ -136,7 +135,7 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
                 first_singular = k * dt
         if simulation.end is not None:
             break
-        simulation.advance(thrust, out.ddq)
+        simulation.advance(thrust.actuation, out.ddq)
         if on_step is not None:
             on_step(simulation.step)
     end = simulation.end

@@ -30,8 +30,9 @@ from uam_clik.params import ClikParams
 from uam_clik.trajectory import TrajectoryParams
 from uam_sim.control.pid_hover import PidGains
 from uam_sim.disturbances.impulse import Impulse, impulses_from_list
-from uam_sim.models.planar.initial_condition import InitialParams
+from uam_sim.disturbances.registry import check_wind
 from uam_sim.models.registry import check_model
+from uam_sim.models.start import InitialParams
 from uam_sim.params import (
     DT,
     DT_RANGE,
@@ -101,6 +102,7 @@ class Scenario:
             raise ParameterError(f'seed: expected an integer >= 0, got {quoted(self.seed)}')
         check_number('dt', self.dt, *DT_RANGE)
         check_model(self.plant.model)
+        check_wind(self.wind.model)
         if self.steps > MAX_STEPS:
             raise ParameterError(f'trajectory.t_path + trajectory.t_post over dt: {self.duration:g} s / {self.dt:g} s '
                                  f'= {self.steps} steps, more than the {MAX_STEPS} a run may have')

@@ -61,7 +61,7 @@ def standard_messages(recording: Recording, store: Typestore, tf_rate: float = T
     for i, stamp in enumerate(stamps):
         values = StepValues(state['base_pose'][i], state['base_twist'][i], state['q'][i], state['dq'][i],
                             state['tau'][i], state['ee_position'][i], reference['position'][i],
-                            disturbance['ee_force'][i], thrust['u1'][i], thrust['u2'][i], disturbance['wind_force'][i])
+                            disturbance['ee_force'][i], thrust['actuation'][i], disturbance['wind_force'][i])
         for topic, data in build.step(stamp, values):
             yield stamp, topic.bag_name, data
     every = max(1, int(round(1.0 / (tf_rate * scenario.dt))))

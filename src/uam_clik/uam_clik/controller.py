@@ -1,7 +1,7 @@
 """The contract every CLIK algorithm fulfils, and the bookkeeping they share (paper Sec 3).
 
 A controller is built at rest at q0 and called once per step with that step's measured
-base state, thrust command and reference; it returns the joint command and its
+base state, base command and reference; it returns the joint command and its
 diagnostics. It keeps its own joint angles and rates and the momentum of Eq 14,
 advanced each step with the known wrench of the previous one. The arithmetic of a
 step is one compiled kernel per algorithm (uam_clik.kernels, a class's `kernel`), on the model
@@ -20,7 +20,6 @@ import numpy as np
 from uam_clik.kernels import NULL_SPACE, Gains, Memory, Options, Step
 from uam_clik.trajectory import Reference
 from uam_sim.models import servo
-from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.registry import make_model
 from uam_sim.params import UamParams
 from uam_sim.sensors.noise import BaseState
@@ -72,6 +71,7 @@ class ClikController(abc.ABC):
         self.q = np.array(q0, dtype=np.float64)
         self.dq = np.zeros_like(self.q)
         believed = make_model(model)
+        self.dimensions = believed.dimensions
         self._model, self._gravity = believed.chain, make_model(gravity_model).chain
         momentum, twist = len(believed.dimensions.momentum), len(believed.dimensions.base_twist)
         # The momentum of Eq 14 (about the base CoG), and the known wrench and base twist of the
@@ -94,12 +94,13 @@ class ClikController(abc.ABC):
     def h(self, value: np.ndarray) -> None:
         self.memory = tuple(Memory._make(self.memory)._replace(h=_floats(value)))
 
-    def step(self, measured: BaseState, thrust: Thrust, reference: Reference) -> ClikOutput:
-        """The joint command of this step from the measured base state, the step's thrust
-        command and the desired end-effector position, velocity and acceleration; keeps its state."""
+    def step(self, measured: BaseState, actuation: np.ndarray, reference: Reference) -> ClikOutput:
+        """The joint command of this step from the measured base state, the step's base command
+        (the model's actuation: the planar U1, U2) and the desired end-effector position, velocity
+        and acceleration; keeps its state."""
         # Plain tuples of float64 arrays and floats, whatever the caller's: one compiled signature.
         out = Step._make(self.kernel(
-            self._model, self._gravity, tuple(map(_floats, measured)), tuple(map(float, thrust)),
+            self._model, self._gravity, tuple(map(_floats, measured)), _floats(actuation),
             tuple(map(_floats, reference)), self.q, self.dq, self.memory, self._gains, self._options, self.dt))
         q, dq, ddq = out.q, out.dq, out.ddq
         saturation = self._unlimited

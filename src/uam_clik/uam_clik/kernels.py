@@ -10,7 +10,7 @@ algorithms. Inputs and outputs are the named tuples below, which cross the call 
 plain tuples (uam_sim.compiled_tuples: each step kernel names them on entry and returns
 `plain(Step(...))`); `model` and `gravity` are a model's compiled data (e.g. the planar model's
 PlanarChain): the controller's perturbed model, and the one whose masses its known gravity force
-uses; `thrust` the plain tuple of the model's actuation.
+uses; `actuation` the model's actuation array (its base controller's command).
 """
 
 from __future__ import annotations
@@ -76,9 +76,9 @@ class Step(NamedTuple):
 
 
 @jit
-def known_wrench_of(model, pose, cogs, thrust):
+def known_wrench_of(model, pose, cogs, actuation):
     """The model's known wrench (uam_sim.models.compiled.known_wrench), callable from Python."""
-    return model_terms.known_wrench(model, pose, cogs, thrust)
+    return model_terms.known_wrench(model, pose, cogs, actuation)
 
 
 @jit
@@ -210,7 +210,7 @@ def _terms_and_momentum(model, measured, q, dq, memory, gain, dt):
 
 
 @jit
-def velocity_step(model, gravity, measured, thrust, reference, q, dq, memory, gains, options, dt):
+def velocity_step(model, gravity, measured, actuation, reference, q, dq, memory, gains, options, dt):
     """Velocity level with the Generalized Jacobian (Eqs 10, 20):
     J_gen = J - J_b H_b^-1 H_bm, q_dot = J_gen^+ (x_dot_e,des - J_b H_b^-1 h + K_P e);
     the plant applies q_ddot = (q_dot - q_dot_prev) / dt, and q advances by the same trapezoid."""
@@ -233,13 +233,13 @@ def velocity_step(model, gravity, measured, thrust, reference, q, dq, memory, ga
         projector = np.eye(n) - _pinv(j_gen, singular, gains.damping) @ j_gen
         dq_new = dq_new + projector @ preferred_rate(model, pose, q, options.null_space, gains.null_space_gain)
     ddq = (dq_new - dq) / dt
-    wrench = model_terms.known_wrench(gravity, pose, t.cogs, thrust)
+    wrench = model_terms.known_wrench(gravity, pose, t.cogs, actuation)
     q_new = q + 0.5 * dt * (dq + dq_new)
     return _result(q_new, dq_new, ddq, error, w, w_arm, singular, h, wrench, twist.copy())
 
 
 @jit
-def acceleration_step(model, gravity, measured, thrust, reference, q, dq, memory, gains, options, dt):
+def acceleration_step(model, gravity, measured, actuation, reference, q, dq, memory, gains, options, dt):
     """Acceleration level (Eqs 21-28): solve [H_b H_bm; J_b J] (x_b_ddot, q_ddot) = (z1, z2) with
     z1 = h_dot - h_dot_0, h_dot the known wrench with the moving point's term,
     z2 = x_ddot_e,des - x_ddot_e,0 + K_P e + K_D e_dot; the base twist measured, or by Eq 26 from
@@ -253,7 +253,7 @@ def acceleration_step(model, gravity, measured, thrust, reference, q, dq, memory
     else:
         twist = measured.base_twist.copy()
     p = t.hb @ twist + t.hbm @ dq
-    wrench = model_terms.known_wrench(gravity, pose, t.cogs, thrust)
+    wrench = model_terms.known_wrench(gravity, pose, t.cogs, actuation)
     h_dot = model_terms.momentum_rate(model, wrench, twist, p)
     ee_acc0, h_dot0 = model_terms.zero_acceleration_terms(model, pose, twist, q, dq)
     error = reference.position - t.ee
@@ -278,7 +278,7 @@ def acceleration_step(model, gravity, measured, thrust, reference, q, dq, memory
 
 
 @jit
-def fixed_base_step(model, gravity, measured, thrust, reference, q, dq, memory, gains, options, dt):
+def fixed_base_step(model, gravity, measured, actuation, reference, q, dq, memory, gains, options, dt):
     """Baseline, not in the paper: the CLIK of an arm on a fixed base, q_dot = J^+ (x_dot_e,des + K_P e),
     J the arm's own Jacobian. It sees where the base is (x_e from the measured pose) but not that it
     moves, nor that the arm moves it: no J_b, no H_b, no momentum. Integrated as the velocity level."""
@@ -287,20 +287,20 @@ def fixed_base_step(model, gravity, measured, thrust, reference, q, dq, memory, 
     error = reference.position - t.ee
     w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
     dq_new, w = robust_solve(t.jm, reference.velocity + gains.kp * error, singular, gains.damping)
-    wrench = model_terms.known_wrench(gravity, measured.base_pose, t.cogs, thrust)
+    wrench = model_terms.known_wrench(gravity, measured.base_pose, t.cogs, actuation)
     q_new = q + 0.5 * dt * (dq + dq_new)
     return _result(q_new, dq_new, (dq_new - dq) / dt, error, w, w_arm, singular, h, wrench,
                    measured.base_twist.copy())
 
 
 @jit
-def frozen_step(model, gravity, measured, thrust, reference, q, dq, memory, gains, options, dt):
+def frozen_step(model, gravity, measured, actuation, reference, q, dq, memory, gains, options, dt):
     """Baseline, not in the paper: the arm held at its start posture (q_dot = 0); only the hover
     controller acts. The error and the arm's manipulability are reported as for the others."""
     measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
     h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
     error = reference.position - t.ee
     w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
-    wrench = model_terms.known_wrench(gravity, measured.base_pose, t.cogs, thrust)
+    wrench = model_terms.known_wrench(gravity, measured.base_pose, t.cogs, actuation)
     return _result(q.copy(), np.zeros_like(dq), -dq / dt, error, w_arm, w_arm, singular, h, wrench,
                    measured.base_twist.copy())

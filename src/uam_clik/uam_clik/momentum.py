@@ -26,14 +26,14 @@ from __future__ import annotations
 import numpy as np
 
 from uam_clik import kernels
-from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.registry import make_model
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
 
-def known_wrench(params: UamParams, base_pose: Vector, cogs: np.ndarray, thrust: Thrust) -> np.ndarray:
+def known_wrench(params: UamParams, base_pose: Vector, cogs: np.ndarray, actuation: Vector) -> np.ndarray:
     """The known wrench (f_ext [N], m_ext [N m] about the base CoG) of Eqs 15-16 with the masses of
-    `params` (the model's compiled known_wrench); `cogs` are the link CoG positions (n, t)."""
+    `params` (the model's compiled known_wrench) under `actuation` (U1 [N], U2 [N m]); `cogs` are
+    the link CoG positions (n, t)."""
     return kernels.known_wrench_of(make_model(params).chain, np.asarray(base_pose, dtype=np.float64),
-                                   np.asarray(cogs, dtype=np.float64), (float(thrust.u1), float(thrust.u2)))
+                                   np.asarray(cogs, dtype=np.float64), np.asarray(actuation, dtype=np.float64))

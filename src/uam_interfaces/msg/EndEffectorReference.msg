@@ -1,5 +1,5 @@
-# Desired end-effector motion at the stamped time.
+# Desired end-effector motion at the stamped time, in the model's task coordinates (planar: x, z).
 std_msgs/Header header
-float64[2] position          # x, z [m]
-float64[2] velocity          # [m/s]
-float64[2] acceleration      # [m/s^2]
+float64[] position           # x, z [m]
+float64[] velocity           # [m/s]
+float64[] acceleration       # [m/s^2]

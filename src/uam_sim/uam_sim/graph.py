@@ -28,7 +28,7 @@ class NodeSpec:
 
 RECORDER = NodeSpec('recorder', 'uam_sim', 'uam_sim.nodes.recorder_node', (),
                     inputs=(*topics.LOCK_STEPPED, *topics.STANDARD_STEPPED))
-SENSOR = NodeSpec('sensor', 'uam_sim', 'uam_sim.nodes.sensor_node', ('noise',), inputs=(topics.STATE,),
+SENSOR = NodeSpec('sensor', 'uam_sim', 'uam_sim.nodes.sensor_node', ('plant', 'noise'), inputs=(topics.STATE,),
                   outputs=(topics.MEASURED,))
 PID_HOVER = NodeSpec('pid_hover', 'uam_sim', 'uam_sim.nodes.pid_hover_node', ('plant', 'initial', 'pid'),
                      inputs=(topics.STATE,), outputs=(topics.THRUST,))

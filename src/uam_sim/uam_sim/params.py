@@ -222,6 +222,7 @@ class WindParams:
     """Dryden gusts as a sum of sines (Eqs 29-33) and the force model (Eqs 34-36, Table 3)."""
 
     enabled: bool = True
+    model: str = 'paper'                               # the wind model (uam_sim.disturbances.registry)
     n_sines: int = 40                                  # n in Eq 30
     omega_min: float = 0.1                             # [rad/s]
     omega_max: float = 1.5                             # [rad/s]
@@ -237,6 +238,8 @@ class WindParams:
     def __post_init__(self) -> None:
         if not isinstance(self.enabled, bool):
             raise ParameterError(f'wind.enabled: expected true or false, got {quoted(self.enabled)}')
+        if not isinstance(self.model, str):   # which names exist, the registry checks (make_wind)
+            raise ParameterError(f'wind.model: expected a name, got {quoted(self.model)}')
         if isinstance(self.n_sines, bool) or not isinstance(self.n_sines, int) or not 1 <= self.n_sines <= 10000:
             raise ParameterError(f'wind.n_sines: {quoted(self.n_sines)} is outside the allowed range [1, 10000]')
         positive('wind.omega_min', self.omega_min)

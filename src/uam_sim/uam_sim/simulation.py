@@ -18,12 +18,11 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Sequence
-from typing import Any
 
 import numpy as np
 
 from uam_sim.disturbances.impulse import Impulse, ee_force
-from uam_sim.disturbances.wind import DrydenGust, wind_force
+from uam_sim.disturbances.registry import make_wind
 from uam_sim.models import servo
 from uam_sim.models.base import Observation, PlantInputs, PlantState
 from uam_sim.models.registry import make_model
@@ -52,18 +51,19 @@ class PlantSample:
 
 class PlantSimulation:
     def __init__(self, params: UamParams, wind: WindParams, wind_seed: int, impulses: Sequence[Impulse],
-                 start: tuple[Vector, Vector], hover: Any, dt: float, steps: int) -> None:
+                 start: tuple[Vector, Vector], hover: Vector, dt: float, steps: int) -> None:
         """The plant of `params` at rest at `start` = (base pose, q), under the actuation `hover`
-        (the model's, e.g. the planar Thrust) until the first commands, for `steps` steps of dt [s]."""
+        (the model's, Dimensions.actuation) until the first commands, for `steps` steps of dt [s]."""
         self.plant = make_model(params)
-        self.gust = DrydenGust.realize(wind, wind_seed)
+        self.wind = make_wind(wind, wind_seed)
         self.impulses = tuple(impulses)
         self.dt = dt
         self.steps = steps
         self.step = 0
         self.end: RunEnd | None = None
         self.state = self.plant.at_rest(*start)
-        self._last_inputs = PlantInputs(hover, np.zeros(params.arm.n), np.zeros(2), np.zeros(2))
+        self._last_inputs = PlantInputs(np.asarray(hover, dtype=float), np.zeros(params.arm.n), np.zeros(2),
+                                        np.zeros(2))
         self._saturation = np.zeros(params.arm.n, np.uint8)
         self._limits = servo.limits_array(params.joint_limits, params.arm.n) if params.joint_limits.any else None
         self._disturbance = self._disturbance_at(0.0)
@@ -73,8 +73,8 @@ class PlantSimulation:
         return self.step * self.dt
 
     def _disturbance_at(self, t: float) -> DisturbanceSample:
-        velocity = self.gust.velocity(t)
-        return DisturbanceSample(velocity, wind_force(self.gust.params, velocity), ee_force(self.impulses, t))
+        velocity = self.wind.velocity(t)
+        return DisturbanceSample(velocity, self.wind.force(velocity), ee_force(self.impulses, t))
 
     def sample(self) -> PlantSample:
         """State k, its observation, and the disturbances that act over step k."""
@@ -82,13 +82,13 @@ class PlantSimulation:
         return PlantSample(self.step, self.time, self.state, self._last_inputs, observation, self._disturbance,
                            self._saturation)
 
-    def advance(self, actuation: Any, ddq: np.ndarray) -> None:
+    def advance(self, actuation: np.ndarray, ddq: np.ndarray) -> None:
         """Apply the commands of step k over [t_k, t_k+1), through the joint servos when the
         plant has joint limits, and move to step k+1; `end` says whether that state ends the run."""
         if self.end is not None:
             raise RuntimeError(f'the run has ended at step {self.end.step}: {self.end.reason}')
         d = self._disturbance
-        inputs = PlantInputs(actuation, np.asarray(ddq, dtype=float), d.wind_force, d.ee_force)
+        inputs = PlantInputs(np.asarray(actuation, dtype=float), np.asarray(ddq, dtype=float), d.wind_force, d.ee_force)
         if self._limits is not None:
             inputs, self._saturation = servo.apply(self.plant, self._limits, self.state, inputs, self.dt)
         self.state = self.plant.step(self.state, inputs, self.dt)
@@ -97,4 +97,4 @@ class PlantSimulation:
         self._disturbance = self._disturbance_at(self.time)
         state = self.state
         self.end = end_of_step(self.plant.base_position(state), (state.base_pose, state.base_twist, state.q, state.dq),
-                               (*inputs.actuation, inputs.ddq), self.step, self.steps, self.dt)
+                               (inputs.actuation, inputs.ddq), self.step, self.steps, self.dt)

@@ -66,7 +66,7 @@ STATE = Topic('uam/state', 'uam_interfaces/msg/UamState',
                'momentum', 'saturation'), extra=('step',))
 DISTURBANCE = Topic('uam/disturbance', 'uam_interfaces/msg/Disturbance', ('wind_velocity', 'wind_force', 'ee_force'))
 MEASURED = Topic('uam/measured', 'uam_interfaces/msg/BaseMeasurement', ('base_pose', 'base_twist'))
-THRUST = Topic('uam/thrust', 'uam_interfaces/msg/ThrustCommand', ('u1', 'u2'))
+THRUST = Topic('uam/thrust', 'uam_interfaces/msg/ThrustCommand', ('actuation',))
 JOINT_COMMAND = Topic('uam/joint_command', 'uam_interfaces/msg/JointCommand', ('q', 'dq', 'ddq'))
 EE_REFERENCE = Topic('uam/ee_reference', 'uam_interfaces/msg/EndEffectorReference',
                      ('position', 'velocity', 'acceleration'))

@@ -17,7 +17,7 @@ from uam_bringup.runner import RunRecord, run_scenario
 from uam_bringup.scenario import Scenario
 from uam_bringup.scoring.metrics import ee_error
 from uam_bringup.scoring.score import Score, score_recording
-from uam_sim.models.planar.initial_condition import initial_condition
+from uam_sim.models.registry import initial_condition
 
 Row = dict[str, Any]
 

@@ -32,7 +32,9 @@ from uam_bringup.scoring.metrics import Topics
 from uam_sim import topics as contract
 from uam_sim.cdr import Codec, fields_in_store
 from uam_sim.disturbances.impulse import Impulse
-from uam_sim.params import DT
+from uam_sim.models.base import Dimensions
+from uam_sim.models.registry import make_model
+from uam_sim.params import DT, UamParams
 from uam_sim.termination import ExitStatus, RunEnd
 
 REQUIRED = (contract.STATE, contract.EE_REFERENCE)
@@ -56,6 +58,11 @@ class Recording:
     @property
     def dt(self) -> float:
         return self.run_info.scenario.dt if self.run_info else DT
+
+    @property
+    def dimensions(self) -> Dimensions:
+        """The coordinates of the run's plant model (the planar model's for a bag without run info)."""
+        return make_model(self.run_info.scenario.plant if self.run_info else UamParams()).dimensions
 
     @property
     def end(self) -> RunEnd | None:
@@ -248,8 +255,10 @@ def _decode(store: Typestore, raw: dict[contract.Topic, list[tuple[int, bytes]]]
         steps = np.array([int(round(timestamp / dt_ns)) for timestamp, _ in messages], dtype=int)
         data = [data for _, data in messages]
         fields = _decode_batch(store, data, types[topic]) if batch and data else None
+        if fields is not None:
+            fields = _upgraded(topic, fields)
         if fields is None or not set(topic.fields) <= fields.keys():
-            fields, decoded = _decode_each(store, data, types.get(topic, ''), topic.fields)
+            fields, decoded = _decode_each(store, data, types.get(topic, ''), topic)
             if decoded < len(data) and (damage is None or steps[decoded] < damage[0]):
                 damage = (int(steps[decoded]), f'a {topic.bag_name} message cannot be decoded')
             steps = steps[:decoded]
@@ -261,6 +270,29 @@ def _decode(store: Typestore, raw: dict[contract.Topic, list[tuple[int, bytes]]]
              for name, table in topics.items()}, f'{what} at t = {cut * dt:.3f} s')
 
 
+# Fields of today's messages that a bag recorded before the messages took the model's sizes
+# (docs/architecture.md, "Messages") holds under other names: ThrustCommand's `actuation` was
+# `u1` and `u2`. Such a bag is read as if recorded today, the columns side by side.
+RENAMED = {(contract.THRUST.name, 'actuation'): ('u1', 'u2')}
+
+
+def _upgraded(topic: contract.Topic, fields: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """`fields` with each field of `topic` that a bag of an older definition holds under its old names."""
+    for (name, field), sources in RENAMED.items():
+        if name == topic.name and field not in fields and all(source in fields for source in sources):
+            fields = {**fields, field: np.column_stack([fields[source] for source in sources])}
+    return fields
+
+
+def _field(message: Any, topic: contract.Topic, name: str) -> Any:
+    """A field of a deserialized message, from its old names in a bag of an older definition
+    (RENAMED); NaN for a field added since."""
+    sources = RENAMED.get((topic.name, name))
+    if sources and not hasattr(message, name) and all(hasattr(message, source) for source in sources):
+        return np.array([getattr(message, source) for source in sources])
+    return getattr(message, name, np.nan)
+
+
 def _decode_batch(store: Typestore, messages: list[bytes], msgtype: str) -> dict[str, np.ndarray] | None:
     try:
         return Codec(msgtype, fields_in_store(store, msgtype)).decode_all(messages)
@@ -270,9 +302,10 @@ def _decode_batch(store: Typestore, messages: list[bytes], msgtype: str) -> dict
         return None
 
 
-def _decode_each(store: Typestore, messages: list[bytes], msgtype: str, names: tuple[str, ...]
+def _decode_each(store: Typestore, messages: list[bytes], msgtype: str, topic: contract.Topic
                  ) -> tuple[dict[str, np.ndarray], int]:
     """The fields of the messages up to the first that cannot be decoded, and how many were."""
+    names = topic.fields
     columns: dict[str, list[Any]] = {name: [] for name in names}
     decoded = 0
     for data in messages:
@@ -281,8 +314,7 @@ def _decode_each(store: Typestore, messages: list[bytes], msgtype: str, names: t
         except Exception:  # rosbags raises SerdeError, or whatever garbage makes its parser raise
             break
         for name in names:
-            # A bag of an older message definition lacks the fields added since: NaN.
-            columns[name].append(getattr(message, name, np.nan))
+            columns[name].append(_field(message, topic, name))
         decoded += 1
     return {name: np.array(values) for name, values in columns.items()}, decoded
 

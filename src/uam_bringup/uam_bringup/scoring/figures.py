@@ -143,9 +143,9 @@ def states_figure(recording: Recording, score: Score, path: Path) -> Path:
     _series(axes[3], t, state['dq'], [f'dq{i + 1}' for i in range(len(joints))], '[rad/s]', 'joint rates')
     _series(axes[4], t, state['tau'], [f'tau{i + 1}' for i in range(len(joints))], '[N m]', 'joint torques')
     t_thrust = thrust['step'] * recording.dt
-    _series(axes[5], t_thrust, thrust['u1'], ('U1',), 'U1 [N]', 'thrust U1 and moment U2')
+    _series(axes[5], t_thrust, thrust['actuation'][:, 0], ('U1',), 'U1 [N]', 'thrust U1 and moment U2')
     twin = axes[5].twinx()
-    twin.plot(t_thrust, thrust['u2'], color='tab:orange', lw=0.9)
+    twin.plot(t_thrust, thrust['actuation'][:, 1], color='tab:orange', lw=0.9)
     twin.set_ylabel('U2 [N m]', color='tab:orange')
     for ax in axes:
         if score.t_path is not None:

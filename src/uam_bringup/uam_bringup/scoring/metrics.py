@@ -76,9 +76,12 @@ def impulse_response(t: np.ndarray, e: np.ndarray, start: float, band: float = S
     return ImpulseResponse(start, float(ea[k]), float(ta[k]), settling)
 
 
-def base_excursion(topics: Topics) -> dict[str, float]:
+def base_excursion(topics: Topics, coordinates: tuple[str, ...]) -> dict[str, float]:
+    """Per base coordinate (the model's, e.g. x, z, pitch) its largest magnitude `max_abs_<name>`;
+    the drift of the first from start to end; and the largest offset of the whole system's CoG
+    from the base CoG along the first axis (the paper's alignment, Sec 4)."""
     pose = topics[STATE.name]['base_pose']
     cog = topics[STATE.name]['cog_position']
-    return {'max_abs_x': float(np.abs(pose[:, 0]).max()), 'max_abs_z': float(np.abs(pose[:, 1]).max()),
-            'max_abs_pitch': float(np.abs(pose[:, 2]).max()), 'x_drift': float(pose[-1, 0] - pose[0, 0]),
+    excursion = {f'max_abs_{name}': float(np.abs(pose[:, i]).max()) for i, name in enumerate(coordinates)}
+    return {**excursion, f'{coordinates[0]}_drift': float(pose[-1, 0] - pose[0, 0]),
             'max_cog_offset': float(np.abs(cog[:, 0] - pose[:, 0]).max())}

@@ -25,8 +25,9 @@ from uam_bringup.scoring.metrics import (
 from uam_sim.models.servo import LIMIT_BITS, saturation_steps
 from uam_sim.topics import CLIK_STATUS, STATE, THRUST
 
-SCHEMA_VERSION = 2
-READABLE_VERSIONS = (1, 2)   # version 1 has no `limits`
+SCHEMA_VERSION = 3
+READABLE_VERSIONS = (1, 2, 3)   # version 1 has no `limits`, 1 and 2 no `units` (a planar run's)
+PLANAR_UNITS = {'x': 'm', 'z': 'm', 'pitch': 'rad'}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -49,6 +50,8 @@ class Score:
     # Per limit kind, how often the joint limits acted: `servo` in the plant, `clik` in the
     # controller's own commands (steps, time [s], first [s] or None); empty for a bag that predates them.
     limits: dict[str, dict[str, dict[str, float | None]]] = dataclasses.field(default_factory=dict)
+    # The unit of each base coordinate of `base`, in the model's order.
+    units: dict[str, str] = dataclasses.field(default_factory=lambda: dict(PLANAR_UNITS))
 
     def to_dict(self) -> dict[str, Any]:
         data = dataclasses.asdict(self)
@@ -132,10 +135,12 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
             phases[f'impulse_{i}'] = ErrorStats.of(e[t >= impulse.start], threshold)
     status_topic = topics[CLIK_STATUS.name]
     events = singular_events(status_topic['step'] * dt, status_topic['singular']) if len(status_topic['step']) else []
-    state, thrust = topics[STATE.name], topics[THRUST.name]
-    effort = {'u1': _peak_rms(thrust['u1']), 'u2': _peak_rms(thrust['u2']),
+    state, actuation = topics[STATE.name], topics[THRUST.name]['actuation']
+    dimensions = recording.dimensions
+    effort = {**{name: _peak_rms(actuation[:, i]) for i, name in enumerate(dimensions.actuation)},
               'joint_rate': _peak_rms(state['dq']), 'joint_acceleration': _peak_rms(state['ddq']),
               'joint_torque': _peak_rms(state['tau'])}
+    units = {name: 'rad' if name in dimensions.angular else 'm' for name in dimensions.base_pose}
     limits = {where: counts for where, counts in (
         ('servo', limit_counts(state['step'] * dt, state['saturation'], dt)),
         ('clik', limit_counts(status_topic['step'] * dt, status_topic['saturation'], dt))) if counts}
@@ -155,5 +160,5 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
         status, verdict = 'completed', 'completed'
     return Score(str(recording.path), scenario.name if scenario else recording.path.name,
                  scenario.clik.algorithm if scenario else 'unknown', scenario.seed if scenario else None,
-                 status, verdict, float(t[-1]), t_path, threshold, band, phases, impulses, base_excursion(topics),
-                 effort, events, limits)
+                 status, verdict, float(t[-1]), t_path, threshold, band, phases, impulses,
+                 base_excursion(topics, dimensions.base_pose), effort, events, limits, units)

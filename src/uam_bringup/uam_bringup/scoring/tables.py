@@ -33,9 +33,11 @@ def score_table(score: Score) -> str:
         lines.append(f'  impulse {i} at {impulse.start:g} s: peak {impulse.peak * 1e3:.3f} mm at '
                      f'+{impulse.peak_time:.3f} s, inside {score.band * 1e3:g} mm after {settle}')
     b = score.base
-    lines.append(f'  base: max |x| {b["max_abs_x"]:.4f} m, max |z| {b["max_abs_z"]:.4f} m, max |pitch| '
-                 f'{b["max_abs_pitch"]:.4f} rad, x drift {b["x_drift"]:.4f} m, '
-                 f'max CoG offset {b["max_cog_offset"]:.4f} m')
+    first = next(iter(score.units))
+    lines.append('  base: ' + ', '.join([*(f'max |{name}| {b[f"max_abs_{name}"]:.4f} {unit}'
+                                           for name, unit in score.units.items()),
+                                         f'{first} drift {b[f"{first}_drift"]:.4f} {score.units[first]}',
+                                         f'max CoG offset {b["max_cog_offset"]:.4f} m']))
     lines.append('  effort: ' + ', '.join(f'{name} peak {v["peak"]:.4g} rms {v["rms"]:.4g}'
                                           for name, v in score.effort.items()))
     for where, kinds in score.limits.items():

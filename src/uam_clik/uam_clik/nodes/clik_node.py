@@ -19,7 +19,6 @@ from uam_clik.params import ClikParams
 from uam_clik.trajectory import Trajectory, TrajectoryParams
 from uam_sim import topics as contract
 from uam_sim.graph import CLIK
-from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
@@ -65,7 +64,8 @@ class ClikNode(Node):
         # kernel changed, takes 10-20 s on two cores, and the plant waits command_timeout_s (10 s)
         # for step 0's command.
         make_clik(params, model, gravity, initial.q, self.dt).step(
-            BaseState(np.array(initial.base_pose, dtype=float), np.zeros(3)), Thrust(initial.u1, initial.u2),
+            BaseState(np.array(initial.base_pose, dtype=float), np.zeros(len(self.controller.dimensions.base_twist))),
+            initial.actuation,
             self.trajectory(0.0))
         self.get_logger().info(f'{params.algorithm}-level CLIK, start q = {initial.q.round(4).tolist()}')
 
@@ -81,11 +81,11 @@ class ClikNode(Node):
         if inputs is not None:
             measured, thrust = (topic_codec(source).decode(message) for source, message in zip(INPUTS, inputs))
             self._compute(step, BaseState(measured['base_pose'], measured['base_twist']),
-                          Thrust(thrust['u1'], thrust['u2']))
+                          thrust['actuation'])
 
-    def _compute(self, step: int, measured: BaseState, thrust: Thrust) -> None:
+    def _compute(self, step: int, measured: BaseState, actuation: np.ndarray) -> None:
         reference = self.trajectory(step * self.dt)
-        out = self.controller.step(measured, thrust, reference)
+        out = self.controller.step(measured, actuation, reference)
         header = header_fields(step, self.dt_ns)
         # The joint command first: the plant waits for it; the rest is for the recorder.
         for topic, fields in ((contract.JOINT_COMMAND, contract.values(contract.JOINT_COMMAND, out)),

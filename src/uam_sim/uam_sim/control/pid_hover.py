@@ -23,7 +23,10 @@ from __future__ import annotations
 
 import dataclasses
 
-from uam_sim.models.planar.actuation import Thrust
+import numpy as np
+
+from uam_sim.control.base import BaseCommand
+from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError, check_number
 from uam_sim.vectors import Vector
 
@@ -56,7 +59,8 @@ MAX_TILT = 1.0   # [rad] the outer loop may ask for at most this much tilt
 
 
 class PidHover:
-    """Stateful PID: one `update` per step, with the state of that step."""
+    """Stateful PID: one `update` per step, with the state of that step (a HoverController,
+    uam_sim.control.base)."""
 
     def __init__(self, gains: PidGains, u1_feedforward: float, u2_feedforward: float,
                  z_ref: float = 0.0, pitch_ref: float = 0.0, x_ref: float = 0.0) -> None:
@@ -69,7 +73,15 @@ class PidHover:
         self.integral_z = 0.0
         self.integral_pitch = 0.0
 
-    def update(self, base_pose: Vector, base_twist: Vector, dt: float) -> Thrust:
+    @classmethod
+    def holding(cls, gains: PidGains, initial: InitialCondition) -> PidHover:
+        """The PID that holds the start `initial`: its hover command the feed-forward, its pose
+        the references (docs/conventions.md)."""
+        u1, u2 = (float(value) for value in initial.actuation)
+        x, z, pitch = (float(value) for value in initial.base_pose)
+        return cls(gains, u1, u2, z_ref=z, pitch_ref=pitch, x_ref=x)
+
+    def update(self, base_pose: Vector, base_twist: Vector, dt: float) -> BaseCommand:
         """(U1 [N], U2 [N m]) for the base pose (x, z, pitch) and twist (vx, vz, pitch_rate)."""
         g = self.gains
         ez = float(base_pose[1]) - self.z_ref
@@ -82,4 +94,4 @@ class PidHover:
         vz, pitch_rate = float(base_twist[1]), float(base_twist[2])
         u1 = self.u1_feedforward - g.kp_z * ez - g.kd_z * vz - g.ki_z * self.integral_z
         u2 = self.u2_feedforward - g.kp_pitch * ep - g.kd_pitch * pitch_rate - g.ki_pitch * self.integral_pitch
-        return Thrust(u1, u2)
+        return BaseCommand(np.array([u1, u2]))

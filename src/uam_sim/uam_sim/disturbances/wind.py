@@ -70,8 +70,9 @@ def frequency_step(params: WindParams) -> float:
 
 
 @dataclasses.dataclass(frozen=True)
-class DrydenGust:
-    """One realization of the gust: amplitudes, frequencies and phases of Eq 30."""
+class SumOfSinesGust:
+    """One realization of the paper's gust (wind.model: paper): amplitudes, frequencies and phases
+    of Eq 30, and the force of Eqs 34-36; a Wind (uam_sim.disturbances.base)."""
 
     params: WindParams
     omega: np.ndarray                 # (n,)
@@ -80,7 +81,7 @@ class DrydenGust:
     static: np.ndarray                # w_0 of Eq 29 (2,) [m/s]
 
     @classmethod
-    def realize(cls, params: WindParams, seed: int) -> DrydenGust:
+    def realize(cls, params: WindParams, seed: int) -> SumOfSinesGust:
         omega = frequencies(params)
         step = frequency_step(params)
         amplitudes = np.sqrt(step * np.vstack([psd_horizontal(params, omega), psd_vertical(params, omega)]))
@@ -93,6 +94,10 @@ class DrydenGust:
             return np.zeros(2)
         gust = np.sum(self.amplitudes * np.sin(self.omega * t + self.phases), axis=1)
         return self.static + gust
+
+    def force(self, velocity: np.ndarray) -> np.ndarray:
+        """The force of the wind `velocity` on the base CoG (Eq 35) [N]."""
+        return wind_force(self.params, velocity)
 
 
 def effective_areas(params: WindParams, theta: float = 0.0, phi: float = 0.0) -> tuple[float, float]:

@@ -15,6 +15,8 @@ from typing import Any, ClassVar, NamedTuple, Protocol
 import numpy as np
 
 from uam_sim.models.compiled import ModelTerms
+from uam_sim.models.start import InitialCondition, InitialParams
+from uam_sim.params import UamParams, WindParams
 from uam_sim.vectors import Vector
 
 
@@ -32,7 +34,7 @@ class PlantState:
 class PlantInputs:
     """What acts on the plant during one step, held constant over it."""
 
-    actuation: Any          # the model's actuation (the planar model's Thrust: U1, U2)
+    actuation: np.ndarray   # the model's actuation, named by Dimensions.actuation (planar: U1 [N], U2 [N m])
     ddq: np.ndarray         # joint accelerations [rad/s^2]
     wind_force: np.ndarray  # on the base CoG [N]
     ee_force: np.ndarray    # on the end-effector [N]
@@ -58,6 +60,8 @@ class Dimensions(NamedTuple):
     task: tuple[str, ...]          # the end-effector's coordinates, e.g. ('x', 'z')
     momentum: tuple[str, ...]      # e.g. ('px', 'pz', 'K')
     joints: int
+    actuation: tuple[str, ...]     # what the base controller commands, e.g. ('u1', 'u2'): thrust [N], torque [N m]
+    angular: frozenset[str]        # the base coordinates (pose and twist) that are angles [rad] or rates [rad/s]
 
 
 class PlantModel(Protocol):
@@ -65,8 +69,18 @@ class PlantModel(Protocol):
     uam_sim.models.planar.model.PlanarModel."""
 
     name: ClassVar[str]           # its value of plant.model
+    hover: ClassVar[str]          # the base controller that holds it (uam_sim.control.registry)
     dimensions: Dimensions
     chain: Any                    # its compiled data, a NamedTuple of its own type (models/compiled.py)
+
+    def __init__(self, params: UamParams) -> None:
+        """The model of the plant `params` (the scenario's `plant` section)."""
+
+    def initial_condition(self, initial: InitialParams) -> InitialCondition:
+        """The state a run of the scenario section `initial` starts from, and its hover command."""
+
+    def description(self, wind: WindParams) -> str:
+        """Its URDF (robot_description, the viewers' model), the base drawn as the body the wind acts on."""
 
     def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
         """The state at (base_pose, q) with every rate zero."""

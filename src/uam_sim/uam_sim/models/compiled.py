@@ -39,12 +39,10 @@ def _compiled_only(name: str) -> Any:
 terms = _compiled_only('terms')
 # zero_acceleration_terms(model, pose, twist, q, dq) -> (x_e_ddot_0 (t,), h_dot_0 (m,)) of Eqs 27-28
 zero_acceleration_terms = _compiled_only('zero_acceleration_terms')
-# known_wrench(model, pose, cogs, actuation) -> the known wrench (m,) about the base CoG (Eqs 15-16);
-# `actuation` the plain tuple of the model's actuation (uam_sim.compiled_tuples)
+# known_wrench(model, pose, cogs, actuation) -> the known wrench (m,) about the base CoG (Eqs 15-16),
+# `actuation` the model's actuation array (Dimensions.actuation)
 known_wrench = _compiled_only('known_wrench')
 # momentum_rate(model, wrench, velocity, p) -> h_dot (m,): the wrench and the moving point's term
 momentum_rate = _compiled_only('momentum_rate')
-# base_velocity(model, twist) -> the base CoG's linear velocity, a new array
-base_velocity = _compiled_only('base_velocity')
 # arm_offset_cost(model, pose, cogs) -> 1/2 d^2 [m^2], d the arm CoG's horizontal offset from the base CoG
 arm_offset_cost = _compiled_only('arm_offset_cost')

@@ -1,25 +1,34 @@
 """The plant models by name: the one list that `plant.model` is checked against and that builds
 a model from the plant's parameters. A new model is a package under uam_sim/models/ and one
-line here."""
+line here, or a module of its own named by its import path (uam_sim.plugins)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 from uam_sim.models.base import PlantModel
 from uam_sim.models.planar.model import PlanarModel
-from uam_sim.params import ParameterError, UamParams, quoted
+from uam_sim.models.start import InitialCondition, InitialParams
+from uam_sim.params import UamParams
+from uam_sim.plugins import resolve
 
-MODELS: dict[str, Callable[[UamParams], PlantModel]] = {PlanarModel.name: PlanarModel}
+MODELS: dict[str, type[PlantModel]] = {PlanarModel.name: PlanarModel}
+
+
+def model_class(name: str) -> type[PlantModel]:
+    """The model class `name` (plant.model) names; a ParameterError naming plant.model if none."""
+    return resolve('plant.model', MODELS, name)
 
 
 def check_model(name: str) -> str:
-    """`name` if it is a registered model, else a ParameterError naming plant.model."""
-    if name not in MODELS:
-        raise ParameterError(f"plant.model: {quoted(name)} is not one of {', '.join(MODELS)}")
+    """`name` if it names a model, else a ParameterError naming plant.model."""
+    model_class(name)
     return name
 
 
 def make_model(params: UamParams) -> PlantModel:
     """The model `params.model` names, for these parameters."""
-    return MODELS[check_model(params.model)](params)
+    return model_class(params.model)(params)
+
+
+def initial_condition(params: UamParams, initial: InitialParams) -> InitialCondition:
+    """Where a run of the plant `params` starts, from the scenario section `initial` (the model's own rule)."""
+    return make_model(params).initial_condition(initial)

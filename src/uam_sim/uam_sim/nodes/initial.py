@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from rclpy.node import Node
 
-from uam_sim.models.planar.initial_condition import InitialCondition, InitialParams, initial_condition
+from uam_sim.models.registry import initial_condition
+from uam_sim.models.start import InitialCondition, InitialParams
 from uam_sim.nodes.parameters import declare_section, read_section
 from uam_sim.params import UamParams
 

@@ -14,8 +14,10 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
 from uam_sim import topics as contract
-from uam_sim.control.pid_hover import PidGains, PidHover
+from uam_sim.control.pid_hover import PidGains
+from uam_sim.control.registry import make_hover
 from uam_sim.graph import PID_HOVER
+from uam_sim.models.registry import make_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
@@ -47,10 +49,8 @@ class PidHoverNode(Node):
         self.publisher = self.create_publisher(message_class(contract.THRUST), contract.THRUST.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.THRUST: self.publisher},
                                declare_subscriber_counts(self, (contract.THRUST,)), (self.input,), self._subscribe)
-        _, _, initial = read_initial(self)
-        self.pid = PidHover(read_section(self, PidGains, 'pid'), initial.u1, initial.u2,
-                            z_ref=float(initial.base_pose[1]), pitch_ref=float(initial.base_pose[2]),
-                            x_ref=float(initial.base_pose[0]))
+        plant, _, initial = read_initial(self)
+        self.pid = make_hover(make_model(plant), read_section(self, PidGains, 'pid'), initial)
 
     def _subscribe(self) -> None:
         self.create_subscription(message_class(self.input), self.input.name, self._on_state, GRAPH_QOS, raw=True)

@@ -26,8 +26,7 @@ from rclpy.parameter import Parameter
 from uam_sim import progress, topics as contract
 from uam_sim.disturbances.impulse import Impulse
 from uam_sim.graph import PLANT
-from uam_sim.models.planar.actuation import Thrust
-from uam_sim.models.planar.urdf import WORLD, urdf
+from uam_sim.models.planar.urdf import WORLD
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class, topic_codec
 from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
@@ -84,7 +83,7 @@ class PlantNode(Node):
         self.startup_timeout = self.get_parameter('startup_timeout_s').value
         self.subscribers = declare_subscriber_counts(self, OUTPUTS)
         self.simulation = PlantSimulation(params, wind, self.get_parameter('wind_seed').value, self._impulses(),
-                                          (initial.base_pose, initial.q), Thrust(initial.u1, initial.u2), self.dt,
+                                          (initial.base_pose, initial.q), initial.actuation, self.dt,
                                           self.steps)
 
         self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
@@ -98,7 +97,7 @@ class PlantNode(Node):
                                  for topic in EVENT_OUTPUTS}
         self.description_publisher = self.create_publisher(
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
-        self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=urdf(params, wind)))
+        self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=self.simulation.plant.description(wind)))
         # After the endpoints, as in the CLIK node: discovery runs while the kernels load or compile.
         self._compile_kernels()
         self._waiting_since = self._checked_at = time.monotonic()
@@ -187,7 +186,7 @@ class PlantNode(Node):
             return
         thrust, joint = (topic_codec(topic).decode(message)
                          for topic, message in zip(contract.PLANT_COMMANDS, commands))
-        self.simulation.advance(Thrust(thrust['u1'], thrust['u2']), joint['ddq'])
+        self.simulation.advance(thrust['actuation'], joint['ddq'])
         sample = self.simulation.sample()
         self._publish(sample)
         if sample.step % PROGRESS_EVERY == 0:

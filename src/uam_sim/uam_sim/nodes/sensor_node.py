@@ -14,12 +14,13 @@ from rclpy.node import Node
 
 from uam_sim import topics as contract
 from uam_sim.graph import SENSOR
+from uam_sim.models.registry import make_model
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
-from uam_sim.params import NoiseParams
+from uam_sim.params import NoiseParams, UamParams
 from uam_sim.sensors.noise import BaseSensor
 
 
@@ -30,8 +31,11 @@ class SensorNode(Node):
         self.declare_parameter('noise_seed', 0, ParameterDescriptor(description='seed of the noise streams'))
         self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
         self.states = StepInputs(self.get_name(), (contract.STATE,), self.dt_ns)
+        declare_section(self, UamParams, 'plant')
         declare_section(self, NoiseParams, 'noise')
-        self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value)
+        model = make_model(read_section(self, UamParams, 'plant'))
+        self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value,
+                                 model.dimensions)
         self.publisher = self.create_publisher(message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.MEASURED: self.publisher},
                                declare_subscriber_counts(self, (contract.MEASURED,)), (contract.STATE,),

@@ -70,8 +70,8 @@ class StandardTopicsNode(Node):
     def _publish(self, step: int, raw: dict[contract.Topic, bytes]) -> None:
         state, reference, thrust, disturbance = (topic_codec(topic).decode(raw[topic]) for topic in contract.OBSERVED)
         values = StepValues(state['base_pose'], state['base_twist'], state['q'], state['dq'], state['tau'],
-                            state['ee_position'], reference['position'], disturbance['ee_force'], thrust['u1'],
-                            thrust['u2'], disturbance['wind_force'])
+                            state['ee_position'], reference['position'], disturbance['ee_force'], thrust['actuation'],
+                            disturbance['wind_force'])
         for topic, data in self.build.step(step * self.dt_ns, values):
             self.publishers_[topic].publish(data)
         if self.tf is not None and step % self.tf_every == 0:

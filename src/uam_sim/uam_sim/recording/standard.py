@@ -53,8 +53,7 @@ class StepValues:
     ee_position: np.ndarray      # (2,)
     reference: np.ndarray        # (2,) the reference position of the step
     ee_force: np.ndarray         # (2,) on the end-effector
-    u1: float                    # the step's thrust command, acting over [t_k, t_k+1) [N]
-    u2: float                    # [N m]
+    actuation: np.ndarray        # (2,) the step's U1 [N], U2 [N m], acting over [t_k, t_k+1)
     wind_force: np.ndarray       # (2,) the step's wind force on the base, over [t_k, t_k+1) [N]
 
 
@@ -91,7 +90,8 @@ class StandardMessages:
 
     def step(self, stamp_ns: int, v: StepValues) -> list[tuple[contract.Topic, bytes]]:
         """The messages of PER_STEP of one step, in that order."""
-        now = (float(v.u1), float(v.u2), float(v.base_pose[2]), np.asarray(v.wind_force, dtype=float))
+        u1_now, u2_now = (float(value) for value in v.actuation)
+        now = (u1_now, u2_now, float(v.base_pose[2]), np.asarray(v.wind_force, dtype=float))
         u1, u2, pitch, wind = self._before or now
         self._before = now
         base_force = (-u1 * math.sin(pitch) + wind[0], u1 * math.cos(pitch) + wind[1], u2)

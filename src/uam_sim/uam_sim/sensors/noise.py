@@ -1,8 +1,10 @@
 """Gaussian measurement noise on the base state (paper Sec 4.2, Table 4).
 
-Each measured quantity (x, z, pitch, vx, vz, pitch_rate) has its own random
-stream, spawned from one seed, so that adding or removing a quantity, or
-changing one sigma, leaves the others' noise sequences unchanged.
+Each measured quantity (the model's base coordinates, then their rates: planar x, z, pitch, vx,
+vz, pitch_rate) has its own random stream, spawned from one seed in that order, so that
+changing one sigma leaves the others' noise sequences unchanged. A coordinate's sigma is
+noise.angle or noise.position, by whether the model names it angular; a rate's noise.angular_rate
+or noise.velocity.
 """
 
 from __future__ import annotations
@@ -11,30 +13,32 @@ from typing import NamedTuple
 
 import numpy as np
 
+from uam_sim.models.base import Dimensions
 from uam_sim.params import NoiseParams
 from uam_sim.vectors import Vector
 
 
 class BaseState(NamedTuple):
-    """The base's pose (x, z, pitch) and twist (vx, vz, pitch_rate): the fields of uam_sim.topics.MEASURED."""
+    """The base's pose and twist in the model's coordinates: the fields of uam_sim.topics.MEASURED."""
 
     base_pose: np.ndarray
     base_twist: np.ndarray
 
-QUANTITIES = ('x', 'z', 'pitch', 'vx', 'vz', 'pitch_rate')
 BLOCK = 1024   # samples drawn from each stream at once
 
 
 class BaseSensor:
     """Adds zero-mean Gaussian noise to (base_pose, base_twist), one sample per call."""
 
-    def __init__(self, params: NoiseParams, seed: int) -> None:
+    def __init__(self, params: NoiseParams, seed: int, dimensions: Dimensions) -> None:
         self.params = params
-        self.sigma = np.array([params.position, params.position, params.angle,
-                               params.velocity, params.velocity, params.angular_rate])
-        self._streams = [np.random.default_rng(s)
-                         for s in np.random.SeedSequence(seed).spawn(len(QUANTITIES))]
-        self._block = np.empty((0, len(QUANTITIES)))
+        angular = dimensions.angular
+        self._pose = len(dimensions.base_pose)
+        self.sigma = np.array([params.angle if name in angular else params.position for name in dimensions.base_pose]
+                              + [params.angular_rate if name in angular else params.velocity
+                                 for name in dimensions.base_twist])
+        self._streams = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(len(self.sigma))]
+        self._block = np.empty((0, len(self.sigma)))
         self._next = 0
 
     def measure(self, base_pose: Vector, base_twist: Vector) -> BaseState:
@@ -42,7 +46,7 @@ class BaseSensor:
         if not self.params.enabled:
             return BaseState(np.array(base_pose, float), np.array(base_twist, float))
         noise = self.sigma * self._draw()
-        return BaseState(np.asarray(base_pose) + noise[:3], np.asarray(base_twist) + noise[3:])
+        return BaseState(np.asarray(base_pose) + noise[:self._pose], np.asarray(base_twist) + noise[self._pose:])
 
     def _draw(self) -> np.ndarray:
         """One standard normal sample per stream. Drawn BLOCK at a time: a Generator yields the

@@ -12,7 +12,6 @@ from numba.extending import overload
 from uam_sim.models import compiled
 from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.planar import kernels
-from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.newton_euler import PlanarChain
 
 
@@ -41,15 +40,14 @@ def _zero_acceleration_terms(model, pose, twist, q, dq):
 @overload(compiled.known_wrench)
 def _known_wrench(model, pose, cogs, actuation):
     """(f_ext, m_ext) of Eqs 15-16 with these masses: f_ext = (-U1 sin pitch, U1 cos pitch - M g),
-    m_ext = U2 - g sum m_i (c_i - r_B)_x (about the base CoG); `actuation` a Thrust's plain tuple."""
+    m_ext = U2 - g sum m_i (c_i - r_B)_x (about the base CoG); `actuation` (U1, U2)."""
     if _planar(model):
         def known_wrench(model, pose, cogs, actuation):
-            thrust = Thrust(*actuation)
+            u1, u2 = actuation[0], actuation[1]
             base, links = model.base, model.links
             pitch, g = pose[2], base[4]
             first_moment_x = np.dot(np.ascontiguousarray(links[:, 0]), cogs[:, 0] - pose[0])
-            return np.array([-thrust.u1 * math.sin(pitch), thrust.u1 * math.cos(pitch) - base[5] * g,
-                             thrust.u2 - first_moment_x * g])
+            return np.array([-u1 * math.sin(pitch), u1 * math.cos(pitch) - base[5] * g, u2 - first_moment_x * g])
         return known_wrench
     return None
 

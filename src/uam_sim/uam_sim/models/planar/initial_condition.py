@@ -5,47 +5,22 @@ hover equilibrium.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
 
 from uam_sim.models.planar.newton_euler import inverse_dynamics, positions, system_cog
 from uam_sim.models.planar.snapshot import snapshot
-from uam_sim.params import ParameterError, UamParams, vector
+from uam_sim.models.start import InitialCondition, InitialParams
+from uam_sim.params import ParameterError, UamParams
 from uam_sim.vectors import Vector
 
 ALIGNMENT_TOLERANCE = 0.005     # [m], the paper's +-5 mm
 SINGULAR_MANIPULABILITY = 1e-3  # sqrt(det(J J^T)) [m^2] below which a start counts as singular
 
 
-@dataclasses.dataclass(frozen=True)
-class InitialParams:
-    """Where a run starts: a scenario's `initial` section (docs/controllers.md)."""
-
-    ee_start: tuple[float, float] = (-0.12941, -0.49902)    # end-effector at t = 0, the path's start [m]
-    base_pose: tuple[float, float, float] = (0.0, 0.0, 0.0)  # (x [m], z [m], pitch [rad]) at t = 0
-    q: tuple[float, ...] = ()                              # joint angles at t = 0 [rad]; empty: solved
-                                                           # for ee_start with the CoGs aligned (Sec 4)
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, 'ee_start', vector('initial.ee_start', self.ee_start, 2))
-        object.__setattr__(self, 'base_pose', vector('initial.base_pose', self.base_pose, 3))
-        object.__setattr__(self, 'q', vector('initial.q', self.q))
-
-
 class InitialConditionError(ParameterError):
     """No admissible initial configuration exists for the requested start point."""
-
-
-@dataclasses.dataclass(frozen=True)
-class InitialCondition:
-    base_pose: np.ndarray     # (x, z, pitch)
-    q: np.ndarray             # joint angles [rad]
-    u1: float                 # hover thrust [N]
-    u2: float                 # hover torque [N m]
-    cog_offset: float         # x_G - x_B [m]
-    manipulability: float     # sqrt(det(J J^T)) of the arm Jacobian
 
 
 def _residual(params: UamParams, base_pose: np.ndarray, start: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -67,8 +42,7 @@ def at_posture(params: UamParams, base_pose: Vector, q: Vector) -> InitialCondit
     base_pose, q = np.asarray(base_pose, float), np.asarray(q, float)
     chain = positions(params, base_pose, q)
     u2 = float(inverse_dynamics(params, chain)[2])
-    return InitialCondition(base_pose, q, params.total_mass * params.gravity, u2,
-                            system_cog(params, chain)[0] - float(base_pose[0]), _manipulability(params, base_pose, q))
+    return InitialCondition(base_pose, q, np.array([params.total_mass * params.gravity, u2]))
 
 
 def initial_condition(params: UamParams, initial: InitialParams) -> InitialCondition:

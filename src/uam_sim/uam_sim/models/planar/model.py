@@ -6,7 +6,7 @@ joint limits, the servo of servo.py decides it first). The base then follows the
 
     H_b x_b_ddot = F_b + J_b^T F_e - c_b - g_b - H_bm q_ddot,
 
-with F_b the thrust U1 along the body z axis (its actuation, `Thrust`), the torque U2 and the wind force
+with F_b the thrust U1 along the body z axis, the torque U2 (its actuation, (U1, U2)) and the wind force
 on the base CoG; gravity acts on every body (g_b) and F_e on the end-effector.
 
 Integration: classical 4th-order Runge-Kutta on (x_b, q, x_b_dot, q_dot) with
@@ -24,11 +24,15 @@ import numpy as np
 from uam_sim.models.base import Dimensions, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.planar import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
-from uam_sim.models.planar.actuation import Thrust
+from uam_sim.models.planar.initial_condition import initial_condition
 from uam_sim.models.planar.newton_euler import chain
 from uam_sim.models.planar.snapshot import snapshot
-from uam_sim.params import UamParams
+from uam_sim.models.planar.urdf import urdf
+from uam_sim.models.start import InitialCondition, InitialParams
+from uam_sim.params import UamParams, WindParams
 from uam_sim.vectors import Vector
+
+ACTUATION = ('u1', 'u2')   # thrust along the body z axis [N], torque on the base [N m]
 
 
 class PlanarModel:
@@ -36,23 +40,32 @@ class PlanarModel:
     PlantModel of uam_sim.models.base."""
 
     name: ClassVar[str] = 'planar'
+    hover: ClassVar[str] = 'pid'    # its base controller (uam_sim.control.registry)
 
     def __init__(self, params: UamParams) -> None:
         self.params = params
         self.n = params.arm.n
         self.chain = chain(params)
-        self.dimensions = Dimensions(('x', 'z', 'pitch'), ('vx', 'vz', 'pitch_rate'), ('x', 'z'), ('px', 'pz', 'K'),
-                                     self.n)
+        self.dimensions = Dimensions(
+            base_pose=('x', 'z', 'pitch'), base_twist=('vx', 'vz', 'pitch_rate'), task=('x', 'z'),
+            momentum=('px', 'pz', 'K'), joints=self.n, actuation=ACTUATION, angular=frozenset(('pitch', 'pitch_rate')))
+
+    def initial_condition(self, initial: InitialParams) -> InitialCondition:
+        """The run's start (paper Sec 4): at the posture initial.q, or solved for initial.ee_start."""
+        return initial_condition(self.params, initial)
+
+    def description(self, wind: WindParams) -> str:
+        """Its URDF (urdf.py)."""
+        return urdf(self.params, wind)
 
     def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
         joints = np.asarray(q, float)
         return PlantState(np.asarray(base_pose, float), np.zeros(3), joints, np.zeros_like(joints))
 
     def _arguments(self, state: PlantState, inputs: PlantInputs) -> tuple[Any, ...]:
-        thrust: Thrust = inputs.actuation
-        wind, ee = inputs.wind_force, inputs.ee_force
+        actuation, wind, ee = inputs.actuation, inputs.wind_force, inputs.ee_force
         return (self.chain.base, self.chain.links, state.base_pose, state.q, state.base_twist, state.dq,
-                float(thrust.u1), float(thrust.u2), np.asarray(inputs.ddq, dtype=np.float64), float(wind[0]),
+                float(actuation[0]), float(actuation[1]), np.asarray(inputs.ddq, dtype=np.float64), float(wind[0]),
                 float(wind[1]), float(ee[0]), float(ee[1]))
 
     def base_acceleration(self, state: PlantState, inputs: PlantInputs) -> np.ndarray:
