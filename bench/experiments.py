@@ -14,9 +14,9 @@ import statistics
 import time
 from pathlib import Path
 
-from uam_bringup.report import PAPER_SCENARIOS
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
+from uam_bringup.analysis.report import PAPER_SCENARIOS
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.runner import run_scenario
 from uam_sim.models.planar.initial_condition import initial_condition
 
 SCENARIOS = Path(__file__).resolve().parents[1] / 'config' / 'scenarios'

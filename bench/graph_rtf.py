@@ -16,9 +16,9 @@ import statistics
 import tempfile
 from pathlib import Path
 
-from uam_bringup.cli import logs_of, repository_root, scenario_path
-from uam_bringup.launcher import run_graph
-from uam_bringup.scenario import load_scenario
+from uam_bringup.configuration.paths import logs_of, repository_root, scenario_path
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.launcher import run_graph
 
 
 def main() -> None:

@@ -18,9 +18,9 @@ from pathlib import Path
 
 from websockets.sync.client import connect
 
-from uam_bringup.cli import logs_of, repository_root, scenario_path
-from uam_bringup.launcher import run_graph
-from uam_bringup.scenario import load_scenario
+from uam_bringup.configuration.paths import logs_of, repository_root, scenario_path
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.launcher import run_graph
 
 
 def free_port() -> int:

@@ -19,7 +19,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from uam_bringup.domain_id import reserved_domain_id
+from uam_bringup.running.domain_id import reserved_domain_id
 from uam_interfaces.msg import ThrustCommand
 from uam_sim.nodes.runtime import GRAPH_QOS
 

@@ -13,12 +13,12 @@ import tempfile
 import time
 from pathlib import Path
 
-from uam_bringup.run_info import RunInfo
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
-from uam_bringup.scoring.bag_export import write_bag
-from uam_bringup.scoring.bag_reader import read_recording
-from uam_bringup.scoring.score import score_recording
+from uam_bringup.analysis.bag_reader import read_recording
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.export.bag import write_bag
+from uam_bringup.running.runner import run_scenario
 
 SCENARIO = Path(__file__).resolve().parents[1] / 'config' / 'scenarios' / 'fig12_acc.yaml'
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!--
-  Fast DDS participant profile of a graph run (`uam run`, uam_bringup/launcher.py sets
+  Fast DDS participant profile of a graph run (`uam run`, uam_bringup/running/launcher.py sets
   FASTDDS_DEFAULT_PROFILES_FILE to this file unless it is set already).
 
   The nodes start within about a second of each other. A participant created after another's

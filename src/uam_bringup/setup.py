@@ -36,8 +36,8 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'uam = uam_bringup.cli:main',
-            'container = uam_bringup.container:main',
+            'uam = uam_bringup.cli.main:main',
+            'container = uam_bringup.running.container:main',
         ],
     },
 )

@@ -10,8 +10,8 @@ from collections.abc import Iterator
 
 import pytest
 
-from uam_bringup.domain_id import reserved_domain_id
-from uam_bringup.executables import find_executable
+from uam_bringup.running.domain_id import reserved_domain_id
+from uam_bringup.running.executables import find_executable
 
 
 @pytest.fixture

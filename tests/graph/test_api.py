@@ -9,7 +9,7 @@ import uam_bringup
 
 
 def test_a_graph_run_equals_the_in_process_run(tmp_path):
-    # The launcher takes a DDS domain of its own (uam_bringup.domain_id), as for `uam run`.
+    # The launcher takes a DDS domain of its own (uam_bringup.running.domain_id), as for `uam run`.
     short = ['trajectory.t_path=0.3', 'trajectory.t_post=0.1']
     graph = uam_bringup.run('fig12_acc', short, seed=5, in_process=False, out=tmp_path / 'graph')
     in_process = uam_bringup.run('fig12_acc', short, seed=5, out=tmp_path / 'in_process')

@@ -9,13 +9,13 @@ import subprocess
 import sys
 import textwrap
 
-from uam_clik.algorithms import ALGORITHMS
+from uam_clik.params import ALGORITHMS
 
 SCRIPT = textwrap.dedent('''
     import json, sys
     from pathlib import Path
-    from uam_bringup.runner import run_scenario
-    from uam_bringup.scenario import load_scenario
+    from uam_bringup.running.runner import run_scenario
+    from uam_bringup.configuration.scenario import load_scenario
     from uam_clik import kernels as clik
     from uam_clik.algorithms import make_clik
     from uam_clik.trajectory import Trajectory

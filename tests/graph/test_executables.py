@@ -11,7 +11,7 @@ import time
 
 import pytest
 
-from uam_bringup.executables import executable_dir, find_executable, list_executables
+from uam_bringup.running.executables import executable_dir, find_executable, list_executables
 from uam_sim.graph import NODES as GRAPH_NODES
 
 EXPECTED = {

@@ -1,4 +1,4 @@
-"""The Fast DDS profile a graph run is launched with (uam_bringup.launcher.FASTDDS_PROFILE):
+"""The Fast DDS profile a graph run is launched with (uam_bringup.running.launcher.FASTDDS_PROFILE):
 present in the checkout, well formed, and announcing every 0.25 s (docs/architecture.md)."""
 
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ElementTree
 from pathlib import Path
 
-from uam_bringup.launcher import FASTDDS_PROFILE
+from uam_bringup.running.launcher import FASTDDS_PROFILE
 
 ROOT = Path(__file__).resolve().parents[2]
 NS = {'dds': 'http://www.eprosima.com'}

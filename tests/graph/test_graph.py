@@ -20,12 +20,12 @@ import pytest
 import yaml
 from rosbags.rosbag2 import Reader
 
-from uam_bringup.domain_id import lock_path
-from uam_bringup.executables import find_executable
-from uam_bringup.launcher import CONTROL_LOOP, process_of, processes_of
-from uam_bringup.runner import run_scenario
-from uam_bringup.scoring.bag_reader import read_recording, read_topics
-from uam_bringup.scoring.metrics import ee_error
+from uam_bringup.analysis.bag_reader import read_recording, read_topics
+from uam_bringup.analysis.metrics import ee_error
+from uam_bringup.running.domain_id import lock_path
+from uam_bringup.running.executables import find_executable
+from uam_bringup.running.launcher import CONTROL_LOOP, process_of, processes_of
+from uam_bringup.running.runner import run_scenario
 
 ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
               '/uam/ee_reference', '/uam/clik_status', '/uam/run_info', '/uam/impulse', '/uam/impulse_applied',

@@ -1,5 +1,5 @@
 """The installed packages work from any directory: `uam` finds the scenarios that colcon
-installed into uam_bringup's share directory through the ament index (uam_bringup.paths)."""
+installed into uam_bringup's share directory through the ament index (uam_bringup.configuration.paths)."""
 
 from __future__ import annotations
 
@@ -9,8 +9,8 @@ from pathlib import Path
 
 from ament_index_python.packages import get_package_share_directory
 
-from uam_bringup.executables import find_executable
-from uam_bringup.report import PAPER_SCENARIOS
+from uam_bringup.analysis.report import PAPER_SCENARIOS
+from uam_bringup.running.executables import find_executable
 
 ROOT = Path(__file__).resolve().parents[2]
 

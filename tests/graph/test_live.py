@@ -16,8 +16,8 @@ import time
 import pytest
 from rosbags.rosbag2 import Reader
 
-from uam_bringup.scoring.bag_reader import read_recording
-from uam_bringup.standard_export import standard_messages
+from uam_bringup.analysis.bag_reader import read_recording
+from uam_bringup.export.standard import standard_messages
 from uam_sim.recording.bag import message_dir, project_typestore
 from uam_sim.topics import STANDARD_STEPPED
 

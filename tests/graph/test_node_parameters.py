@@ -12,8 +12,8 @@ import textwrap
 
 import pytest
 
-from uam_bringup.launcher import _params_file, node_parameters
-from uam_bringup.scenario import load_scenario
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.launcher import _params_file, node_parameters
 from uam_sim.graph import NODES, RECORDER
 from uam_sim.models.planar.initial_condition import initial_condition
 

@@ -12,8 +12,8 @@ import pandas
 import pytest
 
 import uam_bringup
+from uam_bringup.analysis.bag_reader import read_recording
 from uam_bringup.api import frame
-from uam_bringup.scoring.bag_reader import read_recording
 from uam_sim.params import ParameterError
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -20,16 +20,15 @@ import pyarrow.parquet as pq
 import pytest
 from distributed import Client, LocalCluster
 
-from uam_bringup import controllers_table
-from uam_bringup.campaign import report, stats
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.campaign import controllers as controllers_table, report, stats
 from uam_bringup.campaign.engine import RUNS_PER_WORKER, SCHEDULER_CONFIG, execute
 from uam_bringup.campaign.results import CSV, JOURNAL, LOCK, PARQUET, SPEC, TORN, Journal, read_rows, write_tables
 from uam_bringup.campaign.spec import PlannedRun, load_spec, plan, realization_seed, spec_from_mapping
 from uam_bringup.campaign.task import error_row, identity, run_one
-from uam_bringup.cli import main
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
-from uam_bringup.scoring.score import score_recording
+from uam_bringup.cli.main import main
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.runner import run_scenario
 from uam_sim.params import ParameterError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -565,7 +564,7 @@ def test_the_controllers_table_plans_every_variant_and_takes_medians():
         return SCENARIOS / f'{name}.yaml'
     rows = {}
     for links in (2, 3):
-        for kind, spec in controllers_table.specs(links, 2, path).items():
+        for kind, spec in controllers_table.specs(links, 2).items():
             runs = plan(spec, files(*spec.scenarios))
             assert len(runs) == spec.size == len(spec.grid_points) * spec.realizations
             rows[f'{links}:{kind}'] = [

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 from test_scoring import DT, STEPS, error_signal, run_info, synthetic_topics
 
-from uam_bringup import report
-from uam_bringup.cli import main
-from uam_bringup.scoring.bag_export import write_bag
+from uam_bringup.analysis import report
+from uam_bringup.cli.main import main
+from uam_bringup.export.bag import write_bag
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -11,15 +11,15 @@ import subprocess
 import sys
 import textwrap
 
-from uam_clik.algorithms import ALGORITHMS
+from uam_clik.params import ALGORITHMS
 
 # Run every algorithm, with joint limits (the servo's kernels) and a null-space task, and report
 # how many signatures each hot kernel has.
 SCRIPT = textwrap.dedent('''
     import json, sys
     from pathlib import Path
-    from uam_bringup.runner import run_scenario
-    from uam_bringup.scenario import load_scenario
+    from uam_bringup.running.runner import run_scenario
+    from uam_bringup.configuration.scenario import load_scenario
     from uam_clik import kernels as clik
     from uam_sim.models import servo
     from uam_sim.models.planar import kernels as plant

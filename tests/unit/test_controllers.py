@@ -7,13 +7,13 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
-from uam_bringup.scoring.score import score_recording
-from uam_clik.algorithms import ALGORITHMS, CONTROLLERS, make_clik
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.runner import run_scenario
+from uam_clik.algorithms import CONTROLLERS, make_clik
 from uam_clik.controller import ClikController, arm_threshold
 from uam_clik.momentum import known_wrench
-from uam_clik.params import ClikParams
+from uam_clik.params import ALGORITHMS, ClikParams
 from uam_clik.singularity import manipulability, robust_solve
 from uam_clik.trajectory import Reference
 from uam_sim.models.planar.actuation import Thrust

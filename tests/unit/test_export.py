@@ -10,12 +10,12 @@ import numpy as np
 import pytest
 from scipy.io import loadmat
 
-from uam_bringup.cli import main
-from uam_bringup.run_info import RunInfo
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
-from uam_bringup.scoring.bag_export import write_bag
-from uam_bringup.scoring.bag_reader import read_recording
+from uam_bringup.analysis.bag_reader import read_recording
+from uam_bringup.cli.main import main
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.export.bag import write_bag
+from uam_bringup.running.runner import run_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 # A short Fig 14: the path, then a push the run is still answering when it ends.
@@ -90,7 +90,7 @@ def test_animate_shows_its_progress(bag, tmp_path, capsys):
 
 
 def test_an_in_process_run_shows_its_progress_and_the_same_numbers(capsys):
-    from uam_bringup.run_progress import steps_shown
+    from uam_bringup.running.run_progress import steps_shown
     scenario = short_scenario()
     plain = run_scenario(scenario)
     with steps_shown(scenario.steps, every=100, label='uam run') as on_step:

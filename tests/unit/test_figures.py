@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from test_scoring import synthetic_bag  # noqa: F401   (the fixture)
 
-from uam_bringup.scoring.bag_reader import read_recording
-from uam_bringup.scoring.figures import error_figure, legible_log_axis, run_figures
-from uam_bringup.scoring.score import score_recording
+from uam_bringup.analysis.bag_reader import read_recording
+from uam_bringup.analysis.figures import error_figure, legible_log_axis, run_figures
+from uam_bringup.analysis.score import score_recording
 
 
 def test_every_figure_of_a_run_is_written(synthetic_bag, tmp_path):  # noqa: F811

@@ -10,13 +10,14 @@ import numpy as np
 import pytest
 import yaml
 
-from uam_bringup.claims import Claim, holds, judge
-from uam_bringup.report import PAPER_SCENARIOS
-from uam_bringup.run_info import RunInfo
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario, scenario_from_mapping
-from uam_bringup.scoring.metrics import ErrorStats, ee_error, impulse_response
-from uam_bringup.scoring.score import score_recording
+from uam_bringup.analysis.judgement import holds, judge
+from uam_bringup.analysis.metrics import ErrorStats, ee_error, impulse_response
+from uam_bringup.analysis.report import PAPER_SCENARIOS
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.configuration.claim import Claim
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import load_scenario, scenario_from_mapping
+from uam_bringup.running.runner import run_scenario
 from uam_sim.params import ParameterError, to_mapping
 
 from oracle.dynamics import mass_matrix

@@ -20,11 +20,11 @@ import zstandard
 from mcap.data_stream import RecordBuilder
 from mcap.records import Chunk, Header
 
-from uam_bringup.run_info import RunInfo
-from uam_bringup.scenario import scenario_from_mapping
-from uam_bringup.scoring.bag_export import write_bag
-from uam_bringup.scoring.bag_reader import BagError, _sequence_damage, read_recording
-from uam_bringup.scoring.score import SCHEMA_VERSION, score_recording
+from uam_bringup.analysis.bag_reader import BagError, _sequence_damage, read_recording
+from uam_bringup.analysis.score import SCHEMA_VERSION, score_recording
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import scenario_from_mapping
+from uam_bringup.export.bag import write_bag
 from uam_sim.models.servo import ACCELERATION, TORQUE, VELOCITY
 
 DT = 1e-3
@@ -229,7 +229,7 @@ def uam_without_ros(*args: str) -> subprocess.CompletedProcess:
               f'sys.path.insert(0, {str(Path(__file__).parent)!r})\n'
               'from conftest import RosBlocker\n'
               'sys.meta_path.insert(0, RosBlocker())\n'
-              'from uam_bringup.cli import main\n'
+              'from uam_bringup.cli.main import main\n'
               f'sys.exit(main({list(args)!r}))\n')
     return subprocess.run([sys.executable, '-c', script], capture_output=True, text=True, timeout=300)
 
@@ -258,9 +258,9 @@ def test_in_process_run_needs_no_ros(tmp_path):
 def test_a_run_read_at_once_equals_one_message_at_a_time(tmp_path, monkeypatch):
     """The bag reader's batch decoding (one numpy record per topic, uam_sim.cdr) gives every
     array, with its dtype and shape, of rosbags' decoding one message at a time, on a real run."""
-    from uam_bringup.runner import run_scenario
-    from uam_bringup.scenario import load_scenario
-    from uam_bringup.scoring import bag_reader
+    from uam_bringup.analysis import bag_reader
+    from uam_bringup.configuration.scenario import load_scenario
+    from uam_bringup.running.runner import run_scenario
     path = Path(__file__).resolve().parents[2] / 'config' / 'scenarios' / 'fig13_acc_3dof.yaml'
     scenario = load_scenario(path, ['trajectory.t_path=0.2', 'trajectory.t_post=0.05'])
     bag = write_bag(tmp_path / 'bag', run_scenario(scenario).topics, RunInfo(scenario))

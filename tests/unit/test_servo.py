@@ -9,8 +9,8 @@ import re
 import numpy as np
 import pytest
 
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.runner import run_scenario
 from uam_sim.models import servo
 from uam_sim.models.base import PlantInputs, PlantState
 from uam_sim.models.planar.actuation import Thrust

@@ -9,11 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from uam_bringup import cli
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
-from uam_bringup.scoring.bag_reader import read_recording
-from uam_bringup.scoring.score import score_recording
+from uam_bringup.analysis.bag_reader import read_recording
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.cli.main import main
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.runner import run_scenario
 from uam_sim import topics as contract
 from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.planar.initial_condition import initial_condition
@@ -106,7 +106,7 @@ def test_a_completed_run_records_its_end(diverging):
 
 def test_uam_run_in_process_names_the_end_in_one_line_and_fails(tmp_path, capsys, diverging):
     bag = tmp_path / 'bag'
-    code = cli.main(['run', str(SCENARIOS / 'fig14_acc_impulse.yaml'), '--in-process', '--out', str(bag),
+    code = main(['run', str(SCENARIOS / 'fig14_acc_impulse.yaml'), '--in-process', '--out', str(bag),
                      *(arg for override in DIVERGING for arg in ('--set', override))])
     out, err = capsys.readouterr()
     assert code == ExitStatus.DIVERGED.exit_code

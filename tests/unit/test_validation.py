@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from uam_bringup.cli import main
-from uam_bringup.scenario import apply_overrides, load_scenario, load_scenario_data
+from uam_bringup.cli.main import main
+from uam_bringup.configuration.scenario import apply_overrides, load_scenario, load_scenario_data
 from uam_sim.params import ParameterError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -158,7 +158,7 @@ def test_compare_refuses_an_empty_list_and_what_is_not_a_file(capsys, tmp_path):
 
 
 def test_runs_never_take_the_readmes_example_domain():
-    from uam_bringup.domain_id import DOMAIN_IDS, EXAMPLE_IDS
+    from uam_bringup.running.domain_id import DOMAIN_IDS, EXAMPLE_IDS
     readme = (ROOT / 'README.md').read_text()
     assert all(f'ROS_DOMAIN_ID={i}' in readme for i in EXAMPLE_IDS)
     assert not set(EXAMPLE_IDS) & set(DOMAIN_IDS) and 0 not in DOMAIN_IDS
@@ -169,7 +169,7 @@ def test_a_domain_another_participant_uses_is_skipped():
     # is what a graph started by hand in that domain looks like from outside.
     import socket
 
-    from uam_bringup.domain_id import PORT_BASE, domain_in_use, reserved_domain_id
+    from uam_bringup.running.domain_id import PORT_BASE, domain_in_use, reserved_domain_id
     with reserved_domain_id() as first:
         taken = first.domain_id
     assert not domain_in_use(taken)

@@ -17,15 +17,15 @@ import pytest
 from rosbags.rosbag2 import Reader
 from rosbags.typesys import Stores, get_typestore
 
-from uam_bringup.foxglove_layout import layout_json
-from uam_bringup.run_info import RunInfo
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
-from uam_bringup.scoring.animation import animate
-from uam_bringup.scoring.bag_export import write_bag
-from uam_bringup.scoring.bag_reader import read_recording
-from uam_bringup.scoring.score import score_recording
-from uam_bringup.standard_export import export
+from uam_bringup.analysis.bag_reader import read_recording
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.export.animation import animate
+from uam_bringup.export.bag import write_bag
+from uam_bringup.export.foxglove_layout import layout_json
+from uam_bringup.export.standard import export
+from uam_bringup.running.runner import run_scenario
 from uam_sim import topics as contract
 from uam_sim.models.planar.frames import FrameTrack, frame_tracks
 from uam_sim.models.planar.newton_euler import positions

@@ -10,8 +10,8 @@ from pathlib import Path
 import pytest
 
 from uam_bringup.campaign.spec import load_spec, spec_from_mapping
-from uam_bringup.cli import main
-from uam_bringup.scenario import apply_overrides, load_scenario_data
+from uam_bringup.cli.main import main
+from uam_bringup.configuration.scenario import apply_overrides, load_scenario_data
 from uam_sim.params import ParameterError, quoted
 from uam_sim.plant_config import load_plant_config
 from uam_sim.yaml_loading import MAX_BYTES, MAX_NODES, load_yaml

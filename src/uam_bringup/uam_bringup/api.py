@@ -22,10 +22,10 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     import pandas as pd
 
-    from uam_bringup.scenario import Scenario
-    from uam_bringup.scoring.bag_reader import Recording
-    from uam_bringup.scoring.metrics import Topics
-    from uam_bringup.scoring.score import Score
+    from uam_bringup.analysis.bag_reader import Recording
+    from uam_bringup.analysis.metrics import Topics
+    from uam_bringup.analysis.score import Score
+    from uam_bringup.configuration.scenario import Scenario
 
 
 class RunFailed(RuntimeError):
@@ -72,8 +72,8 @@ def frames(topics: Topics, dt: float) -> dict[str, pd.DataFrame]:
 def load(scenario: str | Path, overrides: Iterable[str] = (), seed: int | None = None) -> Scenario:
     """A scenario by name (config/scenarios, or the installed copy) or by a file's path, with
     `key=value` overrides (as `uam run --set`) and a seed."""
-    from uam_bringup.paths import scenario_path
-    from uam_bringup.scenario import load_scenario
+    from uam_bringup.configuration.paths import scenario_path
+    from uam_bringup.configuration.scenario import load_scenario
     return load_scenario(scenario_path(str(scenario)), list(overrides), seed)
 
 
@@ -87,16 +87,16 @@ def run(scenario: str | Path, overrides: Iterable[str] = (), seed: int | None = 
     bag = Path(out) if out is not None else None
     if in_process:
         return _in_process(loaded, bag)
-    from uam_bringup.paths import default_bag
+    from uam_bringup.configuration.paths import default_bag
     return _through_graph(loaded, bag or default_bag(loaded))
 
 
 def _in_process(scenario: Scenario, bag: Path | None) -> Result:
-    from uam_bringup.paths import repository_root
-    from uam_bringup.run_info import RunInfo, git_revision
-    from uam_bringup.runner import run_scenario
-    from uam_bringup.scoring.bag_export import write_bag
-    from uam_bringup.scoring.bag_reader import read_recording
+    from uam_bringup.analysis.bag_reader import read_recording
+    from uam_bringup.configuration.paths import repository_root
+    from uam_bringup.configuration.run_info import RunInfo, git_revision
+    from uam_bringup.export.bag import write_bag
+    from uam_bringup.running.runner import run_scenario
     record = run_scenario(scenario)
     if bag is None:
         return _result(record.recording(), None)
@@ -105,10 +105,9 @@ def _in_process(scenario: Scenario, bag: Path | None) -> Result:
 
 
 def _through_graph(scenario: Scenario, bag: Path) -> Result:
-    from uam_bringup.cli import logs_of
-    from uam_bringup.launcher import run_graph
-    from uam_bringup.paths import repository_root
-    from uam_bringup.scoring.bag_reader import read_recording
+    from uam_bringup.analysis.bag_reader import read_recording
+    from uam_bringup.configuration.paths import logs_of, repository_root
+    from uam_bringup.running.launcher import run_graph
     from uam_sim.termination import ExitStatus
     graph = run_graph(scenario, bag, logs_of(bag), repository_root(), progress=lambda line: None)
     if graph.end.status is ExitStatus.FAILED:
@@ -117,7 +116,7 @@ def _through_graph(scenario: Scenario, bag: Path) -> Result:
 
 
 def _result(recording: Recording, bag: Path | None) -> Result:
-    from uam_bringup.scoring.score import score_recording
+    from uam_bringup.analysis.score import score_recording
     assert recording.run_info is not None      # both the runner's record and our bags carry it
     return Result(recording.run_info.scenario, score_recording(recording), frames(recording.topics, recording.dt),
                   bag)

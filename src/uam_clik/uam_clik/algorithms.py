@@ -1,26 +1,20 @@
-"""The CLIK algorithms by name: the one registry that parameter validation, the nodes
-and the command line take their names from. Swapping the controller is a parameter
-change."""
+"""The CLIK algorithms by name: each name of clik.algorithm (uam_clik.params.ALGORITHMS) and
+the class that runs it. Swapping the controller is a parameter change."""
 
 from __future__ import annotations
-
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from uam_clik.acceleration_clik import AccelerationClik
 from uam_clik.baselines import FixedBaseClik, FrozenArm
 from uam_clik.controller import ClikController
+from uam_clik.params import ClikParams
 from uam_clik.velocity_clik import VelocityClik
 from uam_sim.params import UamParams
 from uam_sim.vectors import Vector
 
-if TYPE_CHECKING:
-    from uam_clik.params import ClikParams
-
 CONTROLLERS: dict[str, type[ClikController]] = {
     cls.algorithm: cls for cls in (VelocityClik, AccelerationClik, FixedBaseClik, FrozenArm)}
-ALGORITHMS = tuple(CONTROLLERS)
 
 
 def make_clik(params: ClikParams, model: UamParams, gravity_model: UamParams, q0: Vector,

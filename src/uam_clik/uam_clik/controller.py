@@ -13,20 +13,18 @@ from __future__ import annotations
 import abc
 import dataclasses
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar
 
 import numpy as np
 
 from uam_clik.kernels import NULL_SPACE, Gains, Memory, Options, Step
+from uam_clik.params import ClikParams
 from uam_clik.trajectory import Reference
 from uam_sim.models import servo
 from uam_sim.models.planar.actuation import Thrust
 from uam_sim.models.registry import make_model
 from uam_sim.params import UamParams
 from uam_sim.sensors.noise import BaseState
-
-if TYPE_CHECKING:
-    from uam_clik.params import ClikParams
 
 
 @dataclasses.dataclass(slots=True)

@@ -5,10 +5,12 @@ from __future__ import annotations
 
 import dataclasses
 
-from uam_clik.algorithms import ALGORITHMS
 from uam_clik.kernels import NULL_SPACE
 from uam_sim.params import ParameterError, check_number
 
+# The values of clik.algorithm: each names a controller of the registry (uam_clik.algorithms.CONTROLLERS,
+# which a test holds to these), so that the parameters need not import the controllers that take them.
+ALGORITHMS = ('velocity', 'acceleration', 'fixed_base', 'frozen')
 GRAVITY_MASSES = ('true', 'model')
 BASE_VELOCITY = ('measured', 'momentum')
 NULL_SPACE_ALGORITHMS = ('velocity', 'acceleration')   # the paper's two; the baselines have no secondary task

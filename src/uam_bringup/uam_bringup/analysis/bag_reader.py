@@ -27,8 +27,8 @@ from mcap.stream_reader import StreamReader, get_chunk_data_stream
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
-from uam_bringup.run_info import RunInfo
-from uam_bringup.scoring.metrics import Topics
+from uam_bringup.analysis.metrics import Topics
+from uam_bringup.configuration.run_info import RunInfo
 from uam_sim import topics as contract
 from uam_sim.cdr import Codec, fields_in_store
 from uam_sim.disturbances.impulse import Impulse

@@ -1,5 +1,5 @@
 """The paper reproduction table: each experiment's figures next to the paper's claim,
-with the verdict of its scenario file's claim (uam_bringup.claims)."""
+with the verdict of its scenario file's claim (uam_bringup.configuration.claim)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ from pathlib import Path
 
 import numpy as np
 
-from uam_bringup.claims import judge
-from uam_bringup.scenario import Scenario
-from uam_bringup.scoring.score import Score
+from uam_bringup.analysis.judgement import judge
+from uam_bringup.analysis.score import Score
+from uam_bringup.configuration.scenario import Scenario
 
 # The paper's eight experiments (Figs 7-14), each a file in config/scenarios/.
 PAPER_SCENARIOS = ('fig07_vel_open', 'fig08_vel', 'fig09_vel_3dof', 'fig10_vel_impulse',

@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from uam_bringup.scoring.bag_reader import Recording
-from uam_bringup.scoring.metrics import (
+from uam_bringup.analysis.bag_reader import Recording
+from uam_bringup.analysis.metrics import (
     SETTLING_BAND,
     THRESHOLD,
     ErrorStats,

@@ -8,7 +8,7 @@ import io
 from collections.abc import Sequence
 from pathlib import Path
 
-from uam_bringup.scoring.score import Score
+from uam_bringup.analysis.score import Score
 
 STATS = ('max', 'rmse', 'mean', 'median', 'std', 'min', 'fraction_under')
 

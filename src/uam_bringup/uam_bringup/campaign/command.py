@@ -5,30 +5,30 @@ from __future__ import annotations
 import math
 import sys
 import time
-from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 from distributed import Client
 
+from uam_bringup.analysis.report import write_section
 from uam_bringup.campaign import report
 from uam_bringup.campaign.engine import ClusterLost, connect, disconnect, execute
 from uam_bringup.campaign.results import SPEC, Journal, JournalError, check_folder, load_rows, write_tables
 from uam_bringup.campaign.spec import CampaignSpec, PlannedRun, load_spec, plan
 from uam_bringup.campaign.task import Row
-from uam_bringup.report import write_section
-from uam_bringup.scenario import load_scenario
+from uam_bringup.configuration.paths import logs_of, repository_root, scenario_path
+from uam_bringup.configuration.scenario import load_scenario
 from uam_sim.params import ParameterError
 
 
-def run_campaign(spec_path: Path, out: Path | None, workers: int | None, scheduler: str | None, graph_sample: int,
-                 scenario_path: Callable[[str], Path], root: Path) -> int:
+def run_campaign(spec_path: Path, out: Path | None, workers: int | None, scheduler: str | None,
+                 graph_sample: int) -> int:
     spec = load_spec(spec_path)
     runs = plan(spec, {name: scenario_path(name) for name in spec.scenarios})
     if not 0 <= graph_sample <= len(runs):
         raise ParameterError(f'--graph-sample: expected 0 to {len(runs)} runs (the campaign has {len(runs)}), '
                              f'got {graph_sample}')
-    folder = out or campaign_folder(root, spec)
+    folder = out or campaign_folder(spec)
     check_folder(folder, spec, runs)   # before the cluster starts: refused at once
     client = connect(workers, scheduler)
     try:
@@ -38,13 +38,13 @@ def run_campaign(spec_path: Path, out: Path | None, workers: int | None, schedul
     if rows is None:
         return 1
     if graph_sample:
-        return check_graph_sample(runs, rows, graph_sample, folder, root)
+        return check_graph_sample(runs, rows, graph_sample, folder)
     return 0
 
 
-def campaign_folder(root: Path, spec: CampaignSpec) -> Path:
-    """Where a campaign's results go unless told: bags/campaigns/<name>."""
-    return root / 'bags' / 'campaigns' / spec.name
+def campaign_folder(spec: CampaignSpec) -> Path:
+    """Where a campaign's results go unless told: bags/campaigns/<name> of the checkout."""
+    return repository_root() / 'bags' / 'campaigns' / spec.name
 
 
 def run_spec(spec: CampaignSpec, runs: list[PlannedRun], folder: Path, client: Client) -> list[Row] | None:
@@ -80,13 +80,13 @@ def sample(runs: list[PlannedRun], count: int) -> list[PlannedRun]:
     return [runs[i] for i in sorted({int(round(i)) for i in np.linspace(0, len(runs) - 1, count)})]
 
 
-def check_graph_sample(runs: list[PlannedRun], rows: list[Row], count: int, folder: Path, root: Path) -> int:
+def check_graph_sample(runs: list[PlannedRun], rows: list[Row], count: int, folder: Path) -> int:
     """Run `count` of the runs through the node graph with recording; their scores must equal
     the in-process rows figure for figure."""
+    from uam_bringup.analysis.bag_reader import read_recording
+    from uam_bringup.analysis.score import score_recording
     from uam_bringup.campaign.task import judged
-    from uam_bringup.launcher import run_graph
-    from uam_bringup.scoring.bag_reader import read_recording
-    from uam_bringup.scoring.score import score_recording
+    from uam_bringup.running.launcher import run_graph
     by_id = {row['run_id']: row for row in rows}
     failed = 0
     for run in sample(runs, count):
@@ -94,7 +94,7 @@ def check_graph_sample(runs: list[PlannedRun], rows: list[Row], count: int, fold
         if bag.exists():
             raise ParameterError(f'--graph-sample: {bag} exists; remove {bag.parent} to check the sample again')
         scenario = run.build()
-        result = run_graph(scenario, bag, bag.with_name(bag.name + '.logs'), root)
+        result = run_graph(scenario, bag, logs_of(bag), repository_root())
         if not result.completed:
             print(f'uam campaign: graph run {run.run_id} failed: {result.reason}', file=sys.stderr)
             failed += 1
@@ -113,8 +113,7 @@ def _same(a: object, b: object) -> bool:
     return a == b
 
 
-def report_campaign(folder: Path, markdown_out: Path | None, figures: Path | None,
-                    scenario_path: Callable[[str], Path]) -> int:
+def report_campaign(folder: Path, markdown_out: Path | None, figures: Path | None) -> int:
     rows = load_rows(folder)
     if not (folder / SPEC).exists():
         raise ParameterError(f'{folder}: no {SPEC}; not a campaign results folder')

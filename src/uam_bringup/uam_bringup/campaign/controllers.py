@@ -13,19 +13,20 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from uam_bringup.analysis.report import write_section
 from uam_bringup.campaign.command import campaign_folder, run_spec
 from uam_bringup.campaign.engine import connect, disconnect
 from uam_bringup.campaign.results import check_folder
 from uam_bringup.campaign.spec import CampaignSpec, plan, spec_from_mapping
 from uam_bringup.campaign.task import Row
-from uam_bringup.report import write_section
-from uam_bringup.scenario import load_scenario_data
+from uam_bringup.configuration.paths import scenario_path
+from uam_bringup.configuration.scenario import load_scenario_data
 from uam_sim.models.servo import LIMIT_BITS
 
 CIRCLE = {2: 'fig08_vel', 3: 'fig09_vel_3dof'}      # the circle, by the arm's links
@@ -79,7 +80,7 @@ VARIANTS = (
 )
 
 
-def specs(links: int, realizations: int, scenario_path: Callable[[str], Path]) -> dict[str, CampaignSpec]:
+def specs(links: int, realizations: int) -> dict[str, CampaignSpec]:
     """The circle, impulse and envelope campaigns of the variants with `links` links."""
     variants = [v for v in VARIANTS if v.links == links]
     arm = ({'plant.arm': load_scenario_data(scenario_path(CIRCLE[3]))['plant']['arm']} if links == 3 else {})
@@ -135,17 +136,16 @@ def table(rows: dict[str, list[Row]]) -> str:
     return '\n'.join(lines)
 
 
-def run_controllers(realizations: int, workers: int | None, scheduler: str | None, markdown: Path | None,
-                    scenario_path: Callable[[str], Path], root: Path) -> int:
+def run_controllers(realizations: int, workers: int | None, scheduler: str | None, markdown: Path | None) -> int:
     planned = {(links, kind): (spec, plan(spec, {name: scenario_path(name) for name in spec.scenarios}))
-               for links in (2, 3) for kind, spec in specs(links, realizations, scenario_path).items()}
+               for links in (2, 3) for kind, spec in specs(links, realizations).items()}
     for spec, runs in planned.values():
-        check_folder(campaign_folder(root, spec), spec, runs)
+        check_folder(campaign_folder(spec), spec, runs)
     rows: dict[str, list[Row]] = {}
     client = connect(workers, scheduler)
     try:
         for (links, kind), (spec, runs) in planned.items():
-            done = run_spec(spec, runs, campaign_folder(root, spec), client)
+            done = run_spec(spec, runs, campaign_folder(spec), client)
             if done is None:
                 return 1
             rows[f'{links}:{kind}'] = done

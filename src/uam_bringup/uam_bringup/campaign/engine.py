@@ -27,7 +27,7 @@ from distributed import Client, Future, LocalCluster, as_completed
 from uam_bringup.campaign.results import Journal
 from uam_bringup.campaign.spec import PlannedRun
 from uam_bringup.campaign.task import Row, error_row, run_one
-from uam_bringup.progress_bar import ProgressBar
+from uam_bringup.running.progress_bar import ProgressBar
 from uam_sim.params import ParameterError
 
 RETRIES = 1              # re-runs of a run that raised
@@ -79,7 +79,7 @@ def disconnect(client: Client) -> None:
 
 
 class Progress:
-    """Runs done, failures and the time left (uam_bringup.progress_bar)."""
+    """Runs done, failures and the time left (uam_bringup.running.progress_bar)."""
 
     def __init__(self, total: int, done: int) -> None:
         self.failures = 0

@@ -20,10 +20,10 @@ from typing import Any
 
 import numpy as np
 
+from uam_bringup.analysis.figures import legible_log_axis
 from uam_bringup.campaign import stats
 from uam_bringup.campaign.spec import CampaignSpec, override
 from uam_bringup.campaign.task import Row
-from uam_bringup.scoring.figures import legible_log_axis
 
 FIGURES = (('max_error', 'max error', 'mm', 1e3), ('path.rmse', 'rms error on the path', 'mm', 1e3),
            ('impulse_0.peak', 'impulse peak error', 'mm', 1e3),
@@ -359,8 +359,8 @@ def markdown(spec: CampaignSpec, rows: Sequence[Row], claims: dict[str, str], fi
                   *envelope_table(spec, groups), '']
     else:
         lines += ['**Claims.** The share of realizations in which the scenario\'s claim holds by its own '
-                  'thresholds (`uam_bringup/claims.py`, as `uam reproduce` judges it), with its 95 % Wilson '
-                  'interval.', '',
+                  'thresholds (`uam_bringup/configuration/claim.py`, as `uam reproduce` judges it), with its 95 % '
+                  'Wilson interval.', '',
                   *claims_table(groups, claims), '',
                   '**Figures.** Median and 5 % / 95 % quantiles over realizations, each with its 95 % bootstrap '
                   'interval.', '', *figures_table(groups), '']

@@ -35,7 +35,13 @@ from typing import Any
 import numpy as np
 import yaml
 
-from uam_bringup.scenario import NAME, Scenario, apply_overrides, load_scenario_data, scenario_from_mapping
+from uam_bringup.configuration.scenario import (
+    NAME,
+    Scenario,
+    apply_overrides,
+    load_scenario_data,
+    scenario_from_mapping,
+)
 from uam_sim.params import ParameterError, check_number, from_mapping, quoted, shortened
 from uam_sim.yaml_loading import load_yaml
 

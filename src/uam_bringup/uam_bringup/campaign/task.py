@@ -11,12 +11,13 @@ from typing import Any
 
 import numpy as np
 
+from uam_bringup.analysis.judgement import holds, judge, worst_error
+from uam_bringup.analysis.metrics import ee_error
+from uam_bringup.analysis.score import Score, score_recording
 from uam_bringup.campaign.spec import Bisection, PlannedRun, override
-from uam_bringup.claims import Claim, holds, judge, worst_error
-from uam_bringup.runner import RunRecord, run_scenario
-from uam_bringup.scenario import Scenario
-from uam_bringup.scoring.metrics import ee_error
-from uam_bringup.scoring.score import Score, score_recording
+from uam_bringup.configuration.claim import Claim
+from uam_bringup.configuration.scenario import Scenario
+from uam_bringup.running.runner import RunRecord, run_scenario
 from uam_sim.models.planar.initial_condition import initial_condition
 
 Row = dict[str, Any]

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from uam_sim.params import ParameterError
 
 if TYPE_CHECKING:
-    from uam_bringup.scenario import Scenario
+    from uam_bringup.configuration.scenario import Scenario
 
 SHARE_PACKAGE = 'uam_bringup'    # whose share directory holds config/ (src/uam_bringup/setup.py)
 FASTDDS_PROFILE = Path('fastdds') / 'graph.xml'
@@ -83,3 +83,8 @@ def default_bag(scenario: Scenario) -> Path:
     """bags/<scenario>_<time>_<algorithm>_s<seed> of the checkout: where a run's bag goes unless told."""
     stamp = time.strftime('%Y%m%d-%H%M%S')
     return repository_root() / 'bags' / f'{scenario.name}_{stamp}_{scenario.clik.algorithm}_s{scenario.seed}'
+
+
+def logs_of(bag: Path) -> Path:
+    """Where a graph run keeps its node logs and parameter files: beside its bag."""
+    return bag.with_name(bag.name + '.logs')

@@ -17,7 +17,7 @@ from typing import Any
 
 import yaml
 
-from uam_bringup.scenario import Scenario, scenario_from_mapping
+from uam_bringup.configuration.scenario import Scenario, scenario_from_mapping
 from uam_sim.params import ParameterError, to_mapping
 
 METADATA_KEY = 'run_info'   # the key under metadata.yaml's custom_data

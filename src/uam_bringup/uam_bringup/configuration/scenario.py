@@ -7,7 +7,7 @@ error. Any value can be overridden by a dotted key, e.g. `clik.kp=50` or
 the value is read as YAML.
 
     name, description            text
-    claim                        the paper's claim and the thresholds that judge it (claims.py)
+    claim                        the paper's claim and the thresholds that judge it (claim.py)
     seed                         one integer; wind, noise and model-error streams derive from it
     dt                           [s], uam_sim.params.DT (1 ms) by default
     plant, wind, noise, model_error, impulses, initial, pid, clik, trajectory
@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from uam_bringup.claims import Claim
+from uam_bringup.configuration.claim import Claim
 from uam_clik.params import ClikParams
 from uam_clik.trajectory import TrajectoryParams
 from uam_sim.control.pid_hover import PidGains

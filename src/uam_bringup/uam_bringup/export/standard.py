@@ -16,9 +16,9 @@ import numpy as np
 from rosbags.rosbag2 import Reader
 from rosbags.typesys.store import Typestore
 
-from uam_bringup.progress_bar import ProgressBar
-from uam_bringup.run_info import METADATA_KEY
-from uam_bringup.scoring.bag_reader import Recording, read_recording
+from uam_bringup.analysis.bag_reader import Recording, read_recording
+from uam_bringup.configuration.run_info import METADATA_KEY
+from uam_bringup.running.progress_bar import ProgressBar
 from uam_sim import topics as contract
 from uam_sim.models.planar.urdf import urdf
 from uam_sim.params import ParameterError

@@ -1,5 +1,5 @@
 """Running a scenario through the node graph, in a DDS domain of the run's own: the nodes of
-the lock-step loop (plant, sensor, PID, CLIK) in one process (uam_bringup.container), the
+the lock-step loop (plant, sensor, PID, CLIK) in one process (uam_bringup.running.container), the
 recorder in its own; or, with `process_per_node`, every node its own process, the same
 executables `ros2 run` starts.
 
@@ -24,10 +24,10 @@ from typing import Any
 
 import yaml
 
-from uam_bringup.domain_id import reserved_domain_id
-from uam_bringup.executables import find_executable
-from uam_bringup.run_info import RunInfo, git_revision
-from uam_bringup.scenario import Scenario
+from uam_bringup.configuration.run_info import RunInfo, git_revision
+from uam_bringup.configuration.scenario import Scenario
+from uam_bringup.running.domain_id import reserved_domain_id
+from uam_bringup.running.executables import find_executable
 from uam_sim import progress as status
 from uam_sim.graph import CLIK, ENDPOINTS, GRAPH, LOOP, NODES, OBSERVER, PLANT, RECORDER, SENSOR, NodeSpec
 from uam_sim.models.planar.initial_condition import InitialCondition, initial_condition

@@ -7,7 +7,7 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Callable, Iterator
 
-from uam_bringup.progress_bar import ProgressBar
+from uam_bringup.running.progress_bar import ProgressBar
 
 EVERY = 100    # steps between two updates: 0.1 s simulated, a few ms of wall time
 

@@ -22,10 +22,10 @@ from typing import Any
 
 import numpy as np
 
-from uam_bringup.run_info import RunInfo
-from uam_bringup.scenario import Scenario
-from uam_bringup.scoring.bag_reader import Recording
-from uam_bringup.scoring.metrics import Topics
+from uam_bringup.analysis.bag_reader import Recording
+from uam_bringup.analysis.metrics import Topics
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import Scenario
 from uam_clik.algorithms import make_clik
 from uam_clik.controller import arm_threshold
 from uam_clik.trajectory import Trajectory
@@ -65,7 +65,7 @@ class RunRecord:
     verdict: Verdict
 
     def recording(self) -> Recording:
-        """This run as a Recording, scored like a bag (uam_bringup.scoring.score)."""
+        """This run as a Recording, scored like a bag (uam_bringup.analysis.score)."""
         return Recording(Path(self.scenario.name), self.topics, RunInfo(self.scenario), None)
 
 

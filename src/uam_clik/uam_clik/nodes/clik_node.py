@@ -14,8 +14,8 @@ import numpy as np
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 
-from uam_clik.algorithms import ALGORITHMS, make_clik
-from uam_clik.params import ClikParams
+from uam_clik.algorithms import make_clik
+from uam_clik.params import ALGORITHMS, ClikParams
 from uam_clik.trajectory import Trajectory, TrajectoryParams
 from uam_sim import topics as contract
 from uam_sim.graph import CLIK
