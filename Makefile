@@ -8,11 +8,17 @@ setup:
 run: setup
 	@tools/in-env uam run fig12_acc
 
-# Lint, mypy on the ROS-free modules, the unit tests (no ROS importable), then the graph tests.
+# The modules that import rclpy or the ament index, type-checked in the graph stage (mypy.ini).
+GRAPH_TYPED = $(wildcard src/uam_sim/uam_sim/nodes/*.py src/uam_clik/uam_clik/nodes/*.py \
+	src/uam_bringup/uam_bringup/running/*.py src/uam_bringup/uam_bringup/cli/*.py)
+
+# Lint, mypy on the ROS-free modules, the unit tests (no ROS importable), then mypy on the nodes,
+# the launcher, the container and the command line, and the graph tests.
 test: setup
 	@tools/in-env ruff check src tests bench
 	@tools/in-env mypy
 	@tools/in-env python -m pytest tests/unit
+	@tools/in-env mypy $(GRAPH_TYPED)
 	@tools/in-env python -m pytest tests/graph
 
 clean:

@@ -9,10 +9,12 @@ measurement and the thrust command stamped k dt have both arrived, in step order
 from __future__ import annotations
 
 import sys
+from typing import Any
 
 import numpy as np
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 
 from uam_clik.algorithms import make_clik
 from uam_clik.params import ALGORITHMS, ClikParams
@@ -49,8 +51,8 @@ class ClikNode(Node):
         self.dt_ns = dt_nanoseconds(self.dt)
         # The publishers before the slow set-up (the model, the compiled kernels): discovery runs meanwhile.
         self.inputs = StepInputs(self.get_name(), INPUTS, self.dt_ns)
-        self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
-                            for topic in OUTPUTS}
+        self.publishers_: dict[contract.Topic, Publisher[Any]] = {
+            topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS) for topic in OUTPUTS}
         subscribe_when_matched(self, self.publishers_, declare_subscriber_counts(self, OUTPUTS), INPUTS,
                                self._subscribe)
         plant, start, initial = read_initial(self)

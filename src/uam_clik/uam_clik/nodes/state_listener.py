@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import sys
 import time
+from typing import TYPE_CHECKING
 
 import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
@@ -16,6 +17,9 @@ from rclpy.node import Node
 from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
 from uam_sim.topics import STATE
+
+if TYPE_CHECKING:
+    from uam_interfaces.msg import UamState
 
 
 class StateListener(Node):
@@ -33,7 +37,7 @@ class StateListener(Node):
         self.steps: list[int] = []
         self.subscription = self.create_subscription(message_class(STATE), STATE.name, self._on_state, GRAPH_QOS)
 
-    def _on_state(self, msg) -> None:
+    def _on_state(self, msg: UamState) -> None:
         self.steps.append(msg.step)
 
     @property
@@ -41,7 +45,7 @@ class StateListener(Node):
         return len(self.steps) >= self.expected
 
 
-def main(args=None) -> int:
+def main(args: list[str] | None = None) -> int:
     rclpy.init(args=args)
     node = StateListener()
     deadline = time.monotonic() + node.timeout_s

@@ -9,9 +9,11 @@ start posture.
 from __future__ import annotations
 
 import sys
+from typing import Any
 
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 
 from uam_sim import topics as contract
 from uam_sim.control.pid_hover import PidGains, PidHover
@@ -44,7 +46,8 @@ class PidHoverNode(Node):
         # A state out of step ends the node (nodes/step_inputs.py): it would corrupt the integrals.
         self.states = StepInputs(self.get_name(), (self.input,), self.dt_ns)
         # The publisher before the slow set-up (the posture): discovery runs meanwhile.
-        self.publisher = self.create_publisher(message_class(contract.THRUST), contract.THRUST.name, GRAPH_QOS)
+        self.publisher: Publisher[Any] = self.create_publisher(
+            message_class(contract.THRUST), contract.THRUST.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.THRUST: self.publisher},
                                declare_subscriber_counts(self, (contract.THRUST,)), (self.input,), self._subscribe)
         _, _, initial = read_initial(self)

@@ -18,10 +18,12 @@ from __future__ import annotations
 
 import sys
 import time
+from typing import TYPE_CHECKING, Any
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.publisher import Publisher
 
 from uam_sim import progress, topics as contract
 from uam_sim.disturbances.impulse import Impulse
@@ -45,6 +47,9 @@ from uam_sim.nodes.step_inputs import StepInputs
 from uam_sim.params import ParameterError, WindParams
 from uam_sim.simulation import PlantSample, PlantSimulation
 from uam_sim.termination import ExitStatus
+
+if TYPE_CHECKING:
+    from uam_interfaces.msg import ImpulseRequest
 
 IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction')
 PROGRESS_EVERY = 250   # steps between progress events on stdout
@@ -87,16 +92,16 @@ class PlantNode(Node):
                                           (initial.base_pose, initial.q), Thrust(initial.u1, initial.u2), self.dt,
                                           self.steps)
 
-        self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
-                            for topic in OUTPUTS}
+        self.publishers_: dict[contract.Topic, Publisher[Any]] = {
+            topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS) for topic in OUTPUTS}
         self.commands = StepInputs(self.get_name(), contract.PLANT_COMMANDS, self.dt_ns)
         self._command_subscriptions = {topic: self.create_subscription(
             message_class(topic), topic.name, lambda data, topic=topic: self._on_command(topic, data),
             GRAPH_QOS, raw=True) for topic in contract.PLANT_COMMANDS}
         self.create_subscription(message_class(contract.IMPULSE), contract.IMPULSE.name, self._on_impulse, GRAPH_QOS)
-        self.event_publishers = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
-                                 for topic in EVENT_OUTPUTS}
-        self.description_publisher = self.create_publisher(
+        self.event_publishers: dict[contract.Topic, Publisher[Any]] = {
+            topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS) for topic in EVENT_OUTPUTS}
+        self.description_publisher: Publisher[Any] = self.create_publisher(
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
         self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=urdf(params, wind)))
         # After the endpoints, as in the CLIK node: discovery runs while the kernels load or compile.
@@ -124,7 +129,7 @@ class PlantNode(Node):
         profiles = [p for p in array_value(self, 'impulses.profile') if p] or ['triangular'] * count
         if len(profiles) != count:
             raise ParameterError(f'impulses.profile: expected {count} values, got {len(profiles)}')
-        return tuple(Impulse(*(columns[name][i] for name in IMPULSE_FIELDS), profile=profiles[i])
+        return tuple(Impulse(**{name: columns[name][i] for name in IMPULSE_FIELDS}, profile=profiles[i])
                      for i in range(count))
 
     def unconnected(self) -> list[str]:
@@ -154,7 +159,7 @@ class PlantNode(Node):
         self.commands.add(topic, data)
         self._advance_if_ready()
 
-    def _on_impulse(self, message) -> None:
+    def _on_impulse(self, message: ImpulseRequest) -> None:
         start = max(message.start, self.simulation.time + self.dt)
         end = self.steps * self.dt
         try:

@@ -24,6 +24,7 @@ from typing import Any
 from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 
 from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
@@ -124,7 +125,8 @@ class RecorderNode(Node):
             return None
         declare_section(self, UamParams, 'plant')     # the live view draws the plant's frames
         self._requests: queue.SimpleQueue[dict[str, Any]] = queue.SimpleQueue()
-        self._impulses = self.create_publisher(message_class(contract.IMPULSE), contract.IMPULSE.name, GRAPH_QOS)
+        self._impulses: Publisher[Any] = self.create_publisher(
+            message_class(contract.IMPULSE), contract.IMPULSE.name, GRAPH_QOS)
         self.create_timer(LIVE_IMPULSE_POLL_S, self._publish_impulses, clock=Clock(clock_type=ClockType.STEADY_TIME))
         names = {channel.topic: channel.name for channel in self.channels}
         view = live.LiveView(port, store, names, read_section(self, UamParams, 'plant'),

@@ -8,9 +8,11 @@ step ends the node (nodes/step_inputs.py): it would shift every later draw.
 from __future__ import annotations
 
 import sys
+from typing import Any
 
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 
 from uam_sim import topics as contract
 from uam_sim.graph import SENSOR
@@ -32,7 +34,8 @@ class SensorNode(Node):
         self.states = StepInputs(self.get_name(), (contract.STATE,), self.dt_ns)
         declare_section(self, NoiseParams, 'noise')
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value)
-        self.publisher = self.create_publisher(message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
+        self.publisher: Publisher[Any] = self.create_publisher(
+            message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.MEASURED: self.publisher},
                                declare_subscriber_counts(self, (contract.MEASURED,)), (contract.STATE,),
                                self._subscribe)

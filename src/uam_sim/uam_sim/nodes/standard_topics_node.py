@@ -13,8 +13,10 @@ and not exercised by the tests here.
 from __future__ import annotations
 
 import sys
+from typing import Any
 
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 
 from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
@@ -38,9 +40,11 @@ class StandardTopicsNode(Node):
         self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
         declare_section(self, UamParams, 'plant')
         self.build = StandardMessages(project_typestore(message_dir()), read_section(self, UamParams, 'plant'))
-        self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
-                            for topic in contract.STANDARD_STEPPED}
+        self.publishers_: dict[contract.Topic, Publisher[Any]] = {
+            topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
+            for topic in contract.STANDARD_STEPPED}
         counts = declare_subscriber_counts(self, contract.STANDARD_STEPPED)
+        self.tf: Publisher[Any] | None
         try:
             self.tf = self.create_publisher(message_class(contract.TF), contract.TF.name, GRAPH_QOS)
         except ImportError:

@@ -7,11 +7,13 @@ a machine, before the plant exists or without starting it.
 from __future__ import annotations
 
 import sys
+from typing import Any
 
 import rclpy
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.duration import Duration
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 
 from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
@@ -34,7 +36,7 @@ class StateTalker(Node):
         self._count = self.get_parameter('count').value
         self._n = self.get_parameter('n_joints').value
         self._sent = 0
-        self.publisher = self.create_publisher(message_class(STATE), STATE.name, GRAPH_QOS)
+        self.publisher: Publisher[Any] = self.create_publisher(message_class(STATE), STATE.name, GRAPH_QOS)
         period = 1.0 / self.get_parameter('rate_hz').value
         self._timer = self.create_timer(period, self._on_timer)
 
@@ -57,7 +59,7 @@ class StateTalker(Node):
         self._sent += 1
 
 
-def main(args=None) -> int:
+def main(args: list[str] | None = None) -> int:
     rclpy.init(args=args)
     node = StateTalker()
     try:
