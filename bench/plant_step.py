@@ -61,8 +61,9 @@ def main() -> None:
     steps = {}
     for n in (2, 3, 6):
         plant, state, inputs = setup(n)
-        steps[n] = per_call_us(lambda: plant.step(state, inputs, DT))
-        observe = per_call_us(lambda: plant.observe(state, inputs), calls=500)
+        steps[n] = per_call_us(lambda plant=plant, state=state, inputs=inputs: plant.step(state, inputs, DT))
+        observe = per_call_us(lambda plant=plant, state=state, inputs=inputs: plant.observe(state, inputs),
+                              calls=500)
         print(f'  n = {n}: step {steps[n]:6.1f} us   observe (tau, ee, CoG, momentum) {observe:6.1f} us')
     print(f'  growth: step(6) / step(2) = {steps[6] / steps[2]:.2f} for 3x the links')
     gust = wind.DrydenGust.realize(WindParams(), seed=0)

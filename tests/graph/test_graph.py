@@ -286,7 +286,7 @@ def test_parallel_runs_do_not_cross_talk(tmp_path):
                               '--out', str(tmp_path / f'bag{seed}')], env=env, stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True) for seed in (5, 6)]
     outputs = [run.communicate(timeout=300) for run in runs]
-    for run, (out, err) in zip(runs, outputs):
+    for run, (out, err) in zip(runs, outputs, strict=True):
         assert run.returncode == 0, out + err
     domains = {line.split('ROS_DOMAIN_ID=')[1].split(',')[0] for out, _ in outputs for line in out.splitlines()
                if 'ROS_DOMAIN_ID=' in line}

@@ -238,11 +238,11 @@ def test_the_null_space_task_leaves_the_end_effector_alone(algorithm, task):
         assert np.linalg.norm(change) > 1e-6
         np.testing.assert_allclose(j_gen @ change, 0.0, atol=1e-9 * max(1.0, np.linalg.norm(change)))
         if algorithm == 'velocity':
-            def w(angles):
+            def w(angles, base_pose=base_pose):
                 j = kin.ee_jacobians(params, base_pose, angles)[1]
                 return np.sqrt(np.linalg.det(j @ j.T))
 
-            def offset(angles):
+            def offset(angles, base_pose=base_pose):
                 cogs, masses = kin.configuration(params, base_pose, angles).cogs, np.array(params.arm.masses)
                 return abs(masses @ (cogs[:, 0] - base_pose[0]) / masses.sum())
             step = 1e-4 * change / np.linalg.norm(change)

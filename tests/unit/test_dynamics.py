@@ -85,8 +85,8 @@ def test_momentum_rate_at_zero_acceleration(n):
         h_dot = dyn.mass_matrix_rate(params, base_pose, q, twist, dq) @ np.concatenate([twist, dq])
         np.testing.assert_allclose(h_dot0, h_dot[:3], atol=1e-12)
         xi, xi_dot = np.concatenate([base_pose, q]), np.concatenate([twist, dq])
-        np.testing.assert_allclose(h_dot0, along(lambda x: dyn.momentum(params, x[:3], x[3:], twist, dq), xi, xi_dot),
-                                   atol=1e-7)
+        momentum_rate = along(lambda x, twist=twist, dq=dq: dyn.momentum(params, x[:3], x[3:], twist, dq), xi, xi_dot)
+        np.testing.assert_allclose(h_dot0, momentum_rate, atol=1e-7)
 
 
 def _kinetic(params, xi, xi_dot):
@@ -103,7 +103,7 @@ def test_bias_forces_satisfy_lagrange(n):
     for _ in range(5):
         base_pose, q, twist, dq = random_state(rng, n)
         xi, xi_dot = np.concatenate([base_pose, q]), np.concatenate([twist, dq])
-        dt_dxi = gradient(lambda x: _kinetic(params, x, xi_dot), xi)
+        dt_dxi = gradient(lambda x, xi_dot=xi_dot: _kinetic(params, x, xi_dot), xi)
         expected = dyn.mass_matrix_rate(params, base_pose, q, twist, dq) @ xi_dot - dt_dxi
         np.testing.assert_allclose(dyn.bias_forces(params, base_pose, q, twist, dq), expected, atol=1e-7)
         p = dyn.momentum(params, base_pose, q, twist, dq)[:2]

@@ -66,7 +66,7 @@ def _error_bound(record) -> float:
     if record.scenario.clik.algorithm == 'velocity':
         gain = max(np.linalg.norm(ee_jacobians(record.scenario.plant, pose, q)[0]
                                   @ np.linalg.inv(mass_matrix(record.scenario.plant, pose, q)[:3, :3]), 2)
-                   for pose, q in zip(state['base_pose'][::20], state['q'][::20]))
+                   for pose, q in zip(state['base_pose'][::20], state['q'][::20], strict=True))
         h_dot = np.diff(state['momentum'], axis=0) / dt
         return dt * (0.5 * np.linalg.norm(reference['velocity'], axis=1).max() + T * gain * _total_variation(h_dot))
     ee_acc = np.diff(state['ee_velocity'], axis=0) / dt

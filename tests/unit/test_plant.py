@@ -94,7 +94,7 @@ def test_whole_system_newton_step_by_step():
     rng = np.random.default_rng(7)
     state = PlantState(np.array([0.0, 0.0, 0.05]), np.array([0.1, -0.2, 0.3]), np.array([-1.4, 0.6]),
                        np.array([0.5, -0.4]))
-    for k in range(300):
+    for _ in range(300):
         inputs = PlantInputs(Thrust(47.0 + rng.normal(), rng.normal(0, 0.2)), rng.normal(size=2),
                              rng.normal(size=2), rng.normal(size=2))
         new = plant.step(state, inputs, DT)

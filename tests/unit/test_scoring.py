@@ -74,7 +74,7 @@ def run_info(name='synthetic', seed=3, steps=STEPS - 1) -> RunInfo:
     return RunInfo(scenario_from_mapping({
         'name': name, 'seed': seed, 'dt': DT, 'clik': {'algorithm': 'velocity'},
         'trajectory': {'t_path': min(T_PATH, steps * DT), 't_post': steps * DT - min(T_PATH, steps * DT)},
-        'impulses': [{'start': IMPULSE}] if IMPULSE < steps * DT else []}), 'test')
+        'impulses': [{'start': IMPULSE}] if steps * DT > IMPULSE else []}), 'test')
 
 
 @pytest.fixture

@@ -159,7 +159,7 @@ def layout(fields: tuple[Field, ...], lengths: tuple[int, ...]) -> Layout:
     packing, packed = ['<4s'], _ORIGIN     # the format so far, and the bytes it covers
     checking, checked = ['<'], 0
     columns = []
-    for field, (prefix, offset, count) in zip(fields, placed):
+    for field, (prefix, offset, count) in zip(fields, placed, strict=True):
         if prefix is not None:
             packing.append(f'{prefix - packed}xI')
             checking.append(f'{prefix - checked}xI')
@@ -174,7 +174,7 @@ def layout(fields: tuple[Field, ...], lengths: tuple[int, ...]) -> Layout:
 
 def record(columns: Sequence[tuple[str, Any, int]], itemsize: int) -> np.dtype:
     """A numpy record of these (path, format, offset) columns, `itemsize` bytes long."""
-    names, formats, offsets = zip(*columns) if columns else ((), (), ())
+    names, formats, offsets = zip(*columns, strict=True) if columns else ((), (), ())
     spec: Any = {'names': list(names), 'formats': list(formats), 'offsets': list(offsets), 'itemsize': itemsize}
     return np.dtype(spec)
 

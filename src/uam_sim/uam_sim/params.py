@@ -103,7 +103,7 @@ class ArmParams:
                 positive(f'arm.{name}[{i}]', v)
             object.__setattr__(self, name, values)
         distances = vector('arm.com_distances', self.com_distances, n)
-        for i, (a, length) in enumerate(zip(distances, self.lengths)):
+        for i, (a, length) in enumerate(zip(distances, self.lengths, strict=True)):
             check_number(f'arm.com_distances[{i}]', a, 0.0, length)
         object.__setattr__(self, 'com_distances', distances)
 

@@ -66,6 +66,6 @@ def parse(line: str) -> Event | None:
         return None
     try:
         kinds = {'int': int, 'float': float, 'str': str}
-        return cls(*(kinds[str(f.type)](word) for f, word in zip(fields, values)))
+        return cls(*(kinds[str(f.type)](word) for f, word in zip(fields, values, strict=True)))
     except (KeyError, ValueError):
         return None

@@ -56,7 +56,7 @@ def values(topic: Topic, *sources: object) -> dict[str, Any]:
     key = (topic, tuple(map(type, sources)))
     plan = _PLANS.get(key)
     if plan is None:
-        plan = _PLANS[key] = tuple(zip(topic.fields, sources_of(topic, *sources)))
+        plan = _PLANS[key] = tuple(zip(topic.fields, sources_of(topic, *sources), strict=True))
     return {field: getattr(sources[i], field) for field, i in plan}
 
 

@@ -71,8 +71,8 @@ class Recording:
         if not live:
             return scripted
         fields = contract.IMPULSE_APPLIED.fields
-        rows = zip(*(live[name].tolist() for name in fields))
-        return scripted + tuple(Impulse(**dict(zip(fields, values))) for values in rows)
+        rows = zip(*(live[name].tolist() for name in fields), strict=True)
+        return scripted + tuple(Impulse(**dict(zip(fields, values, strict=True))) for values in rows)
 
 
 def run_end(topics: Topics, dt: float) -> RunEnd | None:
@@ -104,43 +104,8 @@ def _mcap_file(path: Path) -> Path:
 def read_recording(path: str | Path) -> Recording:
     path = Path(path)
     store = get_typestore(Stores.ROS2_KILTED)
-    schemas: dict[int, Schema] = {}
-    channels: dict[int, tuple[contract.Topic | None, str]] = {}
-    raw: dict[contract.Topic, list[tuple[int, bytes]]] = {topic: [] for topic in DECODED}
-    run_info_text, complete, problem = '', False, None
-    mcap = _mcap_file(path)
-    with open(mcap, 'rb') as handle:
-        try:
-            for record in _records(handle, mcap.stat().st_size):
-                if isinstance(record, Schema):
-                    schemas[record.id] = record
-                    if record.name.startswith('uam_interfaces/'):
-                        store.register(get_types_from_msg(record.data.decode(), record.name))
-                elif isinstance(record, Channel):
-                    known = [t for t in (*contract.RECORDED, contract.RUN_INFO) if t.matches(record.topic)]
-                    channels[record.id] = (known[0] if known else None, schemas[record.schema_id].name)
-                elif isinstance(record, Message):
-                    topic, msgtype = channels[record.channel_id]
-                    if topic in raw:
-                        raw[topic].append((record.log_time, record.data))
-                    elif topic == contract.RUN_INFO:
-                        run_info_text = str(getattr(store.deserialize_cdr(record.data, msgtype), 'data', ''))
-                elif isinstance(record, Footer):
-                    complete = True
-        except McapError as error:
-            if not channels:
-                raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
-            problem = f'the .mcap ends early ({type(error).__name__})'
-        except (EOFError, ValueError, KeyError, OSError, struct.error) as error:
-            if not channels:
-                raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
-            problem = f'the .mcap is damaged after its last complete chunk ({type(error).__name__})'
-    if not complete and problem is None:
-        problem = 'the .mcap has no footer'
-    try:
-        run_info = RunInfo.from_yaml(run_info_text) if run_info_text else None
-    except ValueError:
-        run_info = None
+    channels, raw, run_info_text, problem = _scan(path, store)
+    run_info = _run_info(run_info_text)
     dt = run_info.scenario.dt if run_info else DT
     missing = [topic.bag_name for topic in REQUIRED if not raw[topic]]
     if missing:
@@ -150,13 +115,83 @@ def read_recording(path: str | Path) -> Recording:
     problem = problem or damage
     if not len(topics[contract.STATE.name]['step']):
         raise BagError(f'{path}: {damage}, and nothing before it can be scored')
-    recorded = len(topics[contract.STATE.name]['step'])
-    end = run_end(topics, dt)
-    if problem is None and run_info is not None and recorded < (end.step if end else run_info.scenario.steps) + 1:
-        problem = f'{recorded - 1} of {end.step if end else run_info.scenario.steps} steps recorded'
+    problem = problem or _missing_steps(topics, run_info, dt)
     if problem is not None:
         problem = f'{problem}; scored up to t = {topics[contract.STATE.name]["step"][-1] * dt:.3f} s'
     return Recording(path, topics, run_info, problem, _sequence_damage(topics))
+
+
+Channels = dict[int, tuple[contract.Topic | None, str]]   # channel id: (its contract topic or None, its type)
+Raw = dict[contract.Topic, list[tuple[int, bytes]]]        # per decoded topic: (log time, CDR bytes) per message
+
+
+@dataclasses.dataclass
+class _Scan:
+    """What a pass over an .mcap file has found so far."""
+
+    store: Typestore     # the project's message definitions are registered in it from the file's schemas
+    schemas: dict[int, Schema] = dataclasses.field(default_factory=dict)
+    channels: Channels = dataclasses.field(default_factory=dict)
+    raw: Raw = dataclasses.field(default_factory=lambda: {topic: [] for topic in DECODED})
+    run_info_text: str = ''
+    complete: bool = False   # the footer was read
+
+    def take(self, record: Any) -> None:
+        if isinstance(record, Schema):
+            self.schemas[record.id] = record
+            if record.name.startswith('uam_interfaces/'):
+                self.store.register(get_types_from_msg(record.data.decode(), record.name))
+        elif isinstance(record, Channel):
+            known = [t for t in (*contract.RECORDED, contract.RUN_INFO) if t.matches(record.topic)]
+            self.channels[record.id] = (known[0] if known else None, self.schemas[record.schema_id].name)
+        elif isinstance(record, Message):
+            topic, msgtype = self.channels[record.channel_id]
+            if topic in self.raw:
+                self.raw[topic].append((record.log_time, record.data))
+            elif topic == contract.RUN_INFO:
+                self.run_info_text = str(getattr(self.store.deserialize_cdr(record.data, msgtype), 'data', ''))
+        elif isinstance(record, Footer):
+            self.complete = True
+
+
+def _scan(path: Path, store: Typestore) -> tuple[Channels, Raw, str, str | None]:
+    """One pass over the bag's .mcap: its channels, the messages of the decoded topics, the text of
+    its run info ('' without) and why it is incomplete (None: it is whole)."""
+    scan, problem = _Scan(store), None
+    mcap = _mcap_file(path)
+    with open(mcap, 'rb') as handle:
+        try:
+            for record in _records(handle, mcap.stat().st_size):
+                scan.take(record)
+        except McapError as error:
+            if not scan.channels:
+                raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
+            problem = f'the .mcap ends early ({type(error).__name__})'
+        except (EOFError, ValueError, KeyError, OSError, struct.error) as error:
+            if not scan.channels:
+                raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
+            problem = f'the .mcap is damaged after its last complete chunk ({type(error).__name__})'
+    if not scan.complete and problem is None:
+        problem = 'the .mcap has no footer'
+    return scan.channels, scan.raw, scan.run_info_text, problem
+
+
+def _run_info(text: str) -> RunInfo | None:
+    """The run info of its message's text; None for none, or one that cannot be read."""
+    try:
+        return RunInfo.from_yaml(text) if text else None
+    except ValueError:
+        return None
+
+
+def _missing_steps(topics: Topics, run_info: RunInfo | None, dt: float) -> str | None:
+    """How many steps of the run's end (or of its scenario) the state topic lacks; None when none
+    does or the bag has no run info to tell."""
+    recorded = len(topics[contract.STATE.name]['step'])
+    end = run_end(topics, dt)
+    if run_info is not None and recorded < (end.step if end else run_info.scenario.steps) + 1:
+        return f'{recorded - 1} of {end.step if end else run_info.scenario.steps} steps recorded'
+    return None
 
 
 MAX_CHUNK = 64 * 2**20   # [bytes] uncompressed; rosbags writes chunks of about 1 MiB

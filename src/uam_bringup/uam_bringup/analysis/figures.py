@@ -125,7 +125,7 @@ def components_figure(recording: Recording, score: Score, path: Path) -> Path:
 
 def _series(ax: Any, t: np.ndarray, values: np.ndarray, names: Sequence[str], unit: str, title: str) -> None:
     """One panel of the states figure: a line per column of `values`."""
-    for column, name in zip(np.atleast_2d(values.T), names):
+    for column, name in zip(np.atleast_2d(values.T), names, strict=True):
         ax.plot(t, column, lw=0.9, label=name)
     ax.set_ylabel(unit)
     ax.set_title(title, fontsize=9, loc='left')
@@ -162,7 +162,7 @@ def plane_figure(recording: Recording, score: Score, path: Path) -> Path:
     # The arm at a few instants, light to dark as time goes, each named in the legend with its
     # time (labels at the arm would pile up where the snapshots meet).
     snapshots = np.linspace(0, len(state['step']) - 1, ARM_SNAPSHOTS).astype(int)
-    for shade, k in zip(np.linspace(0.75, 0.2, ARM_SNAPSHOTS), snapshots):
+    for shade, k in zip(np.linspace(0.75, 0.2, ARM_SNAPSHOTS), snapshots, strict=True):
         chain = positions(params, state['base_pose'][k], state['q'][k])
         points = np.array([chain.base, *chain.joints])
         ax.plot(points[:, 0], points[:, 1], '-o', color=str(shade), lw=1.5, ms=3, zorder=1,
@@ -184,7 +184,7 @@ def plane_figure(recording: Recording, score: Score, path: Path) -> Path:
 def overlay_figure(recordings: Sequence[Recording], scores: Sequence[Score], path: Path) -> Path:
     """The error curves of several runs on a log axis, each labelled by its bag (tables.bag_labels)."""
     fig, ax = plt.subplots(figsize=(7.5, 4))
-    for recording, score, label in zip(recordings, scores, bag_labels(scores)):
+    for recording, score, label in zip(recordings, scores, bag_labels(scores), strict=True):
         steps, e = ee_error(recording.topics)
         ax.plot(steps * recording.dt, e * 1e3, lw=1.0, label=f'{label}: {score.algorithm}, seed {score.seed}')
     ax.set_xlabel('t [s]')

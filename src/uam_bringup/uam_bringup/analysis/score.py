@@ -110,7 +110,7 @@ def singular_events(t: np.ndarray, singular: np.ndarray) -> list[dict[str, Any]]
     events = []
     flags = np.asarray(singular, dtype=bool)
     changes = np.nonzero(np.diff(np.concatenate([[False], flags, [False]]).astype(int)))[0]
-    for start, end in zip(changes[::2], changes[1::2]):
+    for start, end in zip(changes[::2], changes[1::2], strict=True):
         events.append({'time': float(t[start]), 'event': 'singular', 'steps': int(end - start)})
     return events
 

@@ -53,7 +53,7 @@ def bag_labels(scores: Sequence[Score]) -> list[str]:
     """What names each run in a comparison: its bag's folder name, or its whole path where two
     bags share a folder name, so that two different bags never print as the same row."""
     names = [Path(score.bag).name for score in scores]
-    return [score.bag if names.count(name) > 1 else name for score, name in zip(scores, names)]
+    return [score.bag if names.count(name) > 1 else name for score, name in zip(scores, names, strict=True)]
 
 
 def comparison_table(scores: Sequence[Score], phase: str = 'path') -> str:
@@ -65,7 +65,7 @@ def comparison_table(scores: Sequence[Score], phase: str = 'path') -> str:
     header = (f'{"bag":{bag_width}s} {"run":{run_width}s} {"status":9s} ' + ' '.join(f'{s:>9s}' for s in STATS[:-1])
               + f' {"< thr":>7s}')
     lines = [f'comparison of the {phase} phase, end-effector error [mm]', header]
-    for score, label, run in zip(scores, labels, runs):
+    for score, label, run in zip(scores, labels, runs, strict=True):
         stats = score.phases.get(phase) or score.phases['whole']
         lines.append(f'{label:{bag_width}s} {run:{run_width}s} {score.status:9s} '
                      + ' '.join(_mm(getattr(stats, s)) for s in STATS[:-1]) + f' {stats.fraction_under:7.1%}')

@@ -268,7 +268,7 @@ def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) 
         attempts = [(value, settling) for g in groups if g.scenario == scenario for row in g.results
                     for value, completed, settling in row['tested'] if completed and settling is not None]
         if attempts:
-            values, settling = zip(*attempts)
+            values, settling = zip(*attempts, strict=True)
             ax.scatter(values, settling, s=8, alpha=0.5, label=scenario)
     ax.set_xlabel(with_unit(spec.bisect.key))
     ax.set_ylabel('settling time [s]')
@@ -300,7 +300,7 @@ def write_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) -> 
     plt.close(fig)
 
     fig, axes = plt.subplots(len(spec.scenarios), 1, figsize=(8, 2.4 * len(spec.scenarios)), squeeze=False)
-    for ax, scenario in zip(axes[:, 0], spec.scenarios):
+    for ax, scenario in zip(axes[:, 0], spec.scenarios, strict=True):
         for group in (g for g in groups if g.scenario == scenario):
             traces = [row['trace'] for row in group.results]
             length = min(len(trace) for trace in traces)

@@ -110,7 +110,7 @@ class Journal:
 def lock(folder: Path) -> Any:
     """The folder's lock file, held (released when the returned file is closed, or when this
     process ends however it ends); a folder another campaign holds is refused at once."""
-    handle = open(folder / LOCK, 'a+', encoding='utf-8')
+    handle = open(folder / LOCK, 'a+', encoding='utf-8')   # noqa: SIM115 (held open: it is the lock)
     try:
         fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:

@@ -132,6 +132,11 @@ class CampaignSpec:
     bisect: Bisection | None = None
 
     def __post_init__(self) -> None:
+        self._check_what()
+        self._check_runs()
+
+    def _check_what(self) -> None:
+        """Its name, scenarios, seed, realizations and description."""
         if not isinstance(self.name, str) or not NAME.fullmatch(self.name) or self.name.strip('.') == '':
             raise ParameterError(f'name: {quoted(self.name)} must be letters, digits, _ - . '
                                  '(it names the results folder)')
@@ -149,6 +154,9 @@ class CampaignSpec:
                                  f'got {quoted(self.realizations)}')
         if not isinstance(self.description, str):
             raise ParameterError(f'description: expected text, got {quoted(self.description)}')
+
+    def _check_runs(self) -> None:
+        """Its trace period, grid, comparisons and number of runs."""
         check_number('trace_every', self.trace_every, 1e-4, 10.0)
         for key, values in self.grid:
             if not values:
@@ -174,7 +182,7 @@ class CampaignSpec:
         """Every point: each listed point with each point of the grid's cross product (built only
         for a spec whose size is allowed)."""
         keys = [key for key, _ in self.grid]
-        product = [tuple(zip(keys, values)) for values in itertools.product(*(v for _, v in self.grid))]
+        product = [tuple(zip(keys, values, strict=True)) for values in itertools.product(*(v for _, v in self.grid))]
         return [point + grid for point in self.points for grid in product]
 
     @property
@@ -202,27 +210,8 @@ def spec_from_mapping(data: Any) -> CampaignSpec:
     for key in ('name', 'scenarios', 'realizations'):
         if key not in data:
             raise ParameterError(f'{key}: required')
-    scenarios = data['scenarios']
-    if isinstance(scenarios, str):
-        scenarios = [scenarios]
-    if not isinstance(scenarios, list) or not all(isinstance(s, str) for s in scenarios):
-        raise ParameterError('scenarios: expected a list of scenario names')
-    grid = data.get('grid') or {}
-    if not isinstance(grid, Mapping):
-        raise ParameterError('grid: expected a mapping of scenario key to a list of values')
-    for key, values in grid.items():
-        if not isinstance(values, list):
-            raise ParameterError(f'grid.{shortened(str(key))}: expected a list of values, got {quoted(values)}')
-    points = data.get('points') or [{}]
-    if not isinstance(points, list) or not all(isinstance(p, Mapping) for p in points):
-        raise ParameterError('points: expected a list of mappings of scenario key to value')
-    for i, point in enumerate(points):
-        both = sorted(set(point) & set(grid))
-        if both:
-            raise ParameterError(f'points[{i}].{shortened(str(both[0]))}: also a grid key; a key varies in one place')
-    compare = data.get('compare') or []
-    if not isinstance(compare, list) or not all(isinstance(p, list) and len(p) == 2 for p in compare):
-        raise ParameterError('compare: expected a list of [scenario, scenario] pairs')
+    scenarios, grid = _scenarios(data), _grid(data)
+    points, compare = _points(data, grid), _compare(data)
     optional: dict[str, Any] = {key: data[key] for key in ('seed', 'description', 'trace_every') if key in data}
     if data.get('bisect') is not None:
         optional['bisect'] = from_mapping(Bisection, data['bisect'], 'bisect')
@@ -230,6 +219,47 @@ def spec_from_mapping(data: Any) -> CampaignSpec:
                         grid=tuple((str(key), tuple(values)) for key, values in grid.items()),
                         points=tuple(tuple((str(k), v) for k, v in point.items()) for point in points),
                         compare=tuple((str(a), str(b)) for a, b in compare), **optional)
+
+
+def _scenarios(data: Mapping[str, Any]) -> list[str]:
+    """`scenarios`: a name or a list of names."""
+    scenarios = data['scenarios']
+    if isinstance(scenarios, str):
+        scenarios = [scenarios]
+    if not isinstance(scenarios, list) or not all(isinstance(s, str) for s in scenarios):
+        raise ParameterError('scenarios: expected a list of scenario names')
+    return scenarios
+
+
+def _grid(data: Mapping[str, Any]) -> Mapping[str, list[Any]]:
+    """`grid`: a mapping of scenario key to a list of values ({} without one)."""
+    grid = data.get('grid') or {}
+    if not isinstance(grid, Mapping):
+        raise ParameterError('grid: expected a mapping of scenario key to a list of values')
+    for key, values in grid.items():
+        if not isinstance(values, list):
+            raise ParameterError(f'grid.{shortened(str(key))}: expected a list of values, got {quoted(values)}')
+    return grid
+
+
+def _points(data: Mapping[str, Any], grid: Mapping[str, list[Any]]) -> list[Mapping[str, Any]]:
+    """`points`: a list of mappings of scenario key to value, none of them a grid key ([{}] without one)."""
+    points = data.get('points') or [{}]
+    if not isinstance(points, list) or not all(isinstance(p, Mapping) for p in points):
+        raise ParameterError('points: expected a list of mappings of scenario key to value')
+    for i, point in enumerate(points):
+        both = sorted(set(point) & set(grid))
+        if both:
+            raise ParameterError(f'points[{i}].{shortened(str(both[0]))}: also a grid key; a key varies in one place')
+    return points
+
+
+def _compare(data: Mapping[str, Any]) -> list[list[Any]]:
+    """`compare`: a list of [scenario, scenario] pairs ([] without one)."""
+    compare = data.get('compare') or []
+    if not isinstance(compare, list) or not all(isinstance(p, list) and len(p) == 2 for p in compare):
+        raise ParameterError('compare: expected a list of [scenario, scenario] pairs')
+    return compare
 
 
 def load_spec(path: str | Path) -> CampaignSpec:

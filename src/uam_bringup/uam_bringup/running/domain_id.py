@@ -69,7 +69,7 @@ def reserved_domain_id() -> Iterator[Reservation]:
     offset = os.getpid() % len(DOMAIN_IDS)
     candidates = list(DOMAIN_IDS[offset:]) + list(DOMAIN_IDS[:offset])
     for domain_id in candidates:
-        handle = open(lock_path(domain_id), 'w')
+        handle = open(lock_path(domain_id), 'w')   # noqa: SIM115 (held open past the yield: it is the lock)
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:

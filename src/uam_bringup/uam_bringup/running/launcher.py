@@ -257,59 +257,101 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
     plant = process_of(PLANT.name, layout)
     plant_log = logs / f'{plant}.log'
     follower = _LogFollower(plant_log)
-    steps, last_change, last_report = 0, time.monotonic(), 0.0
-    t0: float | None = None
-    ended: RunEnd | None = None   # the simulation's end, once the plant has published it
-    stepped_in: float | None = None
+    run = _Followed(scenario.dt)
+    last_report = 0.0
     released: set[str] = set()    # asked to stop once the bag held the whole run
 
     def failed(reason: str) -> tuple[RunEnd, float | None, float]:
-        return RunEnd(ExitStatus.FAILED, steps, steps * scenario.dt, reason), t0, stepping
+        return RunEnd(ExitStatus.FAILED, run.steps, run.steps * scenario.dt, reason), run.connected, stepping
 
     while True:
         time.sleep(POLL_S)
         # Poll before reading the log, so that the lines of a plant that has just exited are all read.
         plant_code = processes[plant].poll()
-        for event in filter(None, map(status.parse, follower.new_lines())):
-            if isinstance(event, status.Progress):
-                steps = event.step
-                last_change = time.monotonic()
-            elif isinstance(event, status.Connected):
-                t0 = time.monotonic()
+        for event in map(status.parse, follower.new_lines()):
+            if event is not None and run.take(event):
                 progress('graph connected')
-                for name, value in niceness.items():
-                    if name in processes:
-                        _renice(processes[name].pid, value)
-            elif isinstance(event, status.Ended):
-                steps, stepped_in = event.step, event.seconds
-                ended = RunEnd(ExitStatus(event.status), event.step, event.step * scenario.dt, event.reason)
+                _yield_cores(processes, niceness)
         now = time.monotonic()
-        if t0 is not None and now - last_report > 1.0 and steps:
+        if run.connected is not None and now - last_report > 1.0 and run.steps:
             last_report = now
-            progress(f't = {steps * scenario.dt:6.2f} / {scenario.duration:g} s simulated, '
-                     f'real-time factor {steps * scenario.dt / (now - t0):.2f}')
-        # The plant's own measure once it has finished, the launcher's estimate until then.
-        stepping = stepped_in if stepped_in is not None else (now - t0 if t0 is not None else 0.0)
-        for name, process in processes.items():
-            code = process.poll()
-            # The recorder exits 0 once it holds the whole run, possibly before the plant has exited.
-            if code is None or name == plant or (name == RECORDER.name and code == 0) or name in released:
-                continue
+            progress(f't = {run.steps * scenario.dt:6.2f} / {scenario.duration:g} s simulated, '
+                     f'real-time factor {run.steps * scenario.dt / (now - run.connected):.2f}')
+        stepping = run.stepping(now)
+        exited = _exited(processes, plant, released)
+        if exited is not None:
+            name, code = exited
             return failed(f'{_what(name, layout[name])} exited with code {code} during the run:\n'
                           f'{_tail(logs / f"{name}.log")}')
-        if ended is not None and not released and processes[RECORDER.name].poll() == 0:
-            # The bag holds the whole run: the other processes stop while the plant's exits, not after.
-            released = set(processes) - {plant, RECORDER.name}
-            for name in released:
-                processes[name].send_signal(signal.SIGTERM)
+        if run.ended is not None and not released and processes[RECORDER.name].poll() == 0:
+            released = _release(processes, plant)
         if plant_code is not None:
             # A plant that published the run's end exits with its status's code.
-            if ended is None or plant_code != ended.status.exit_code:
+            if run.ended is None or plant_code != run.ended.status.exit_code:
                 return failed(f'{_what(plant, layout[plant])} exited with code {plant_code}:\n{_tail(plant_log)}')
             recorded = _wait_for_recorder(processes[RECORDER.name], logs)
-            return (ended, t0, stepping) if recorded is None else failed(recorded)
-        if now - last_change > stall_timeout_s:
-            return failed(f'no progress for {stall_timeout_s:g} s (stuck at step {steps}):\n{_tail(plant_log)}')
+            return (run.ended, run.connected, stepping) if recorded is None else failed(recorded)
+        if now - run.last_change > stall_timeout_s:
+            return failed(f'no progress for {stall_timeout_s:g} s (stuck at step {run.steps}):\n{_tail(plant_log)}')
+
+
+def _yield_cores(processes: dict[str, subprocess.Popen[bytes]], niceness: dict[str, int]) -> None:
+    """The processes named in `niceness` take that niceness."""
+    for name, value in niceness.items():
+        if name in processes:
+            _renice(processes[name].pid, value)
+
+
+def _release(processes: dict[str, subprocess.Popen[bytes]], plant: str) -> set[str]:
+    """Once the bag holds the whole run, every process but the plant and the recorder is asked to
+    stop, while the plant's exits, not after; their names."""
+    released = set(processes) - {plant, RECORDER.name}
+    for name in released:
+        processes[name].send_signal(signal.SIGTERM)
+    return released
+
+
+@dataclasses.dataclass
+class _Followed:
+    """What the plant's progress events (uam_sim.progress) have said of the run so far."""
+
+    dt: float
+    steps: int = 0                                              # the last step reported
+    last_change: float = dataclasses.field(default_factory=time.monotonic)   # when `steps` last changed
+    connected: float | None = None   # monotonic time the graph connected (None: not yet)
+    ended: RunEnd | None = None      # the simulation's end, once the plant has published it
+    stepped_in: float | None = None  # [s] the plant's own measure of its stepping, once it has finished
+
+    def take(self, event: status.Event) -> bool:
+        """Take one event in; whether it is the graph connecting."""
+        if isinstance(event, status.Progress):
+            self.steps = event.step
+            self.last_change = time.monotonic()
+        elif isinstance(event, status.Connected):
+            self.connected = time.monotonic()
+            return True
+        elif isinstance(event, status.Ended):
+            self.steps, self.stepped_in = event.step, event.seconds
+            self.ended = RunEnd(ExitStatus(event.status), event.step, event.step * self.dt, event.reason)
+        return False
+
+    def stepping(self, now: float) -> float:
+        """[s] stepping so far: the plant's own measure once it has finished, the launcher's estimate until then."""
+        if self.stepped_in is not None:
+            return self.stepped_in
+        return now - self.connected if self.connected is not None else 0.0
+
+
+def _exited(processes: dict[str, subprocess.Popen[bytes]], plant: str, released: set[str]) -> tuple[str, int] | None:
+    """The first process (name, exit code) that has exited during the run: not the plant, whose exit
+    ends the run, nor one asked to stop, nor the recorder exiting 0, which it does once it holds the
+    whole run, possibly before the plant has exited."""
+    for name, process in processes.items():
+        code = process.poll()
+        if code is None or name == plant or (name == RECORDER.name and code == 0) or name in released:
+            continue
+        return name, code
+    return None
 
 
 class _LogFollower:

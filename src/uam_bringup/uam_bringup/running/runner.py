@@ -81,8 +81,9 @@ class _Recorder:
         plan = self._plans.get(topic.name)
         if plan is None:
             table = self.rows[topic.name] = {'step': [], **{name: [] for name in topic.fields}}
+            sources_of = contract.sources_of(topic, *sources)
             plan = self._plans[topic.name] = tuple(
-                (i, name, table[name]) for name, i in zip(topic.fields, contract.sources_of(topic, *sources)))
+                (i, name, table[name]) for name, i in zip(topic.fields, sources_of, strict=True))
         self.rows[topic.name]['step'].append(step)
         for i, name, column in plan:
             column.append(getattr(sources[i], name))

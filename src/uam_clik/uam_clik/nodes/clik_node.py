@@ -81,7 +81,8 @@ class ClikNode(Node):
         self.inputs.add(topic, data)
         inputs = self.inputs.take()
         if inputs is not None:
-            measured, thrust = (topic_codec(source).decode(message) for source, message in zip(INPUTS, inputs))
+            measured, thrust = (topic_codec(source).decode(message)
+                                for source, message in zip(INPUTS, inputs, strict=True))
             self._compute(step, BaseState(measured['base_pose'], measured['base_twist']),
                           Thrust(thrust['u1'], thrust['u2']))
 

@@ -191,7 +191,7 @@ class PlantNode(Node):
             self.finished = True
             return
         thrust, joint = (topic_codec(topic).decode(message)
-                         for topic, message in zip(contract.PLANT_COMMANDS, commands))
+                         for topic, message in zip(contract.PLANT_COMMANDS, commands, strict=True))
         self.simulation.advance(Thrust(thrust['u1'], thrust['u2']), joint['ddq'])
         sample = self.simulation.sample()
         self._publish(sample)

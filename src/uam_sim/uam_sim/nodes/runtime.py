@@ -202,7 +202,7 @@ def run_nodes(mains: Sequence[NodeMain]) -> int:
             raise
         _destroy(nodes)
         return 0
-    ending = [(main.done, node) for main, node in zip(mains, nodes) if main.done]
+    ending = [(main.done, node) for main, node in zip(mains, nodes, strict=True) if main.done]
     try:
         interrupted = spin_until_shutdown(nodes, done=lambda: bool(ending) and all(done(node) for done, node in ending))
         if not interrupted:
@@ -210,7 +210,7 @@ def run_nodes(mains: Sequence[NodeMain]) -> int:
             for node in nodes:
                 for publisher in node.publishers:
                     publisher.wait_for_all_acked(Duration(seconds=max(0.0, deadline - time.monotonic())))
-        codes = [main.finish(node, interrupted) if main.finish else 0 for main, node in zip(mains, nodes)]
+        codes = [main.finish(node, interrupted) if main.finish else 0 for main, node in zip(mains, nodes, strict=True)]
         return next((code for code in codes if code), 0)
     except LockStepError as error:
         print(str(error), file=sys.stderr)

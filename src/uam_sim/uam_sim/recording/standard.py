@@ -105,7 +105,7 @@ class StandardMessages:
                                                         torque=self.vector((0.0, 0.0, 0.0)))
         messages = (joints, self._pose(stamp_ns, v.ee_position, rotation), self._pose(stamp_ns, v.reference, rotation),
                     self.types[contract.EE_WRENCH.msgtype](header=self.header(stamp_ns, WORLD), wrench=wrench))
-        return [(topic, self.serialize(message, topic)) for topic, message in zip(PER_STEP, messages)]
+        return [(topic, self.serialize(message, topic)) for topic, message in zip(PER_STEP, messages, strict=True)]
 
     def tf(self, stamp_ns: int, base_pose: Vector, q: Vector) -> bytes:
         """/tf with every transform of the URDF tree in one state."""
@@ -126,7 +126,7 @@ class StandardMessages:
         identity = types['geometry_msgs/msg/Pose'](position=types['geometry_msgs/msg/Point'](x=0.0, y=0.0, z=0.0),
                                                    orientation=self.quaternion((0.0, 0.0, 0.0, 1.0)))
         strips = []
-        for i, (name, points) in enumerate(zip(MARKER_COLORS, (path, trace))):
+        for i, (name, points) in enumerate(zip(MARKER_COLORS, (path, trace), strict=True)):
             strips.append(marker(
                 header=self.header(stamp_ns, WORLD), ns=name, id=i, type=marker.LINE_STRIP, action=marker.ADD,
                 pose=identity, scale=self.vector((MARKER_LINE, 0.0, 0.0)),

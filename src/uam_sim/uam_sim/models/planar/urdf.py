@@ -102,7 +102,7 @@ def urdf(params: UamParams, body: WindParams | None = None) -> str:
     _joint(robot, BASE_JOINTS[2], 'revolute', 'base_z_link', BASE_LINK, axis=AXIS)
     arm = params.arm
     parent, origin = BASE_LINK, (params.uav.joint_offset[0], 0.0, params.uav.joint_offset[1])
-    for i, (joint, link) in enumerate(zip(joint_names(arm.n)[3:], link_names(arm.n)[1:])):
+    for i, (joint, link) in enumerate(zip(joint_names(arm.n)[3:], link_names(arm.n)[1:], strict=True)):
         length = arm.lengths[i]
         # A cylinder along the link's x axis: rotated from z onto x by +90 degrees about y.
         rod = _visual('cylinder', (length / 2, 0.0, 0.0), (0.0, 1.5707963267948966, 0.0), radius=LINK_RADIUS,
