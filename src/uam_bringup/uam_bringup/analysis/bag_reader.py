@@ -231,7 +231,7 @@ _MESSAGE_START = struct.Struct('<HIQQ')    # channel id, sequence, log time, pub
 
 def _chunk_records(chunk: Chunk) -> Iterator[Any]:
     """The records of a chunk, its messages read here with one struct call each (mcap's reader
-    reads each of their fields by itself: 7 µs a message, most of reading a bag), any other
+    reads each of their fields by itself, most of reading a bag), any other
     record by mcap; a record that runs past its chunk raises McapError."""
     stream, size = get_chunk_data_stream(chunk)
     data = stream.read(size)

@@ -23,7 +23,7 @@ from uam_sim.models.planar.initial_condition import initial_condition
 Row = dict[str, Any]
 
 # The start posture depends on the plant and the initial section only, never on the seed: a
-# worker solves it once per scenario and point (the 3-DOF search takes ~0.4 s).
+# worker solves it once per scenario and point.
 _initial_condition = functools.lru_cache(maxsize=64)(initial_condition)
 
 

@@ -36,9 +36,8 @@ from uam_sim.termination import ExitStatus, RunEnd
 from uam_sim.topics import subscribers_parameter
 
 # The lock-step loop's nodes take turns, so one process runs them as fast as four, and their
-# messages to each other skip the inter-process transport: real-time factor 1.2-1.5 against
-# 1.0-1.1 (docs/architecture.md, "Processes"). The recorder and the observer keep processes of
-# their own, on the other core.
+# messages to each other skip the inter-process transport (docs/architecture.md, "Processes").
+# The recorder and the observer keep processes of their own, on the other core.
 CONTROL_LOOP = 'control_loop'   # the process of uam_sim.graph.LOOP
 CONTAINER = ('uam_bringup', 'container')
 STOP_TIMEOUT_S = 10.0

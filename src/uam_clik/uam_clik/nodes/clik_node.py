@@ -64,8 +64,7 @@ class ClikNode(Node):
         self.controller = make_clik(params, model, gravity, initial.q, self.dt)
         # A throwaway controller takes one step now, so its kernels are compiled (or loaded from
         # numba's cache) before the graph connects: a first compile, on a fresh checkout or after a
-        # kernel changed, takes 10-20 s on two cores, and the plant waits command_timeout_s (10 s)
-        # for step 0's command.
+        # kernel changed, outlasts the command_timeout_s the plant waits for step 0's command.
         make_clik(params, model, gravity, initial.q, self.dt).step(
             BaseState(np.array(initial.base_pose, dtype=float), np.zeros(3)), Thrust(initial.u1, initial.u2),
             self.trajectory(0.0))

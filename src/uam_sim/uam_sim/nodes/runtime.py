@@ -41,7 +41,7 @@ DESCRIPTION_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliabili
 # In the PyPI wheels a wait without a deadline busy-loops and ignores SIGTERM,
 # so the loop always waits with a finite timeout and rechecks rclpy.ok(). The
 # EventsExecutor dispatches without rebuilding a wait set per callback, which the
-# SingleThreadedExecutor does at ~0.4 ms a call (bench/round_trip.py, docs/architecture.md).
+# SingleThreadedExecutor does (bench/round_trip.py; docs/performance.md, "The graph").
 SPIN_TIMEOUT_S = 0.1
 # [s] steady time between looks at whether a node is done. A look waits its turn behind the
 # messages queued before it: what must end a spin at once raises in its callback instead.
@@ -138,8 +138,8 @@ def spin_until_shutdown(nodes: Sequence[Node], done: Callable[[], bool] = lambda
         if done() and not finished.done():
             finished.set_result(True)
 
-    # The executor dispatches in its own loop, not returning to Python after each event (that
-    # cost ~160 µs of CPU per step, docs/architecture.md "Executors and cost").
+    # The executor dispatches in its own loop, not returning to Python after each event (which
+    # costs CPU on every step: docs/performance.md, "The graph").
     timer = None
     try:
         timer = nodes[0].create_timer(DONE_POLL_S, look, clock=Clock(clock_type=ClockType.STEADY_TIME))

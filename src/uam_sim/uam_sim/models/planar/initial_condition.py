@@ -97,7 +97,7 @@ def solve_initial_condition(params: UamParams, start: Vector,
     conditioned. Raises InitialConditionError saying why when none is admissible.
     """
     # Imported here: every node imports this module, and one handed its posture by the launcher
-    # never solves, so it need not pay for scipy.optimize (0.3 s of start-up per process).
+    # never solves, so it need not pay for importing scipy.optimize at start-up.
     from scipy.optimize import least_squares
 
     start = np.asarray(start, float)
