@@ -20,12 +20,12 @@ import pytest
 import yaml
 from rosbags.rosbag2 import Reader
 
-from uam_bringup.domain_id import lock_path
-from uam_bringup.executables import find_executable
-from uam_bringup.launcher import CONTROL_LOOP, process_of, processes_of
-from uam_bringup.runner import run_scenario
-from uam_bringup.scoring.bag_reader import read_recording, read_topics
-from uam_bringup.scoring.metrics import ee_error
+from uam_bringup.analysis.bag_reader import read_recording, read_topics
+from uam_bringup.analysis.metrics import ee_error
+from uam_bringup.running.domain_id import lock_path
+from uam_bringup.running.executables import find_executable
+from uam_bringup.running.launcher import CONTROL_LOOP, process_of, processes_of
+from uam_bringup.running.runner import run_scenario
 
 ALL_TOPICS = {'/clock', '/uam/state', '/uam/disturbance', '/uam/measured', '/uam/thrust', '/uam/joint_command',
               '/uam/ee_reference', '/uam/clik_status', '/uam/run_info', '/uam/impulse', '/uam/impulse_applied',
@@ -286,7 +286,7 @@ def test_parallel_runs_do_not_cross_talk(tmp_path):
                               '--out', str(tmp_path / f'bag{seed}')], env=env, stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True) for seed in (5, 6)]
     outputs = [run.communicate(timeout=300) for run in runs]
-    for run, (out, err) in zip(runs, outputs):
+    for run, (out, err) in zip(runs, outputs, strict=True):
         assert run.returncode == 0, out + err
     domains = {line.split('ROS_DOMAIN_ID=')[1].split(',')[0] for out, _ in outputs for line in out.splitlines()
                if 'ROS_DOMAIN_ID=' in line}

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
-from uam_bringup.scoring.bag_reader import read_recording
+from uam_bringup.analysis.bag_reader import read_recording
 from uam_sim import topics as contract
 
 TESTS = Path(__file__).parents[1]

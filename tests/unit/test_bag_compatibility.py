@@ -7,10 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from uam_bringup.runner import run_scenario
-from uam_bringup.scoring.bag_reader import read_recording
-from uam_bringup.scoring.score import score_recording
-from uam_bringup.scoring.tables import score_table
+from uam_bringup.analysis.bag_reader import read_recording
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.analysis.tables import score_table
+from uam_bringup.running.runner import run_scenario
 from uam_sim import topics as contract
 
 FIXED_SIZE = Path(__file__).parents[1] / 'data' / 'bags' / 'fixed_size_messages'

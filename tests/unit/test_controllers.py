@@ -7,13 +7,13 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario
-from uam_bringup.scoring.score import score_recording
-from uam_clik.algorithms import ALGORITHMS, CONTROLLERS, make_clik
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.runner import run_scenario
+from uam_clik.algorithms import CONTROLLERS, make_clik
 from uam_clik.controller import ClikController, arm_threshold
 from uam_clik.momentum import known_wrench
-from uam_clik.params import ClikParams
+from uam_clik.params import ALGORITHMS, ClikParams
 from uam_clik.singularity import manipulability, robust_solve
 from uam_clik.trajectory import Reference
 from uam_sim.models.planar.snapshot import snapshot
@@ -237,11 +237,11 @@ def test_the_null_space_task_leaves_the_end_effector_alone(algorithm, task):
         assert np.linalg.norm(change) > 1e-6
         np.testing.assert_allclose(j_gen @ change, 0.0, atol=1e-9 * max(1.0, np.linalg.norm(change)))
         if algorithm == 'velocity':
-            def w(angles):
+            def w(angles, base_pose=base_pose):
                 j = kin.ee_jacobians(params, base_pose, angles)[1]
                 return np.sqrt(np.linalg.det(j @ j.T))
 
-            def offset(angles):
+            def offset(angles, base_pose=base_pose):
                 cogs, masses = kin.configuration(params, base_pose, angles).cogs, np.array(params.arm.masses)
                 return abs(masses @ (cogs[:, 0] - base_pose[0]) / masses.sum())
             step = 1e-4 * change / np.linalg.norm(change)

@@ -10,13 +10,14 @@ import numpy as np
 import pytest
 import yaml
 
-from uam_bringup.claims import Claim, holds, judge
-from uam_bringup.report import PAPER_SCENARIOS
-from uam_bringup.run_info import RunInfo
-from uam_bringup.runner import run_scenario
-from uam_bringup.scenario import load_scenario, scenario_from_mapping
-from uam_bringup.scoring.metrics import ErrorStats, ee_error, impulse_response
-from uam_bringup.scoring.score import score_recording
+from uam_bringup.analysis.judgement import holds, judge
+from uam_bringup.analysis.metrics import ErrorStats, ee_error, impulse_response
+from uam_bringup.analysis.report import PAPER_SCENARIOS
+from uam_bringup.analysis.score import score_recording
+from uam_bringup.configuration.claim import Claim
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import load_scenario, scenario_from_mapping
+from uam_bringup.running.runner import run_scenario
 from uam_sim.params import ParameterError, to_mapping
 
 from oracle.dynamics import mass_matrix
@@ -65,7 +66,7 @@ def _error_bound(record) -> float:
     if record.scenario.clik.algorithm == 'velocity':
         gain = max(np.linalg.norm(ee_jacobians(record.scenario.plant, pose, q)[0]
                                   @ np.linalg.inv(mass_matrix(record.scenario.plant, pose, q)[:3, :3]), 2)
-                   for pose, q in zip(state['base_pose'][::20], state['q'][::20]))
+                   for pose, q in zip(state['base_pose'][::20], state['q'][::20], strict=True))
         h_dot = np.diff(state['momentum'], axis=0) / dt
         return dt * (0.5 * np.linalg.norm(reference['velocity'], axis=1).max() + T * gain * _total_variation(h_dot))
     ee_acc = np.diff(state['ee_velocity'], axis=0) / dt

@@ -11,18 +11,19 @@ from typing import Any
 
 import numpy as np
 
+from uam_bringup.analysis.judgement import holds, judge, worst_error
+from uam_bringup.analysis.metrics import ee_error
+from uam_bringup.analysis.score import Score, score_recording
 from uam_bringup.campaign.spec import Bisection, PlannedRun, override
-from uam_bringup.claims import Claim, holds, judge, worst_error
-from uam_bringup.runner import RunRecord, run_scenario
-from uam_bringup.scenario import Scenario
-from uam_bringup.scoring.metrics import ee_error
-from uam_bringup.scoring.score import Score, score_recording
+from uam_bringup.configuration.claim import Claim
+from uam_bringup.configuration.scenario import Scenario
+from uam_bringup.running.runner import RunRecord, run_scenario
 from uam_sim.models.registry import initial_condition
 
 Row = dict[str, Any]
 
 # The start posture depends on the plant and the initial section only, never on the seed: a
-# worker solves it once per scenario and point (the 3-DOF search takes ~0.4 s).
+# worker solves it once per scenario and point.
 _initial_condition = functools.lru_cache(maxsize=64)(initial_condition)
 
 

@@ -9,13 +9,15 @@ measurement and the thrust command stamped k dt have both arrived, in step order
 from __future__ import annotations
 
 import sys
+from typing import Any
 
 import numpy as np
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 
-from uam_clik.algorithms import ALGORITHMS, make_clik
-from uam_clik.params import ClikParams
+from uam_clik.algorithms import make_clik
+from uam_clik.params import ALGORITHMS, ClikParams
 from uam_clik.trajectory import Trajectory, TrajectoryParams
 from uam_sim import topics as contract
 from uam_sim.graph import CLIK
@@ -48,8 +50,8 @@ class ClikNode(Node):
         self.dt_ns = dt_nanoseconds(self.dt)
         # The publishers before the slow set-up (the model, the compiled kernels): discovery runs meanwhile.
         self.inputs = StepInputs(self.get_name(), INPUTS, self.dt_ns)
-        self.publishers_ = {topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS)
-                            for topic in OUTPUTS}
+        self.publishers_: dict[contract.Topic, Publisher[Any]] = {
+            topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS) for topic in OUTPUTS}
         subscribe_when_matched(self, self.publishers_, declare_subscriber_counts(self, OUTPUTS), INPUTS,
                                self._subscribe)
         plant, start, initial = read_initial(self)
@@ -61,8 +63,7 @@ class ClikNode(Node):
         self.controller = make_clik(params, model, gravity, initial.q, self.dt)
         # A throwaway controller takes one step now, so its kernels are compiled (or loaded from
         # numba's cache) before the graph connects: a first compile, on a fresh checkout or after a
-        # kernel changed, takes 10-20 s on two cores, and the plant waits command_timeout_s (10 s)
-        # for step 0's command.
+        # kernel changed, outlasts the command_timeout_s the plant waits for step 0's command.
         make_clik(params, model, gravity, initial.q, self.dt).step(
             BaseState(np.array(initial.base_pose, dtype=float), np.zeros(len(self.controller.dimensions.base_twist))),
             initial.actuation,
@@ -79,7 +80,8 @@ class ClikNode(Node):
         self.inputs.add(topic, data)
         inputs = self.inputs.take()
         if inputs is not None:
-            measured, thrust = (topic_codec(source).decode(message) for source, message in zip(INPUTS, inputs))
+            measured, thrust = (topic_codec(source).decode(message)
+                                for source, message in zip(INPUTS, inputs, strict=True))
             self._compute(step, BaseState(measured['base_pose'], measured['base_twist']),
                           thrust['actuation'])
 

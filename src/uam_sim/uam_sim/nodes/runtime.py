@@ -41,7 +41,7 @@ DESCRIPTION_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliabili
 # In the PyPI wheels a wait without a deadline busy-loops and ignores SIGTERM,
 # so the loop always waits with a finite timeout and rechecks rclpy.ok(). The
 # EventsExecutor dispatches without rebuilding a wait set per callback, which the
-# SingleThreadedExecutor does at ~0.4 ms a call (bench/round_trip.py, docs/architecture.md).
+# SingleThreadedExecutor does (bench/round_trip.py; docs/performance.md, "The graph").
 SPIN_TIMEOUT_S = 0.1
 # [s] steady time between looks at whether a node is done. A look waits its turn behind the
 # messages queued before it: what must end a spin at once raises in its callback instead.
@@ -138,8 +138,8 @@ def spin_until_shutdown(nodes: Sequence[Node], done: Callable[[], bool] = lambda
         if done() and not finished.done():
             finished.set_result(True)
 
-    # The executor dispatches in its own loop, not returning to Python after each event (that
-    # cost ~160 µs of CPU per step, docs/architecture.md "Executors and cost").
+    # The executor dispatches in its own loop, not returning to Python after each event (which
+    # costs CPU on every step: docs/performance.md, "The graph").
     timer = None
     try:
         timer = nodes[0].create_timer(DONE_POLL_S, look, clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -202,7 +202,7 @@ def run_nodes(mains: Sequence[NodeMain]) -> int:
             raise
         _destroy(nodes)
         return 0
-    ending = [(main.done, node) for main, node in zip(mains, nodes) if main.done]
+    ending = [(main.done, node) for main, node in zip(mains, nodes, strict=True) if main.done]
     try:
         interrupted = spin_until_shutdown(nodes, done=lambda: bool(ending) and all(done(node) for done, node in ending))
         if not interrupted:
@@ -210,7 +210,7 @@ def run_nodes(mains: Sequence[NodeMain]) -> int:
             for node in nodes:
                 for publisher in node.publishers:
                     publisher.wait_for_all_acked(Duration(seconds=max(0.0, deadline - time.monotonic())))
-        codes = [main.finish(node, interrupted) if main.finish else 0 for main, node in zip(mains, nodes)]
+        codes = [main.finish(node, interrupted) if main.finish else 0 for main, node in zip(mains, nodes, strict=True)]
         return next((code for code in codes if code), 0)
     except LockStepError as error:
         print(str(error), file=sys.stderr)

@@ -8,9 +8,11 @@ step ends the node (nodes/step_inputs.py): it would shift every later draw.
 from __future__ import annotations
 
 import sys
+from typing import Any
 
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
+from rclpy.publisher import Publisher
 
 from uam_sim import topics as contract
 from uam_sim.graph import SENSOR
@@ -36,7 +38,8 @@ class SensorNode(Node):
         model = make_model(read_section(self, UamParams, 'plant'))
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value,
                                  model.dimensions)
-        self.publisher = self.create_publisher(message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
+        self.publisher: Publisher[Any] = self.create_publisher(
+            message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.MEASURED: self.publisher},
                                declare_subscriber_counts(self, (contract.MEASURED,)), (contract.STATE,),
                                self._subscribe)

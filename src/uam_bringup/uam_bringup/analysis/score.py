@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from uam_bringup.scoring.bag_reader import Recording
-from uam_bringup.scoring.metrics import (
+from uam_bringup.analysis.bag_reader import Recording
+from uam_bringup.analysis.metrics import (
     SETTLING_BAND,
     THRESHOLD,
     ErrorStats,
@@ -113,7 +113,7 @@ def singular_events(t: np.ndarray, singular: np.ndarray) -> list[dict[str, Any]]
     events = []
     flags = np.asarray(singular, dtype=bool)
     changes = np.nonzero(np.diff(np.concatenate([[False], flags, [False]]).astype(int)))[0]
-    for start, end in zip(changes[::2], changes[1::2]):
+    for start, end in zip(changes[::2], changes[1::2], strict=True):
         events.append({'time': float(t[start]), 'event': 'singular', 'steps': int(end - start)})
     return events
 

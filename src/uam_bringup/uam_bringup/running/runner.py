@@ -22,10 +22,10 @@ from typing import Any
 
 import numpy as np
 
-from uam_bringup.run_info import RunInfo
-from uam_bringup.scenario import Scenario
-from uam_bringup.scoring.bag_reader import Recording
-from uam_bringup.scoring.metrics import Topics
+from uam_bringup.analysis.bag_reader import Recording
+from uam_bringup.analysis.metrics import Topics
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import Scenario
 from uam_clik.algorithms import make_clik
 from uam_clik.controller import arm_threshold
 from uam_clik.trajectory import Trajectory
@@ -65,7 +65,7 @@ class RunRecord:
     verdict: Verdict
 
     def recording(self) -> Recording:
-        """This run as a Recording, scored like a bag (uam_bringup.scoring.score)."""
+        """This run as a Recording, scored like a bag (uam_bringup.analysis.score)."""
         return Recording(Path(self.scenario.name), self.topics, RunInfo(self.scenario), None)
 
 
@@ -81,8 +81,9 @@ class _Recorder:
         plan = self._plans.get(topic.name)
         if plan is None:
             table = self.rows[topic.name] = {'step': [], **{name: [] for name in topic.fields}}
+            sources_of = contract.sources_of(topic, *sources)
             plan = self._plans[topic.name] = tuple(
-                (i, name, table[name]) for name, i in zip(topic.fields, contract.sources_of(topic, *sources)))
+                (i, name, table[name]) for name, i in zip(topic.fields, sources_of, strict=True))
         self.rows[topic.name]['step'].append(step)
         for i, name, column in plan:
             column.append(getattr(sources[i], name))

@@ -20,7 +20,7 @@ from typing import Any
 
 import yaml
 
-from uam_bringup.scenario import Scenario, scenario_from_mapping
+from uam_bringup.configuration.scenario import Scenario, scenario_from_mapping
 from uam_sim.models.registry import make_model
 from uam_sim.params import ParameterError, to_mapping
 

@@ -1,1 +1,0 @@
-"""Scoring runs: metrics over recorded topics (no ROS needed)."""
