@@ -22,10 +22,9 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     import pandas as pd
 
-    from uam_bringup.analysis.bag_reader import Recording
-    from uam_bringup.analysis.metrics import Topics
     from uam_bringup.analysis.score import Score
     from uam_bringup.configuration.scenario import Scenario
+    from uam_bringup.record import Recording, Topics
 
 
 class RunFailed(RuntimeError):

@@ -22,11 +22,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib import ticker  # noqa: E402
 
-from uam_bringup.analysis.bag_reader import Recording  # noqa: E402
 from uam_bringup.analysis.metrics import ee_error, ee_error_components  # noqa: E402
 from uam_bringup.analysis.score import Score  # noqa: E402
 from uam_bringup.analysis.tables import bag_labels  # noqa: E402
 from uam_bringup.configuration.claim import Claim  # noqa: E402
+from uam_bringup.record import Recording  # noqa: E402
 from uam_sim.models.planar.newton_euler import positions  # noqa: E402
 from uam_sim.params import UamParams  # noqa: E402
 from uam_sim.topics import DISTURBANCE, EE_REFERENCE, STATE, THRUST  # noqa: E402

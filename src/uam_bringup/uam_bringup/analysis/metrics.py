@@ -13,9 +13,8 @@ import dataclasses
 
 import numpy as np
 
+from uam_bringup.record import Topics
 from uam_sim.topics import EE_REFERENCE, STATE
-
-Topics = dict[str, dict[str, np.ndarray]]
 
 THRESHOLD = 0.005      # [m] "below 5 mm" (Sec 5.1.1)
 SETTLING_BAND = 1e-4   # [m] "under 0.1 mm" (Sec 5.1.2)

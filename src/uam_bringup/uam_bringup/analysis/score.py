@@ -12,7 +12,6 @@ from typing import Any
 
 import numpy as np
 
-from uam_bringup.analysis.bag_reader import Recording
 from uam_bringup.analysis.metrics import (
     SETTLING_BAND,
     THRESHOLD,
@@ -22,6 +21,7 @@ from uam_bringup.analysis.metrics import (
     ee_error,
     impulse_response,
 )
+from uam_bringup.record import Recording
 from uam_sim.models.servo import LIMIT_BITS, saturation_steps
 from uam_sim.topics import CLIK_STATUS, STATE, THRUST
 

@@ -11,9 +11,9 @@ from typing import TYPE_CHECKING
 from uam_bringup.configuration.paths import logs_of, repository_root, scenario_path
 
 if TYPE_CHECKING:
-    from uam_bringup.analysis.bag_reader import Recording
     from uam_bringup.analysis.score import Score
     from uam_bringup.configuration.scenario import Scenario
+    from uam_bringup.record import Recording
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

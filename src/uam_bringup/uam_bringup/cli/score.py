@@ -12,8 +12,8 @@ from uam_bringup.cli.output import write
 from uam_sim.params import check_number
 
 if TYPE_CHECKING:
-    from uam_bringup.analysis.bag_reader import Recording
     from uam_bringup.analysis.score import Score
+    from uam_bringup.record import Recording
 
 DAMAGED = 3   # exit code of `uam score` when a bag was scored but is partial or corrupt (docs/scoring.md)
 

@@ -18,7 +18,7 @@ import numpy as np  # noqa: E402
 from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter  # noqa: E402
 from matplotlib.artist import Artist  # noqa: E402
 
-from uam_bringup.analysis.bag_reader import Recording  # noqa: E402
+from uam_bringup.record import Recording  # noqa: E402
 from uam_sim.models.planar.newton_euler import positions  # noqa: E402
 from uam_sim.params import ParameterError  # noqa: E402
 from uam_sim.topics import DISTURBANCE, EE_REFERENCE, STATE  # noqa: E402

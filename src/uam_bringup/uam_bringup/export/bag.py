@@ -9,8 +9,8 @@ from typing import Any
 
 import numpy as np
 
-from uam_bringup.analysis.metrics import Topics
 from uam_bringup.configuration.run_info import METADATA_KEY, RunInfo
+from uam_bringup.record import Topics
 from uam_sim import topics as contract
 from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
 

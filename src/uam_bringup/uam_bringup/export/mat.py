@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from uam_bringup.analysis.bag_reader import Recording
+from uam_bringup.record import Recording
 from uam_sim.params import ParameterError
 
 

@@ -16,8 +16,9 @@ import numpy as np
 from rosbags.rosbag2 import Reader
 from rosbags.typesys.store import Typestore
 
-from uam_bringup.analysis.bag_reader import Recording, read_recording
+from uam_bringup.analysis.bag_reader import read_recording
 from uam_bringup.configuration.run_info import METADATA_KEY
+from uam_bringup.record import Recording
 from uam_bringup.running.progress_bar import ProgressBar
 from uam_sim import topics as contract
 from uam_sim.models.planar.urdf import urdf

@@ -22,10 +22,9 @@ from typing import Any
 
 import numpy as np
 
-from uam_bringup.analysis.bag_reader import Recording
-from uam_bringup.analysis.metrics import Topics
 from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.configuration.scenario import Scenario
+from uam_bringup.record import Recording, Topics
 from uam_clik.algorithms import make_clik
 from uam_clik.controller import arm_threshold
 from uam_clik.trajectory import Trajectory
