@@ -11,6 +11,7 @@ import time
 
 import pytest
 
+from uam_bringup.analysis.bag_reader import read_recording
 from uam_bringup.running.executables import executable_dir, find_executable, list_executables
 from uam_sim.graph import NODES as GRAPH_NODES
 
@@ -121,3 +122,23 @@ def test_a_container_names_the_nodes_it_can_run(ros_env, names):
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
     assert f'name each node once, from: {", ".join(GRAPH_NODES)}' in result.stderr
+
+
+def test_the_readme_recipe_ends_every_node_by_itself(start_node, tmp_path):
+    # The README's `ros2 run` recipe, a process per node: once the plant has published the state
+    # that ends the run, each node answers it and exits 0 (nodes/run_end.py), as the plant and the
+    # recorder do; none is left running.
+    steps, bag = 150, tmp_path / 'manual'
+    started = [start_node('uam_sim', 'recorder', '-p', 'use_sim_time:=true', '-p', f'bag_path:={bag}',
+                          '-p', f'steps:={steps}'),
+               start_node('uam_sim', 'sensor', '-p', 'use_sim_time:=true', '-p', 'noise_seed:=7'),
+               start_node('uam_sim', 'pid_hover', '-p', 'use_sim_time:=true'),
+               start_node('uam_clik', 'clik', '-p', 'use_sim_time:=true', '-p', 'clik.algorithm:=acceleration'),
+               start_node('uam_sim', 'plant', '-p', 'use_sim_time:=true', '-p', f'steps:={steps}')]
+    for process in started:
+        _, err = process.communicate(timeout=120)
+        assert process.returncode == 0, (process.args, err[-2000:])
+        assert 'Traceback' not in err, err
+    recording = read_recording(bag)
+    assert recording.partial is None and len(recording.topics['uam/state']['step']) == steps + 1
+    assert recording.end is not None and recording.end.step == steps

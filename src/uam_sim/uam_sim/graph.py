@@ -24,17 +24,20 @@ class NodeSpec:
     sections: tuple[str, ...]         # the scenario sections it declares as parameters (`plant.*`, ...)
     inputs: tuple[Topic, ...] = ()    # the stepped topics it subscribes
     outputs: tuple[Topic, ...] = ()   # the stepped topics it publishes
+    # It exits 0 by itself once the run is over: the recorder once it holds the whole run, a node of
+    # the loop once it has answered the state that ends it (topics.RUN_END); the plant's exit ends it.
+    ends_itself: bool = False
 
 
 RECORDER = NodeSpec('recorder', 'uam_sim', 'uam_sim.nodes.recorder_node', (),
-                    inputs=(*topics.LOCK_STEPPED, *topics.STANDARD_STEPPED))
+                    inputs=(*topics.LOCK_STEPPED, *topics.STANDARD_STEPPED), ends_itself=True)
 SENSOR = NodeSpec('sensor', 'uam_sim', 'uam_sim.nodes.sensor_node', ('plant', 'noise'), inputs=(topics.STATE,),
-                  outputs=(topics.MEASURED,))
+                  outputs=(topics.MEASURED,), ends_itself=True)
 PID_HOVER = NodeSpec('pid_hover', 'uam_sim', 'uam_sim.nodes.pid_hover_node', ('plant', 'initial', 'pid'),
-                     inputs=(topics.STATE,), outputs=(topics.THRUST,))
+                     inputs=(topics.STATE,), outputs=(topics.THRUST,), ends_itself=True)
 CLIK = NodeSpec('clik', 'uam_clik', 'uam_clik.nodes.clik_node',
                 ('plant', 'initial', 'model_error', 'clik', 'trajectory'), inputs=(topics.MEASURED, topics.THRUST),
-                outputs=(topics.JOINT_COMMAND, topics.EE_REFERENCE, topics.CLIK_STATUS))
+                outputs=(topics.JOINT_COMMAND, topics.EE_REFERENCE, topics.CLIK_STATUS), ends_itself=True)
 PLANT = NodeSpec('plant', 'uam_sim', 'uam_sim.nodes.plant_node', ('plant', 'initial', 'wind', 'impulses'),
                  inputs=topics.PLANT_COMMANDS, outputs=(topics.STATE, topics.CLOCK, topics.DISTURBANCE))
 # Watches the lock-step without taking part in it (`uam run --standard`): it publishes the standard

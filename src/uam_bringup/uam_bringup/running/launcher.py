@@ -279,7 +279,7 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
             progress(f't = {run.steps * scenario.dt:6.2f} / {scenario.duration:g} s simulated, '
                      f'real-time factor {run.steps * scenario.dt / (now - run.connected):.2f}')
         stepping = run.stepping(now)
-        exited = _exited(processes, plant, released)
+        exited = _exited(processes, layout, plant, released)
         if exited is not None:
             name, code = exited
             return failed(f'{_what(name, layout[name])} exited with code {code} during the run:\n'
@@ -343,13 +343,15 @@ class _Followed:
         return now - self.connected if self.connected is not None else 0.0
 
 
-def _exited(processes: dict[str, subprocess.Popen[bytes]], plant: str, released: set[str]) -> tuple[str, int] | None:
+def _exited(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, tuple[str, ...]], plant: str,
+            released: set[str]) -> tuple[str, int] | None:
     """The first process (name, exit code) that has exited during the run: not the plant, whose exit
-    ends the run, nor one asked to stop, nor the recorder exiting 0, which it does once it holds the
-    whole run, possibly before the plant has exited."""
+    ends the run, nor one asked to stop, nor one whose nodes all end themselves exiting 0, which they
+    do once the run is over (uam_sim.graph.NodeSpec.ends_itself), possibly before the plant has exited."""
     for name, process in processes.items():
         code = process.poll()
-        if code is None or name == plant or (name == RECORDER.name and code == 0) or name in released:
+        ends_itself = all(NODES[node].ends_itself for node in layout[name])
+        if code is None or name == plant or (ends_itself and code == 0) or name in released:
             continue
         return name, code
     return None

@@ -246,7 +246,7 @@ def _finish(node: PlantNode, interrupted: bool) -> int:
     return 0
 
 
-MAIN = NodeMain(PLANT.name, PlantNode, done=PlantNode.poll, finish=_finish)
+MAIN = NodeMain(PLANT.name, PlantNode, done=PlantNode.poll, finish=_finish, ends_process=True)
 
 
 def main() -> int:

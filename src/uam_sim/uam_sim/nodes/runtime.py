@@ -165,18 +165,21 @@ def spin_until_shutdown(nodes: Sequence[Node], done: Callable[[], bool] = lambda
 @dataclasses.dataclass(frozen=True)
 class NodeMain:
     """How a process runs one of the graph's nodes: its name, how it is built, when it is done
-    (None: it runs until it is stopped) and the exit code it ends with (None: 0)."""
+    (None: it runs until it is stopped), whether its being done ends its process whatever the
+    others' state (the plant's: its end, or its failure, ends the run) and the exit code it ends
+    with (None: 0)."""
 
     name: str
     make: Callable[[], Node]
     done: Callable[[Any], bool] | None = None
     finish: Callable[[Any, bool], int] | None = None
+    ends_process: bool = False
 
 
 def run_nodes(mains: Sequence[NodeMain]) -> int:
     """main() of a process of one or several nodes: build them in order, spin them in one executor
-    until every node that can be done is (none can: until a shutdown signal), then each `finish`
-    gives an exit code, the first that is not 0 is the process's.
+    until every node that can be done is, or one whose end ends the process is (none can: until a
+    shutdown signal), then each `finish` gives an exit code, the first that is not 0 is the process's.
 
     A process that ended by itself first waits until its messages are acknowledged (at most
     ACKED_TIMEOUT_S), so that the recorder in another process has them all. A bad parameter
@@ -202,9 +205,14 @@ def run_nodes(mains: Sequence[NodeMain]) -> int:
             raise
         _destroy(nodes)
         return 0
-    ending = [(main.done, node) for main, node in zip(mains, nodes, strict=True) if main.done]
+    ending = [(main.done, node, main.ends_process) for main, node in zip(mains, nodes, strict=True) if main.done]
+
+    def over() -> bool:
+        ended = [done(node) for done, node, _ in ending]
+        return bool(ended) and (all(ended) or any(end for end, (_, _, decides) in zip(ended, ending, strict=True)
+                                                  if decides))
     try:
-        interrupted = spin_until_shutdown(nodes, done=lambda: bool(ending) and all(done(node) for done, node in ending))
+        interrupted = spin_until_shutdown(nodes, done=over)
         if not interrupted:
             deadline = time.monotonic() + ACKED_TIMEOUT_S
             for node in nodes:
