@@ -428,6 +428,7 @@ node = Node('experimenter')
 publisher = node.create_publisher(ImpulseRequest, 'uam/impulse', GRAPH_QOS)
 while publisher.get_subscription_count() < 2:   # the plant and the recorder
     time.sleep(0.01)
+publisher.publish(ImpulseRequest(start=0.0, duration=1e-9, peak=1e4, profile='rectangular'))   # refused
 publisher.publish(ImpulseRequest(start=0.0, duration=0.2, peak=12.0, direction=3.14159, profile='triangular'))
 publisher.wait_for_all_acked(rclpy.duration.Duration(seconds=5.0))
 '''
@@ -439,6 +440,9 @@ def test_a_live_impulse_is_recorded_and_replayed_bit_for_bit(tmp_path):
     subprocess.run([sys.executable, '-c', IMPULSE], env=env, check=True, timeout=60)
     out, err = run.communicate(timeout=300)
     assert run.returncode == 0, out + err
+    # The refused request is said on the console of `uam run`, with the reason and the step.
+    assert re.search(r'uam run: uam/impulse refused: impulse\.duration: 1e-09 s is shorter than one step; '
+                     r'allowed \[0\.001, inf\) \(dt = 0\.001 s\); at step \d+', err), err
     recording = read_recording(bag)
     applied = recording.topics['uam/impulse_applied']
     assert len(applied['step']) == 1 and applied['peak'][0] == 12.0

@@ -14,9 +14,10 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.serialization import serialize_message
 
 from uam_interfaces.msg import ImpulseRequest, JointCommand, ThrustCommand
+from uam_sim import progress
 from uam_sim.models.planar.urdf import urdf
 from uam_sim.nodes.messages import message_class
-from uam_sim.nodes.plant_node import PlantNode
+from uam_sim.nodes.plant_node import MAX_PENDING_IMPULSES, PlantNode
 from uam_sim.nodes.runtime import DESCRIPTION_QOS
 from uam_sim.params import WindParams
 from uam_sim.topics import JOINT_COMMAND, ROBOT_DESCRIPTION, THRUST
@@ -54,6 +55,27 @@ def test_injected_impulse_acts_from_the_next_step(plant):
     plant._on_command(JOINT_COMMAND, serialize_message(hold))
     assert plant.simulation.step == 1
     np.testing.assert_allclose(plant.simulation.sample().disturbance.ee_force, [-10.0, 0.0], atol=1e-12)
+
+
+def test_a_live_impulse_shorter_than_a_step_is_refused_on_the_console(plant, capsys):
+    # Before: 10 kN for 1e-9 s acted over the whole step (10 N s instead of 1e-5 N s), nothing said.
+    plant.start()
+    plant._on_impulse(ImpulseRequest(start=0.0, duration=1e-9, peak=1e4, profile='rectangular'))
+    assert plant.simulation.impulses == ()
+    out, err = capsys.readouterr()
+    reason = ('uam/impulse refused: impulse.duration: 1e-09 s is shorter than one step; allowed [0.001, inf) '
+              '(dt = 0.001 s)')
+    assert progress.parse(out.splitlines()[-1]) == progress.Refused(0, reason)   # the launcher repeats it
+    assert f'plant: {reason}; at step 0' in err
+
+
+def test_live_impulses_past_the_bound_are_refused(plant, capsys):
+    # Before: any number was taken (a flood of 2,000 slowed every later step 2.5x).
+    plant.start()
+    for _ in range(MAX_PENDING_IMPULSES + 1):
+        plant._on_impulse(ImpulseRequest(start=0.0, duration=0.002, peak=1.0))
+    assert len(plant.simulation.impulses) == MAX_PENDING_IMPULSES
+    assert f'{MAX_PENDING_IMPULSES} impulses are acting or due already' in capsys.readouterr().err
 
 
 def test_watchdog_names_the_missing_topic(plant):

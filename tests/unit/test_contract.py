@@ -49,7 +49,8 @@ def test_values_take_each_field_from_the_first_source_that_has_it():
 
 @pytest.mark.parametrize('event', [progress.Connected(), progress.Progress(250, 8000),
                                    progress.Ended('completed', 8000, 3.456789012, '8000 steps simulated'),
-                                   progress.Ended('diverged', 938, 0.5, 'base beyond 100 m')])
+                                   progress.Ended('diverged', 938, 0.5, 'base beyond 100 m'),
+                                   progress.Refused(12, 'uam/impulse refused: impulse.peak: 2e+04 is outside')])
 def test_status_lines_round_trip(event):
     line = progress.format_event(event)
     assert line.startswith(progress.PREFIX + ' ')

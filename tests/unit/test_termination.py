@@ -15,6 +15,7 @@ from uam_bringup.cli.main import main
 from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.running.runner import run_scenario
 from uam_sim import topics as contract
+from uam_sim.disturbances.impulse import Impulse
 from uam_sim.models.registry import initial_condition
 from uam_sim.simulation import PlantSimulation
 from uam_sim.termination import DIVERGENCE_LIMIT, ExitStatus, end_of_step
@@ -51,11 +52,24 @@ def test_exit_codes_tell_the_statuses_apart():
     assert all(status.failed == (status.exit_code != 0) for status in ExitStatus)
 
 
-def _simulation(steps: int) -> PlantSimulation:
+def _simulation(steps: int, impulses: tuple[Impulse, ...] = ()) -> PlantSimulation:
     scenario = load_scenario(SCENARIOS / 'fig12_acc.yaml')
     initial = initial_condition(scenario.plant, scenario.initial)
-    return PlantSimulation(scenario.plant, scenario.wind, 1, (), (initial.base_pose, initial.q),
+    return PlantSimulation(scenario.plant, scenario.wind, 1, impulses, (initial.base_pose, initial.q),
                            initial.actuation, scenario.dt, steps)
+
+
+def test_finished_impulses_are_retired_from_the_simulation():
+    # Before: every impulse of the run stayed in the list and cost every later step.
+    short, long = (Impulse(start=0.0, duration=0.002, peak=1.0, profile='rectangular'),
+                   Impulse(start=0.0, duration=0.01, peak=2.0, profile='rectangular'))
+    simulation = _simulation(10, (short, long))
+    forces = []
+    for _ in range(3):
+        forces.append(simulation.sample().disturbance.ee_force[0])
+        simulation.advance(np.array(HOVER[:2]), np.zeros(2))
+    assert simulation.impulses == (long,)
+    assert forces == [-3.0, -3.0, -2.0] and simulation.sample().disturbance.ee_force[0] == -2.0
 
 
 def test_the_simulation_ends_at_its_last_step_and_takes_no_step_after():

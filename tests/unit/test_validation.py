@@ -37,6 +37,9 @@ def refused(capsys, *args: str) -> str:
     ('initial.ee_start=[2.0, 0.0]', 'start point [2.0, 0.0] is out of reach'),
     ('trajectory.t_path=200', 'more than the 10000000 a run may have'),
     ('impulses=[{start: 9.0}]', 'impulses[0].start: 9 s is not before the end of the run (8 s)'),
+    # Before: 10 kN for 1e-9 s acted for the whole step (10 N s instead of 1e-5 N s).
+    ('impulses=[{start: 7.0, duration: 1e-9, peak: 1e4, profile: rectangular}]',
+     'impulses[0].duration: 1e-09 s is shorter than one step; allowed [0.001, inf) (dt = 0.001 s)'),
     ('name=../../../x', "name: '../../../x' must be letters, digits"),
     ('dt=1e-9', 'dt: 1e-09 is outside the allowed range [1e-06, 0.1]'),
     ('impulses.0.peak=3', 'impulses: expected a list of impulses'),

@@ -31,6 +31,7 @@ from uam_sim.models.planar.frames import FrameTrack, frame_tracks
 from uam_sim.models.planar.newton_euler import positions
 from uam_sim.models.planar.urdf import WORLD, joint_names, link_names, urdf
 from uam_sim.params import ParameterError
+from uam_sim.recording.live import impulse_request
 
 from model_states import params_for, random_state
 
@@ -157,3 +158,17 @@ def test_the_shipped_foxglove_layout_is_the_generated_one():
     text = json.loads(shipped)
     found = re.findall(r'"(/[a-z_/]+)(?:\.[a-z_\[\]0-9.]+)?"', json.dumps(text))
     assert found and set(found) <= known, set(found) - known
+
+
+@pytest.mark.parametrize('data, message', [
+    (b'{"start": 1.0, "peak": true}', 'impulse.peak: expected a number, got True'),   # before: 1.0 N
+    (b'{"start": 1.0, "peek": 12}', "unknown field 'peek'; allowed: start, duration"),   # before: ignored
+    (b'{"profile": 3}', 'impulse.profile: expected text, got 3'),
+    (b'[1, 2]', 'expected a JSON object'),
+    (b'\xff', 'not JSON'),
+])
+def test_a_live_impulse_request_of_the_wrong_shape_is_refused_naming_the_field(data, message):
+    with pytest.raises(ParameterError, match=re.escape(message)):
+        impulse_request(data)
+    assert impulse_request(b'{"start": 1, "peak": 12, "profile": "half_sine"}') == {
+        'start': 1.0, 'peak': 12.0, 'profile': 'half_sine'}

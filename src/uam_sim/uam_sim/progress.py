@@ -43,8 +43,20 @@ class Ended:
     event: ClassVar[str] = 'ended'
 
 
-Event = Union[Connected, Progress, Ended]
-EVENTS: dict[str, type[Event]] = {cls.event: cls for cls in (Connected, Progress, Ended)}
+@dataclasses.dataclass(frozen=True)
+class Refused:
+    """A live request (an impulse on uam/impulse) refused at step `step`, and why."""
+
+    step: int
+    reason: str
+    event: ClassVar[str] = 'refused'
+
+    def line(self) -> str:
+        return f'{self.reason}; at step {self.step}'
+
+
+Event = Union[Connected, Progress, Ended, Refused]
+EVENTS: dict[str, type[Event]] = {cls.event: cls for cls in (Connected, Progress, Ended, Refused)}
 
 
 def format_event(event: Event) -> str:

@@ -73,6 +73,9 @@ class PlantSimulation:
         return self.step * self.dt
 
     def _disturbance_at(self, t: float) -> DisturbanceSample:
+        # Finished impulses retired (time only advances): a step costs what the impulses acting
+        # then cost, not every impulse of the run. A retired one added exactly 0 to the force.
+        self.impulses = tuple(impulse for impulse in self.impulses if not impulse.finished(t))
         velocity = self.wind.velocity(t)
         return DisturbanceSample(velocity, self.wind.force(velocity), ee_force(self.impulses, t))
 

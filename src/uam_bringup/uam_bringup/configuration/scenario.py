@@ -29,7 +29,7 @@ from uam_bringup.configuration.claim import Claim
 from uam_clik.params import ClikParams
 from uam_clik.trajectory import TrajectoryParams
 from uam_sim.control.pid_hover import PidGains
-from uam_sim.disturbances.impulse import Impulse, impulses_from_list
+from uam_sim.disturbances.impulse import Impulse, check_duration, impulses_from_list
 from uam_sim.disturbances.registry import check_wind
 from uam_sim.models.registry import check_model
 from uam_sim.models.start import InitialParams
@@ -115,6 +115,7 @@ class Scenario:
             if impulse.start >= self.duration:
                 raise ParameterError(f'impulses[{i}].start: {impulse.start:g} s is not before the end of the run '
                                      f'({self.duration:g} s); allowed [0, {self.duration:g})')
+            check_duration(f'impulses[{i}]', impulse, self.dt)
 
     @property
     def duration(self) -> float:

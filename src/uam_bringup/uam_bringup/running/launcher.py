@@ -17,6 +17,7 @@ import dataclasses
 import os
 import signal
 import subprocess
+import sys
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
@@ -270,6 +271,8 @@ def _supervise(processes: dict[str, subprocess.Popen[bytes]], layout: dict[str, 
         # Poll before reading the log, so that the lines of a plant that has just exited are all read.
         plant_code = processes[plant].poll()
         for event in map(status.parse, follower.new_lines()):
+            if isinstance(event, status.Refused):
+                print(f'uam run: {event.line()}', file=sys.stderr, flush=True)
             if event is not None and run.take(event):
                 progress('graph connected')
                 _yield_cores(processes, niceness)

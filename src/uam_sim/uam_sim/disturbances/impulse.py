@@ -47,6 +47,10 @@ class Impulse:
             return self.peak
         return self.peak * math.sin(math.pi * phase)
 
+    def finished(self, t: float) -> bool:
+        """Whether the impulse is over at time t, and at every later time: magnitude's own test."""
+        return (t - self.start) / self.duration >= 1.0
+
     def force(self, t: float) -> np.ndarray:
         """Force vector at time t (2,) [N]."""
         m = self.magnitude(t)
@@ -57,6 +61,16 @@ class Impulse:
         """Total impulse [N s] of the profile."""
         factor = {'triangular': 0.5, 'rectangular': 1.0, 'half_sine': 2.0 / math.pi}[self.profile]
         return factor * self.peak * self.duration
+
+
+def check_duration(key: str, impulse: Impulse, dt: float) -> Impulse:
+    """`impulse` if it lasts at least one step of dt. The force is sampled once per step and held over
+    it, so a shorter impulse would act for the whole step (a rectangular one: dt / duration times its
+    integral) or not at all (a triangular one sampled at its start): it is refused instead."""
+    if impulse.duration < dt:
+        raise ParameterError(f'{key}.duration: {impulse.duration:g} s is shorter than one step; '
+                             f'allowed [{dt:g}, inf) (dt = {dt:g} s)')
+    return impulse
 
 
 def ee_force(impulses: Iterable[Impulse], t: float) -> np.ndarray:

@@ -26,7 +26,7 @@ from rclpy.parameter import Parameter
 from rclpy.publisher import Publisher
 
 from uam_sim import progress, topics as contract
-from uam_sim.disturbances.impulse import Impulse
+from uam_sim.disturbances.impulse import Impulse, check_duration
 from uam_sim.graph import PLANT
 from uam_sim.models.planar.urdf import WORLD
 from uam_sim.nodes.initial import declare_initial, read_initial
@@ -55,6 +55,7 @@ PROGRESS_EVERY = 250   # steps between progress events on stdout
 FOREIGN_CHECK_S = 0.5  # [s] wall time between looks for publishers that are not the graph's
 OUTPUTS = PLANT.outputs
 EVENT_OUTPUTS = (contract.IMPULSE_APPLIED, contract.RUN_END)
+MAX_PENDING_IMPULSES = 100   # impulses acting or due at once; a live request past it is refused
 
 
 class PlantNode(Node):
@@ -128,7 +129,8 @@ class PlantNode(Node):
         profiles = [p for p in array_value(self, 'impulses.profile') if p] or ['triangular'] * count
         if len(profiles) != count:
             raise ParameterError(f'impulses.profile: expected {count} values, got {len(profiles)}')
-        return tuple(Impulse(**{name: columns[name][i] for name in IMPULSE_FIELDS}, profile=profiles[i])
+        return tuple(check_duration(f'impulses[{i}]', Impulse(**{name: columns[name][i] for name in IMPULSE_FIELDS},
+                                                              profile=profiles[i]), self.dt)
                      for i in range(count))
 
     def unconnected(self) -> list[str]:
@@ -164,13 +166,25 @@ class PlantNode(Node):
         try:
             if start >= end:
                 raise ParameterError(f'start {start:g} s is not before the end of the run ({end:g} s)')
-            impulse = Impulse(start, message.duration, message.peak, message.direction, message.profile or 'triangular')
+            if len(self.simulation.impulses) >= MAX_PENDING_IMPULSES:
+                raise ParameterError(f'{MAX_PENDING_IMPULSES} impulses are acting or due already, the most '
+                                     'a run holds at once; send it once one has finished')
+            impulse = check_duration('impulse', Impulse(start, message.duration, message.peak, message.direction,
+                                                        message.profile or 'triangular'), self.dt)
         except ParameterError as error:
-            self.get_logger().error(f'{contract.IMPULSE.name} rejected: {error}')
+            self._refuse(str(error))
             return
         self.simulation.impulses = self.simulation.impulses + (impulse,)
         self._publish_event(contract.IMPULSE_APPLIED, impulse)
         self.get_logger().info(f'impulse added at step {self.simulation.step}: {impulse}')
+
+    def _refuse(self, reason: str) -> None:
+        """A live impulse request refused: in the node's log, on stderr, and as a status line the
+        launcher repeats on the console of `uam run`."""
+        refused = progress.Refused(self.simulation.step, f'{contract.IMPULSE.name} refused: {reason}')
+        self.get_logger().error(refused.reason)
+        print(f'plant: {refused.line()}', file=sys.stderr, flush=True)
+        print(progress.format_event(refused), flush=True)
 
     def _publish_event(self, topic: contract.Topic, source: object) -> None:
         """An event message of `topic` from the attributes of `source`, stamped with the current step."""

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import logging
+import sys
 from collections.abc import Callable
 from typing import Any
 
@@ -27,7 +28,7 @@ from rosbags.typesys.store import Typestore
 
 from uam_sim import topics as contract
 from uam_sim.models.planar.frames import FrameTrack, frame_tracks
-from uam_sim.params import UamParams
+from uam_sim.params import ParameterError, UamParams, check_number, quoted
 from uam_sim.recording.standard import StandardMessages
 
 PORT = 8765               # Foxglove's default
@@ -49,6 +50,27 @@ def _frame_transform(stamp: Timestamp, track: FrameTrack) -> FrameTransform:
                           translation=Vector3(x=x, y=y, z=z), rotation=Quaternion(x=qx, y=qy, z=qz, w=qw))
 
 
+def impulse_request(data: bytes) -> dict[str, Any]:
+    """The fields of an ImpulseRequest from a client's JSON: an object with some of IMPULSE_FIELDS,
+    numbers as numbers (JSON has one number type: `12` means 12.0; `true` is not one), the profile
+    as text; anything else is refused naming the field."""
+    try:
+        request = json.loads(data)
+    except ValueError as error:     # UnicodeDecodeError and JSONDecodeError are ValueErrors
+        raise ParameterError(f'not JSON: {error}') from None
+    if not isinstance(request, dict):
+        raise ParameterError(f'expected a JSON object with fields of {", ".join(IMPULSE_FIELDS)}, '
+                             f'got {quoted(request)}')
+    unknown = sorted(set(request) - set(IMPULSE_FIELDS))
+    if unknown:
+        raise ParameterError(f'unknown field {quoted(unknown[0])}; allowed: {", ".join(IMPULSE_FIELDS)}')
+    profile = request.get('profile', '')
+    if not isinstance(profile, str):
+        raise ParameterError(f'impulse.profile: expected text, got {quoted(profile)}')
+    return {name: profile if name == 'profile' else check_number(f'impulse.{name}', value)
+            for name, value in request.items()}
+
+
 class _Listener(foxglove.ServerListener):
     """Impulse requests from clients, and the URDF again for each new subscriber."""
 
@@ -67,12 +89,10 @@ class _Listener(foxglove.ServerListener):
         if self.client_topics.get((client.id, client_channel_id)) != contract.IMPULSE.bag_name:
             return
         try:
-            request = json.loads(data)
-            # JSON has one number type; the message's numbers are float64 (`12` means 12.0).
-            fields = {name: str(request[name]) if name == 'profile' else float(request[name])
-                      for name in IMPULSE_FIELDS if name in request}
-        except (ValueError, TypeError, AttributeError) as error:
+            fields = impulse_request(data)
+        except ParameterError as error:
             logging.getLogger(__name__).warning('impulse request from Foxglove refused: %s', error)
+            print(f'recorder: impulse request from Foxglove refused: {error}', file=sys.stderr, flush=True)
             return
         self.view.on_impulse(fields)
 
