@@ -8,6 +8,7 @@ import json
 import math
 import re
 import resource
+import shutil
 import struct
 import subprocess
 import sys
@@ -22,6 +23,7 @@ from mcap.records import Chunk, Header
 
 from uam_bringup.analysis.bag_reader import BagError, _sequence_damage, read_recording
 from uam_bringup.analysis.score import SCHEMA_VERSION, score_recording
+from uam_bringup.cli.main import main
 from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.configuration.scenario import scenario_from_mapping
 from uam_bringup.export.bag import write_bag
@@ -81,6 +83,12 @@ def run_info(name='synthetic', seed=3, steps=STEPS - 1) -> RunInfo:
 def synthetic_bag(tmp_path):
     t = np.arange(STEPS) * DT
     return write_bag(tmp_path / 'synthetic', synthetic_topics(error_signal(t)), run_info())
+
+
+@pytest.fixture(scope='module')
+def whole_bag(tmp_path_factory):
+    t = np.arange(STEPS) * DT
+    return write_bag(tmp_path_factory.mktemp('whole') / 'synthetic', synthetic_topics(error_signal(t)), run_info())
 
 
 def test_metrics_of_a_known_signal(synthetic_bag):
@@ -331,6 +339,89 @@ def test_a_half_bag_followed_by_zeros_is_salvaged(synthetic_bag, tmp_path):
 
 
 MCAP_MAGIC = b'\x89MCAP0\r\n'
+
+
+def _records_of(data: bytes) -> list[tuple[int, int, int]]:
+    """(opcode, offset of its content, its length) of each record of a whole .mcap."""
+    records, offset = [], len(MCAP_MAGIC)
+    while offset < len(data) - len(MCAP_MAGIC):
+        opcode, length = struct.unpack_from('<BQ', data, offset)
+        records.append((opcode, offset + 9, length))
+        offset += 9 + length
+    return records
+
+
+@pytest.mark.parametrize('opcode, which, damage', [
+    (0x06, 1, 'chunk 2 of the .mcap (messages at t = 0.971 .. 1.952 s) fails its CRC check'),
+    (0x07, 0, 'the data section of the .mcap fails its CRC check'),    # a message index, outside the chunks
+])
+def test_a_flipped_bit_is_found_by_its_crc_and_the_bag_is_corrupt(whole_bag, tmp_path, opcode, which, damage):
+    # Before: every CRC was 0; a bit flipped in a chunk changed the numbers and the bag was scored completed.
+    synthetic_bag = Path(shutil.copytree(whole_bag, tmp_path / 'bag'))
+    mcap = next(synthetic_bag.glob('*.mcap'))
+    data = bytearray(mcap.read_bytes())
+    _, start, length = [record for record in _records_of(bytes(data)) if record[0] == opcode][which]
+    data[start + length // 2] ^= 0x10
+    mcap.write_bytes(bytes(data))
+    score = score_recording(read_recording(synthetic_bag))
+    assert score.status == 'corrupt' and damage in score.verdict, score.verdict
+    if opcode == 0x06:   # scored up to the chunk before the damage
+        assert 'scored up to t = 0.970 s' in score.verdict
+
+
+def test_the_mcap_that_metadata_yaml_names_is_read(whole_bag, tmp_path):
+    # Before: the first .mcap by name was read, here a stray half copy: partial.
+    synthetic_bag = Path(shutil.copytree(whole_bag, tmp_path / 'synthetic'))
+    mcap = next(synthetic_bag.glob('*.mcap'))
+    (synthetic_bag / 'a_stray.mcap').write_bytes(mcap.read_bytes()[:mcap.stat().st_size // 2])
+    recording = read_recording(synthetic_bag)
+    assert recording.partial is None and len(recording.topics['uam/state']['step']) == STEPS
+    (synthetic_bag / 'metadata.yaml').unlink()
+    with pytest.raises(BagError, match=r"2 \.mcap files \(a_stray\.mcap, synthetic\.mcap\) and no metadata\.yaml"):
+        read_recording(synthetic_bag)
+
+
+def _garbage_metadata(bag: Path) -> str:
+    (bag / 'metadata.yaml').write_text('{{{: [')
+    return 'metadata.yaml: not a rosbag2 metadata file'
+
+
+def _no_file_named(bag: Path) -> str:
+    (bag / 'metadata.yaml').write_text('rosbag2_bagfile_information: {relative_file_paths: []}')
+    return 'metadata.yaml: relative_file_paths is []; a bag here has one .mcap file'
+
+
+def _flipped_bit(bag: Path) -> str:
+    mcap = next(bag.glob('*.mcap'))
+    data = bytearray(mcap.read_bytes())
+    _, start, length = [record for record in _records_of(bytes(data)) if record[0] == 0x06][1]
+    data[start + length // 2] ^= 0x10
+    mcap.write_bytes(bytes(data))
+    return 'corrupt: chunk 2 of the .mcap (messages at t = 0.971 .. 1.952 s) fails its CRC check'
+
+
+def _cut(bag: Path) -> str:
+    mcap = next(bag.glob('*.mcap'))
+    mcap.write_bytes(mcap.read_bytes()[:mcap.stat().st_size // 2])
+    (bag / 'metadata.yaml').unlink()
+    return 'partial: the .mcap ends early'
+
+
+@pytest.mark.parametrize('damage, commands', [
+    (_garbage_metadata, ['export', 'animate', 'replay']), (_no_file_named, ['export', 'animate', 'replay']),
+    (_flipped_bit, ['export', 'animate', 'replay']),
+    (_cut, ['export']),    # animate and --replay take a cut bag: what it holds, its scenario
+])
+def test_commands_on_a_damaged_bag_say_what_is_wrong_in_one_line(whole_bag, tmp_path, capsys, damage, commands):
+    # Before: tracebacks (rosbags on a missing or garbage metadata.yaml), or a corrupt bag carried on with exit 0.
+    bag = Path(shutil.copytree(whole_bag, tmp_path / 'bag'))
+    message = damage(bag)
+    for command in commands:
+        words = ['run', '--in-process', '--replay'] if command == 'replay' else [command]
+        code = main([*words, str(bag), '--out', str(tmp_path / 'out')])
+        err = capsys.readouterr().err
+        assert code == 2 and err.count('\n') == 1 and 'Traceback' not in err, err
+        assert message in err and not (tmp_path / 'out').exists()
 
 
 def _mcap_header() -> bytes:

@@ -2,7 +2,10 @@
 
 The .mcap of a rosbag2 directory is read sequentially, so a bag cut off half-way (a
 killed recorder, no metadata.yaml, no MCAP summary) still yields every message up to
-its last complete chunk, and says it is partial. Message definitions come from the
+its last complete chunk, and says it is partial. The CRCs of the chunks and of the data section
+are checked where the writer gave them (uam_sim.recording.bag; 0 means none, as in older bags): a
+chunk that fails its check ends the reading there and the recording is corrupt, naming the chunk
+and the span of its messages. Message definitions come from the
 file's own schemas; the run's scenario and parameters from its run info message.
 Topics are those of the graph's contract (uam_sim.topics), in any namespace. The
 arrays have the layout of the in-process runner's record: for each topic (by its
@@ -19,11 +22,12 @@ from pathlib import Path
 from typing import Any, BinaryIO
 
 import numpy as np
+import yaml
 from mcap.data_stream import ReadDataStream
 from mcap.exceptions import McapError
 from mcap.opcode import Opcode
 from mcap.records import Channel, Chunk, Footer, Message, Schema
-from mcap.stream_reader import StreamReader, get_chunk_data_stream
+from mcap.stream_reader import CRCValidationError, StreamReader, get_chunk_data_stream
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
@@ -31,7 +35,8 @@ from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.record import Recording, Topics, run_end
 from uam_sim import topics as contract
 from uam_sim.cdr import Codec, fields_in_store
-from uam_sim.params import DT
+from uam_sim.params import DT, ParameterError, quoted, shortened
+from uam_sim.yaml_loading import load_yaml
 
 REQUIRED = (contract.STATE, contract.EE_REFERENCE)
 DECODED = (*contract.STEPPED, contract.IMPULSE_APPLIED, contract.RUN_END)   # the topics read into arrays
@@ -42,6 +47,8 @@ class BagError(Exception):
 
 
 def _mcap_file(path: Path) -> Path:
+    """The .mcap of a bag: the file itself, or in a rosbag2 directory the one its metadata.yaml
+    names; without metadata.yaml (a recorder killed before writing it) the directory's only .mcap."""
     if not path.exists():
         raise BagError(f'{path}: no such file or directory')
     if path.is_file() and path.suffix == '.mcap':
@@ -51,14 +58,38 @@ def _mcap_file(path: Path) -> Path:
     files = sorted(path.glob('*.mcap'))
     if not files:
         raise BagError(f'{path}: not a rosbag2 MCAP bag (no .mcap file in it)')
+    metadata = path / 'metadata.yaml'
+    if metadata.exists():
+        return path / _named_file(metadata)
+    if len(files) > 1:
+        raise BagError(f'{path}: {len(files)} .mcap files ({", ".join(f.name for f in files[:3])}) and no '
+                       'metadata.yaml to name the bag\'s')
     return files[0]
+
+
+def _named_file(metadata: Path) -> str:
+    """The one .mcap file that a rosbag2 metadata.yaml names, there beside it."""
+    try:
+        data = load_yaml(metadata)
+        names = data['rosbag2_bagfile_information']['relative_file_paths']
+    except (OSError, UnicodeDecodeError, yaml.YAMLError, ParameterError, KeyError, TypeError) as error:
+        reason = str(error).splitlines()[0] if not isinstance(error, (KeyError, TypeError)) else (
+            'no rosbag2_bagfile_information.relative_file_paths')
+        raise BagError(f'{metadata}: not a rosbag2 metadata file ({shortened(reason)})') from None
+    if not isinstance(names, list) or len(names) != 1 or not isinstance(names[0], str):
+        raise BagError(f'{metadata}: relative_file_paths is {quoted(names)}; a bag here has one .mcap file')
+    named = metadata.parent / names[0]
+    if Path(names[0]).name != names[0] or named.suffix != '.mcap' or not named.is_file():
+        raise BagError(f'{metadata}: names {quoted(names[0])}, which is not an .mcap file in {metadata.parent}')
+    return names[0]
 
 
 def read_recording(path: str | Path) -> Recording:
     path = Path(path)
     store = get_typestore(Stores.ROS2_KILTED)
-    channels, raw, run_info_text, problem = _scan(path, store)
-    run_info = _run_info(run_info_text)
+    scan, problem = _scan(path, store)
+    channels, raw = scan.channels, scan.raw
+    run_info = _run_info(scan.run_info_text)
     dt = run_info.scenario.dt if run_info else DT
     missing = [topic.bag_name for topic in REQUIRED if not raw[topic]]
     if missing:
@@ -71,7 +102,17 @@ def read_recording(path: str | Path) -> Recording:
     problem = problem or _missing_steps(topics, run_info, dt)
     if problem is not None:
         problem = f'{problem}; scored up to t = {topics[contract.STATE.name]["step"][-1] * dt:.3f} s'
-    return Recording(path, topics, run_info, problem, _sequence_damage(topics))
+    corrupt = '; '.join(filter(None, (scan.corrupt, _sequence_damage(topics)))) or None
+    return Recording(path, topics, run_info, problem, corrupt)
+
+
+def read_intact(path: str | Path) -> Recording:
+    """read_recording for the commands that carry a run on rather than judge it (export, animate,
+    replay): a corrupt recording is a BagError naming the damage."""
+    recording = read_recording(path)
+    if recording.corrupt:
+        raise BagError(f'{path}: corrupt: {recording.corrupt}')
+    return recording
 
 
 Channels = dict[int, tuple[contract.Topic | None, str]]   # channel id: (its contract topic or None, its type)
@@ -88,6 +129,7 @@ class _Scan:
     raw: Raw = dataclasses.field(default_factory=lambda: {topic: [] for topic in DECODED})
     run_info_text: str = ''
     complete: bool = False   # the footer was read
+    corrupt: str | None = None   # a CRC that failed: where
 
     def take(self, record: Any) -> None:
         if isinstance(record, Schema):
@@ -107,15 +149,20 @@ class _Scan:
             self.complete = True
 
 
-def _scan(path: Path, store: Typestore) -> tuple[Channels, Raw, str, str | None]:
-    """One pass over the bag's .mcap: its channels, the messages of the decoded topics, the text of
-    its run info ('' without) and why it is incomplete (None: it is whole)."""
+def _scan(path: Path, store: Typestore) -> tuple[_Scan, str | None]:
+    """One pass over the bag's .mcap: what it holds (_Scan) and why it is incomplete (None: it is whole)."""
     scan, problem = _Scan(store), None
     mcap = _mcap_file(path)
     with open(mcap, 'rb') as handle:
         try:
             for record in _records(handle, mcap.stat().st_size):
                 scan.take(record)
+        except _CrcMismatch as error:
+            scan.corrupt = str(error)
+            if error.in_chunk:
+                problem = 'the .mcap is read up to its chunk that fails its CRC check'
+            else:   # the data section ends at DataEnd: every message has been read, only the summary is not
+                scan.complete = True
         except McapError as error:
             if not scan.channels:
                 raise BagError(f'{path}: not a readable MCAP file ({type(error).__name__}: {error})') from None
@@ -126,7 +173,7 @@ def _scan(path: Path, store: Typestore) -> tuple[Channels, Raw, str, str | None]
             problem = f'the .mcap is damaged after its last complete chunk ({type(error).__name__})'
     if not scan.complete and problem is None:
         problem = 'the .mcap has no footer'
-    return scan.channels, scan.raw, scan.run_info_text, problem
+    return scan, problem
 
 
 def _run_info(text: str) -> RunInfo | None:
@@ -165,17 +212,37 @@ class _StrictReader(StreamReader):
         return super()._read_record(opcode, length)
 
 
+class _CrcMismatch(McapError):
+    """A chunk (`in_chunk`), or the data section, whose bytes are not those its CRC was computed from."""
+
+    def __init__(self, message: str, in_chunk: bool) -> None:
+        super().__init__(message)
+        self.in_chunk = in_chunk
+
+
 def _records(handle: BinaryIO, size: int) -> Iterator[Any]:
     """The records of an .mcap of `size` bytes, chunks opened one by one, with every length
     checked before anything is allocated: no record longer than the file, no chunk that
-    inflates beyond MAX_CHUNK. Damage raises McapError (or a read error) where it starts."""
-    for record in _StrictReader(handle, emit_chunks=True, record_size_limit=size).records:
+    inflates beyond MAX_CHUNK. Damage raises McapError (or a read error) where it starts; a CRC
+    that fails, _CrcMismatch naming the chunk and its messages' span of log time, or the data section."""
+    chunks = 0
+    try:
+        for record in _StrictReader(handle, emit_chunks=True, record_size_limit=size, validate_crcs=True).records:
+            if isinstance(record, Chunk):
+                if record.uncompressed_size > MAX_CHUNK:
+                    raise McapError(f'a chunk claims {record.uncompressed_size} bytes uncompressed')
+                chunks += 1
+                yield from _chunk_records(record)
+            else:
+                yield record
+    except CRCValidationError as error:
+        record = error.record
         if isinstance(record, Chunk):
-            if record.uncompressed_size > MAX_CHUNK:
-                raise McapError(f'a chunk claims {record.uncompressed_size} bytes uncompressed')
-            yield from _chunk_records(record)
-        else:
-            yield record
+            span = f'{record.message_start_time / 1e9:.3f} .. {record.message_end_time / 1e9:.3f} s'
+            raise _CrcMismatch(f'chunk {chunks} of the .mcap (messages at t = {span}) fails its CRC check',
+                               in_chunk=True) from None
+        raise _CrcMismatch('the data section of the .mcap fails its CRC check (every chunk passes its own: '
+                           'the damage is outside the messages)', in_chunk=False) from None
 
 
 _RECORD_START = struct.Struct('<BQ')       # opcode, length
@@ -186,7 +253,7 @@ def _chunk_records(chunk: Chunk) -> Iterator[Any]:
     """The records of a chunk, its messages read here with one struct call each (mcap's reader
     reads each of their fields by itself, most of reading a bag), any other
     record by mcap; a record that runs past its chunk raises McapError."""
-    stream, size = get_chunk_data_stream(chunk)
+    stream, size = get_chunk_data_stream(chunk, validate_crc=True)
     data = stream.read(size)
     offset = 0
     while offset < len(data):

@@ -18,13 +18,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def command(args: argparse.Namespace) -> int:
     """The run in the x-z plane as a GIF or MP4: base, arm, desired path, end-effector trace,
     the impulse's force."""
-    from uam_bringup.analysis.bag_reader import BagError, read_recording
+    from uam_bringup.analysis.bag_reader import BagError, read_intact
     from uam_bringup.export.animation import animate as write_animation
     from uam_bringup.running.progress_bar import FrameCallback
     bag = Path(args.bag)
     out = Path(args.out) if args.out else bag.with_name(f'{bag.name}.gif')
     try:
-        recording = read_recording(bag)
+        recording = read_intact(bag)
     except BagError as error:
         raise ParameterError(str(error)) from None
     progress = FrameCallback('uam animate', 'frame')

@@ -37,8 +37,8 @@ def command(args: argparse.Namespace) -> int:
 
 def _export_mat(bag: Path, out: Path, args: argparse.Namespace) -> Path:
     """`uam export BAG --mat FILE`: the run's topics as MATLAB structs (uam_bringup/export/mat.py)."""
-    from uam_bringup.analysis.bag_reader import read_recording
+    from uam_bringup.analysis.bag_reader import read_intact
     from uam_bringup.export.mat import write_mat
     if args.out:
         raise ParameterError('--out: with --mat, FILE names what is written; no bag is')
-    return write_mat(read_recording(bag), out)
+    return write_mat(read_intact(bag), out)

@@ -16,13 +16,13 @@ import numpy as np
 from rosbags.rosbag2 import Reader
 from rosbags.typesys.store import Typestore
 
-from uam_bringup.analysis.bag_reader import read_recording
+from uam_bringup.analysis.bag_reader import BagError, read_intact
 from uam_bringup.configuration.run_info import METADATA_KEY
 from uam_bringup.record import Recording
 from uam_bringup.running.progress_bar import ProgressBar
 from uam_sim import topics as contract
 from uam_sim.models.planar.urdf import urdf
-from uam_sim.params import ParameterError
+from uam_sim.params import ParameterError, shortened
 from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
 from uam_sim.recording.standard import INPUTS, StandardMessages, StepValues
 
@@ -74,6 +74,25 @@ def standard_messages(recording: Recording, store: Typestore, tf_rate: float = T
                                                                       state['ee_position'][:i + 1:every])
 
 
+def _recorded_messages(bag: Path, recording: Recording) -> tuple[dict[str, str], list[Message]]:
+    """Every message of the bag (rosbags reads it, through its metadata.yaml), and each topic's type;
+    a BagError when it cannot, or holds other state messages than the recording read."""
+    try:
+        with Reader(bag) as reader:
+            recorded = {connection.topic: connection.msgtype for connection in reader.connections}
+            messages: list[Message] = [(stamp, connection.topic, bytes(data))
+                                       for connection, stamp, data in reader.messages()]
+    except Exception as error:   # rosbags raises ReaderError, or whatever a damaged metadata.yaml makes it raise
+        partial = f'partial: {recording.partial}; ' if recording.partial else ''
+        raise BagError(f'{bag}: {partial}rosbags cannot read it ({type(error).__name__}: '
+                       f'{shortened(str(error))}); uam export reads whole bags') from None
+    states = sum(1 for _, name, _ in messages if contract.STATE.matches(name))
+    if states != len(recording.topics[contract.STATE.name]['step']):
+        raise BagError(f'{bag}: its metadata.yaml gives {states} state messages where the .mcap holds '
+                       f'{len(recording.topics[contract.STATE.name]["step"])}; uam export reads whole bags')
+    return recorded, messages
+
+
 def export(bag: Path, out: Path, tf_rate: float = TF_RATE, shown: bool = False) -> Path:
     """Write the bag at `out`: every message of `bag`, and the standard topics derived from it
     that it does not hold already (a graph run with `--standard` has the per-step ones).
@@ -82,12 +101,9 @@ def export(bag: Path, out: Path, tf_rate: float = TF_RATE, shown: bool = False) 
         raise ParameterError(f'--tf-rate: {tf_rate:g} Hz is outside the allowed range [1, 10000]')
     if out.exists():
         raise ParameterError(f'--out: {out} exists; name a new directory')
-    recording = read_recording(bag)
+    recording = read_intact(bag)
     store = project_typestore(message_dir())
-    with Reader(bag) as reader:
-        recorded = {connection.topic: connection.msgtype for connection in reader.connections}
-        messages: list[Message] = [(stamp, connection.topic, bytes(data))
-                                   for connection, stamp, data in reader.messages()]
+    recorded, messages = _recorded_messages(bag, recording)
     with ProgressBar('uam export: deriving', len(recording.topics[contract.STATE.name]['step']), 'step',
                      shown=shown) as bar:
         for message in standard_messages(recording, store, tf_rate):

@@ -6,7 +6,7 @@ from __future__ import annotations
 import dataclasses
 from pathlib import Path
 
-from uam_bringup.analysis.bag_reader import BagError, read_recording
+from uam_bringup.analysis.bag_reader import BagError, read_intact
 from uam_bringup.configuration.scenario import Scenario
 from uam_sim.params import ParameterError
 
@@ -14,7 +14,7 @@ from uam_sim.params import ParameterError
 def replayed(bag: str | Path) -> Scenario:
     """The scenario of the run recorded in `bag`; ParameterError naming what is wrong."""
     try:
-        recording = read_recording(bag)
+        recording = read_intact(bag)
     except BagError as error:
         raise ParameterError(f'--replay: {error}') from None
     if recording.run_info is None:

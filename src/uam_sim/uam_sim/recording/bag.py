@@ -3,17 +3,21 @@
 MCAP profile `ros2`, message encoding `cdr`, schemas `ros2msg` with the full
 message definitions (the project's own types included), so rosbags, `ros2 bag
 info` and Foxglove decode every topic. rosbags writes the MCAP in chunks of about
-1 MiB, so a recording cut off half-way holds everything up to its last chunk.
+1 MiB, so a recording cut off half-way holds everything up to its last chunk. Each chunk carries
+the CRC-32 of its records and the data section its own (rosbags writes 0, "none"), so a reader
+finds any byte changed since (uam_bringup.analysis.bag_reader).
 The message timestamps are the messages' own stamps: simulated time.
 """
 
 from __future__ import annotations
 
+import zlib
 from collections.abc import Mapping
 from pathlib import Path
 
 from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
 from rosbags.rosbag2 import StoragePlugin, Writer
+from rosbags.rosbag2.storage_mcap import McapWriter
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
@@ -47,6 +51,46 @@ def project_typestore(msg_dir: Path) -> Typestore:
     return store
 
 
+_RECORD_START = 9          # an MCAP record's opcode (1 byte) and length (8)
+_CHUNK_CRC_AT = 24         # the uncompressed CRC in a Chunk record: after its start, end and size (3 x 8)
+_FOOTER_SIZE = 29          # opcode, length, summary start, summary offset start, summary CRC
+_DATA_END_SIZE = 13        # opcode, length, data section CRC
+_MAGIC_SIZE = 8
+
+
+class _McapWriterWithCrcs(McapWriter):
+    """rosbags' MCAP writer, with the CRCs it leaves 0 filled in: each chunk's as it is written,
+    the data section's once the file is closed (from the magic to its DataEnd record, as the MCAP
+    spec and the mcap library define it)."""
+
+    def close_chunk(self) -> None:
+        crc = zlib.crc32(self.chunk.bio.getbuffer())   # uncompressed: the bag's compression is none
+        start = self.bio.tell()
+        super().close_chunk()
+        end = self.bio.tell()
+        self.bio.seek(start + _RECORD_START + _CHUNK_CRC_AT)
+        self.bio.write(crc.to_bytes(4, 'little'))
+        self.bio.seek(end)
+
+    def close(self, version: int, metadata: str) -> None:
+        super().close(version, metadata)
+        with self.path.open('r+b') as handle:
+            handle.seek(-(_FOOTER_SIZE + _MAGIC_SIZE), 2)
+            footer = handle.read(_FOOTER_SIZE)
+            data_end = int.from_bytes(footer[_RECORD_START:_RECORD_START + 8], 'little') - _DATA_END_SIZE
+            handle.seek(0)
+            crc, remaining = 0, data_end
+            while remaining:
+                block = handle.read(min(remaining, 2**20))
+                crc, remaining = zlib.crc32(block, crc), remaining - len(block)
+            handle.seek(data_end + _RECORD_START)
+            handle.write(crc.to_bytes(4, 'little'))
+
+
+class _Writer(Writer):
+    STORAGE_PLUGINS = {**Writer.STORAGE_PLUGINS, StoragePlugin.MCAP: _McapWriterWithCrcs}
+
+
 class BagWriter:
     """Write serialized messages of known topics into a new rosbag2 MCAP directory."""
 
@@ -54,7 +98,7 @@ class BagWriter:
                  custom_data: Mapping[str, str] | None = None) -> None:
         self.path = Path(path)
         self.typestore = typestore
-        self._writer = Writer(self.path, version=9, storage_plugin=StoragePlugin.MCAP)
+        self._writer = _Writer(self.path, version=9, storage_plugin=StoragePlugin.MCAP)
         for key, value in (custom_data or {}).items():
             self._writer.set_custom_data(key, value)
         self._writer.open()
