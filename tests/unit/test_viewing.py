@@ -170,5 +170,5 @@ def test_the_shipped_foxglove_layout_is_the_generated_one():
 def test_a_live_impulse_request_of_the_wrong_shape_is_refused_naming_the_field(data, message):
     with pytest.raises(ParameterError, match=re.escape(message)):
         impulse_request(data)
-    assert impulse_request(b'{"start": 1, "peak": 12, "profile": "half_sine"}') == {
+    assert impulse_request(b'{"header": {}, "start": 1, "peak": 12, "profile": "half_sine"}') == {
         'start': 1.0, 'peak': 12.0, 'profile': 'half_sine'}

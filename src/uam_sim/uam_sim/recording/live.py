@@ -61,14 +61,14 @@ def impulse_request(data: bytes) -> dict[str, Any]:
     if not isinstance(request, dict):
         raise ParameterError(f'expected a JSON object with fields of {", ".join(IMPULSE_FIELDS)}, '
                              f'got {quoted(request)}')
-    unknown = sorted(set(request) - set(IMPULSE_FIELDS))
+    unknown = sorted(set(request) - set(IMPULSE_FIELDS) - {'header'})   # the plant stamps it: a header is ignored
     if unknown:
         raise ParameterError(f'unknown field {quoted(unknown[0])}; allowed: {", ".join(IMPULSE_FIELDS)}')
     profile = request.get('profile', '')
     if not isinstance(profile, str):
         raise ParameterError(f'impulse.profile: expected text, got {quoted(profile)}')
     return {name: profile if name == 'profile' else check_number(f'impulse.{name}', value)
-            for name, value in request.items()}
+            for name, value in request.items() if name != 'header'}
 
 
 class _Listener(foxglove.ServerListener):
