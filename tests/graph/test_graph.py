@@ -410,7 +410,9 @@ def test_a_node_that_falls_behind_fails_the_run_saying_what_was_lost(tmp_path, n
     assert run.returncode == 1 and f'node {node} exited with code 1' in err, err
     assert re.search(r'step \d+ arrived where step \d+ was due \(\d+ messages lost', err), err
     assert not re.search(r'finished \d+ steps', _plant_log(logs).read_text()), 'the run went on to its end'
-    assert time.monotonic() - start < 15, 'the loss was not reported at once'
+    # At once: long before the run's end (23 s simulated, which the plant's log shows it did not
+    # reach) and before any watchdog; 15-17 s seen on a machine busy with other work.
+    assert time.monotonic() - start < 20, 'the loss was not reported at once'
     assert not _nodes_alive(logs)
     # The bag is closed and holds every step before the hole, in order.
     steps = read_recording(bag).topics['uam/state']['step']

@@ -176,6 +176,20 @@ class NodeMain:
     ends_process: bool = False
 
 
+def _process_over(ending: Sequence[tuple[Callable[[Any], bool], Node, bool]]) -> bool:
+    """Whether a process is done: every node of `ending` (done predicate, node, whether its end ends
+    the process) that can be done is, or one whose end ends the process is. Asked after every
+    callback: each predicate once, nothing allocated."""
+    every = bool(ending)
+    for done, node, decides in ending:
+        if done(node):
+            if decides:
+                return True
+        else:
+            every = False
+    return every
+
+
 def run_nodes(mains: Sequence[NodeMain]) -> int:
     """main() of a process of one or several nodes: build them in order, spin them in one executor
     until every node that can be done is, or one whose end ends the process is (none can: until a
@@ -206,13 +220,8 @@ def run_nodes(mains: Sequence[NodeMain]) -> int:
         _destroy(nodes)
         return 0
     ending = [(main.done, node, main.ends_process) for main, node in zip(mains, nodes, strict=True) if main.done]
-
-    def over() -> bool:
-        ended = [done(node) for done, node, _ in ending]
-        return bool(ended) and (all(ended) or any(end for end, (_, _, decides) in zip(ended, ending, strict=True)
-                                                  if decides))
     try:
-        interrupted = spin_until_shutdown(nodes, done=over)
+        interrupted = spin_until_shutdown(nodes, done=lambda: _process_over(ending))
         if not interrupted:
             deadline = time.monotonic() + ACKED_TIMEOUT_S
             for node in nodes:
