@@ -1,0 +1,1 @@
+"""The spatial plant model (docs/spatial_model.md)."""

@@ -1,0 +1,162 @@
+"""The spatial plant (plant.model: spatial; docs/spatial_model.md): a rigid base with rotors, free in
+space, carrying a serial arm whose joints move as commanded while the base obeys its six rows of the
+dynamics,
+
+    H_bb xi_b_ddot = Q_b(rotors, wind, F_e) - H_bm q_ddot - b_b,
+
+integrated by RK4 with every input held over the step and the attitude on SO(3) (kernels.rk4_step).
+
+State: base pose (x, y, z, qw, qx, qy, qz), the base CoG in the world and the attitude quaternion in
+the order (w, x, y, z); base twist (vx, vy, vz, wx, wy, wz), the CoG's velocity in world axes and the
+angular velocity in base axes. Actuation: the body wrench (thrust along base z [N], tau_x, tau_y, tau_z
+[N m] about the base CoG) allocated to the rotors within their limits (rotors.py), or the rotor thrusts
+themselves (plant.actuation: rotors). Wind: a force on the base CoG (world, 3); end-effector force
+(world, 3). Momentum: (P, L) with L about the base CoG, world axes, as the planar model's.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, ClassVar
+
+import numpy as np
+
+from uam_sim.models.base import Dimensions, Observation, PlantInputs, PlantState
+from uam_sim.models.compiled import ModelTerms
+from uam_sim.models.spatial import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
+from uam_sim.models.spatial.chain import build
+from uam_sim.models.spatial.params import SpatialParams
+from uam_sim.models.spatial.rotors import Allocation, allocate, clipped
+from uam_sim.models.spatial.urdf import urdf
+from uam_sim.models.start import InitialCondition, InitialParams
+from uam_sim.params import ParameterError, UamParams, WindParams
+from uam_sim.vectors import Vector
+
+WRENCH = ('thrust', 'tau_x', 'tau_y', 'tau_z')
+REACH_STEPS, REACH_TOLERANCE, REACH_DAMPING = 200, 1e-10, 1e-3
+
+
+def pitch_pose(x: float, z: float, pitch: float) -> np.ndarray:
+    """The pose (x, 0, z) turned by the planar model's pitch: a rotation by `pitch` about -y (which
+    turns +x toward +z, the planar angle's sense), quaternion (cos(pitch/2), 0, -sin(pitch/2), 0)."""
+    return np.array([x, 0.0, z, math.cos(0.5 * pitch), 0.0, -math.sin(0.5 * pitch), 0.0])
+
+
+class SpatialModel:
+    """The PlantModel of uam_sim.models.base for a spatial vehicle (SpatialParams)."""
+
+    name: ClassVar[str] = 'spatial'
+    hover: ClassVar[str] = 'se3'    # its base controller: the control issue's (not in uam_sim.control yet)
+
+    def __init__(self, params: UamParams, vehicle: SpatialParams | None = None) -> None:
+        """The vehicle `vehicle`; by default the planar plant `params` as a spatial one (SpatialParams.from_planar)."""
+        self.params = params
+        self.vehicle = SpatialParams.from_planar(params) if vehicle is None else vehicle
+        for i, rotor in enumerate(self.vehicle.rotors):
+            if rotor.time_constant != 0.0:
+                raise ParameterError(f'plant.rotors[{i}].time_constant: {rotor.time_constant:g}: the motor lag '
+                                     'is not modelled yet; 0 (ideal) is the only value this model takes')
+        self.n = self.vehicle.arm.n
+        self.chain, self.rotors = build(self.vehicle)
+        rotors = len(self.vehicle.rotors)
+        actuation = WRENCH if self.vehicle.actuation == 'wrench' else tuple(f'f_{i + 1}' for i in range(rotors))
+        self.dimensions = Dimensions(
+            base_pose=('x', 'y', 'z', 'qw', 'qx', 'qy', 'qz'), base_twist=('vx', 'vy', 'vz', 'wx', 'wy', 'wz'),
+            task=('x', 'y', 'z'), momentum=('px', 'py', 'pz', 'Lx', 'Ly', 'Lz'), joints=self.n,
+            actuation=actuation, angular=frozenset(('wx', 'wy', 'wz')))
+
+    def allocate(self, actuation: Vector) -> Allocation:
+        """The rotor thrusts the actuation gives, with the saturation report (rotors.py)."""
+        if self.vehicle.actuation == 'wrench':
+            return allocate(self.rotors, np.asarray(actuation, dtype=np.float64))
+        return clipped(self.rotors, np.asarray(actuation, dtype=np.float64))
+
+    def body_wrench(self, actuation: Vector) -> np.ndarray:
+        """The rotors' force and moment about the base CoG (6, base axes) for the actuation."""
+        return self.rotors.effectiveness @ self.allocate(actuation).thrusts
+
+    def initial_condition(self, initial: InitialParams) -> InitialCondition:
+        """At rest at initial.base_pose (x, z, pitch) in the x-z plane (pitch_pose), q given or solved for the
+        end-effector at (ee_start x, 0, ee_start z) by damped least squares from q = 0; the hover command the
+        total weight along base z and the torque against the start's gravity moment about the base CoG."""
+        pose = pitch_pose(*initial.base_pose)
+        if initial.q:
+            if len(initial.q) != self.n:
+                raise ParameterError(f'initial.q: expected {self.n} values, got {len(initial.q)}')
+            q = np.array(initial.q)
+        else:
+            q = self._reach(pose, np.array([initial.ee_start[0], 0.0, initial.ee_start[1]]))
+        terms = self.terms(pose, q)
+        masses = np.asarray(self.chain.masses)
+        first_moment = masses @ (terms.cogs - pose[:3])
+        rotation = np.empty((3, 3))
+        kernels.quaternion_matrix(pose[3:7], rotation)
+        torque = rotation.T @ np.cross(first_moment, [0.0, 0.0, self.vehicle.gravity])
+        wrench = np.array([self.vehicle.total_mass * self.vehicle.gravity, *torque])
+        actuation = wrench if self.vehicle.actuation == 'wrench' else allocate(self.rotors, wrench).thrusts
+        return InitialCondition(pose, q, actuation)
+
+    def _reach(self, pose: np.ndarray, target: np.ndarray) -> np.ndarray:
+        q = np.zeros(self.n)
+        for _ in range(REACH_STEPS):
+            terms = self.terms(pose, q)
+            error = target - terms.ee
+            if float(np.linalg.norm(error)) < REACH_TOLERANCE:
+                return q
+            jm = terms.jm
+            q = q + jm.T @ np.linalg.solve(jm @ jm.T + REACH_DAMPING * np.eye(3), error)
+        raise ParameterError(f'initial.ee_start: {target[[0, 2]].tolist()} is out of the arm\'s reach '
+                             f'(error {float(np.linalg.norm(error)):.3g} m); give initial.q')
+
+    def description(self, wind: WindParams) -> str:
+        """Its URDF (urdf.py), the base drawn as the wind's cylinder."""
+        return urdf(self.vehicle, wind.cylinder_radius, wind.cylinder_height)
+
+    def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
+        joints = np.asarray(q, float)
+        return PlantState(np.asarray(base_pose, float), np.zeros(6), joints, np.zeros_like(joints))
+
+    def _arguments(self, state: PlantState, inputs: PlantInputs) -> tuple[Any, ...]:
+        floats = np.float64
+        return (self.chain, np.asarray(state.base_pose, floats), np.asarray(state.base_twist, floats),
+                np.asarray(state.q, floats), np.asarray(state.dq, floats), self.body_wrench(inputs.actuation),
+                np.asarray(inputs.ddq, floats), np.asarray(inputs.wind_force, floats),
+                np.asarray(inputs.ee_force, floats))
+
+    def step(self, state: PlantState, inputs: PlantInputs, dt: float) -> PlantState:
+        """Advance the plant by dt [s]: RK4 with the inputs held over the step (kernels.rk4_step)."""
+        n = self.n
+        end = kernels.rk4_step(*self._arguments(state, inputs), dt)
+        return PlantState(end[:7], end[7:13], end[13:13 + n], end[13 + n:])
+
+    def observe(self, state: PlantState, inputs: PlantInputs) -> Observation:
+        """Base acceleration (dv/dt world, d(omega_b)/dt base axes), joint torques, end-effector position and
+        velocity, system CoG, momentum (P, L about the base CoG, world axes)."""
+        return Observation(*kernels.observe(*self._arguments(state, inputs)))
+
+    def torque_map(self, state: PlantState, inputs: PlantInputs) -> tuple[np.ndarray, np.ndarray]:
+        """(A (n, n), b (n,)): tau = A q_ddot + b, A = H_mm - H_mb H_bb^-1 H_bm (the base's reaction
+        to q_ddot removed), b the torques at q_ddot = 0 under the inputs."""
+        mass = self.mass_matrix(state.base_pose, state.q)
+        a = mass[6:, 6:] - mass[6:, :6] @ np.linalg.solve(mass[:6, :6], mass[:6, 6:])
+        still = PlantInputs(inputs.actuation, np.zeros(self.n), inputs.wind_force, inputs.ee_force)
+        return a, self.observe(state, still).tau
+
+    def terms(self, base_pose: Vector, q: Vector) -> ModelTerms:
+        """ee (3), J_b (3, 6), J (3, n), H_b (6, 6), H_bm (6, n), link CoGs (n, 3) of a configuration
+        (kernels.crba); the momentum rows (P, L about the base CoG) in world axes."""
+        return ModelTerms(*kernels.crba(self.chain, np.asarray(base_pose, np.float64), np.asarray(q, np.float64))[:6])
+
+    def mass_matrix(self, base_pose: Vector, q: Vector) -> np.ndarray:
+        """The mass matrix (6+n, 6+n) for (v, omega_b, q_dot) (kernels.mass_matrix)."""
+        return kernels.mass_matrix(self.chain, np.asarray(base_pose, np.float64), np.asarray(q, np.float64))
+
+    def bias(self, state: PlantState) -> np.ndarray:
+        """The generalized forces (6+n) at zero acceleration: Coriolis, centrifugal and gravity (kernels.bias)."""
+        return kernels.bias(self.chain, np.asarray(state.base_pose, np.float64),
+                            np.asarray(state.base_twist, np.float64), np.asarray(state.q, np.float64),
+                            np.asarray(state.dq, np.float64), self.vehicle.gravity)
+
+    def base_position(self, state: PlantState) -> np.ndarray:
+        """(x, y, z) of the base CoG [m]."""
+        return state.base_pose[:3]
