@@ -8,12 +8,11 @@ Prints medians over repeated timings; nothing is asserted.
 
 from __future__ import annotations
 
-import statistics
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
+from plant_step import per_call_us
 
 from uam_sim.models.base import PlantInputs, PlantState
 from uam_sim.models.planar.model import PlanarModel
@@ -25,17 +24,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'tests' / 'unit'))
 from oracle.spatial import random_inputs, random_state, random_vehicle  # noqa: E402
 
 DT = 1e-3
-
-
-def per_call_us(fn, calls: int = 2000, repeats: int = 7) -> float:
-    """Median over `repeats` of the mean time of `calls` calls [us]."""
-    samples = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        for _ in range(calls):
-            fn()
-        samples.append((time.perf_counter() - start) / calls * 1e6)
-    return statistics.median(samples)
 
 
 def main() -> None:

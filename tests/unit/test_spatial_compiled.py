@@ -15,7 +15,7 @@ from uam_sim.models.start import InitialParams
 from uam_sim.params import UamParams
 
 
-@njit
+@njit(cache=True)   # compiled once per version of the sources (tools/env.sh's numba cache folder)
 def through_the_interface(chain, pose, twist, q, dq, actuation):
     terms = compiled.terms(chain, pose, q)
     ee_drift, h_drift = compiled.zero_acceleration_terms(chain, pose, twist, q, dq)

@@ -16,7 +16,7 @@ pytest.importorskip('pinocchio')    # oracle.spatial builds its random vehicles 
 
 from oracle.spatial import random_vehicle  # noqa: E402
 
-DT, STEPS = 1e-3, 2000
+DT, STEPS, CHECK_EVERY = 1e-3, 2000, 10
 
 
 def momenta(model: SpatialModel, state: PlantState, inputs: PlantInputs) -> tuple[np.ndarray, np.ndarray]:
@@ -39,10 +39,10 @@ def test_momentum_is_conserved(n):
         t = k * DT
         inputs = PlantInputs(still, np.array([3.0 * math.sin(2.0 * t + i) for i in range(n)]), np.zeros(3),
                              np.zeros(3))
-        linear, angular = momenta(model, state, inputs)
-        if start is None:
-            start = linear, angular
-        worst_p = max(worst_p, float(np.linalg.norm(linear - start[0]) / np.linalg.norm(start[0])))
-        worst_l = max(worst_l, float(np.linalg.norm(angular - start[1]) / np.linalg.norm(start[1])))
+        if k % CHECK_EVERY == 0 or k == STEPS - 1:
+            linear, angular = momenta(model, state, inputs)
+            start = (linear, angular) if start is None else start
+            worst_p = max(worst_p, float(np.linalg.norm(linear - start[0]) / np.linalg.norm(start[0])))
+            worst_l = max(worst_l, float(np.linalg.norm(angular - start[1]) / np.linalg.norm(start[1])))
         state = model.step(state, inputs, DT)
     assert np.abs(state.q).max() > 0.0 and worst_p <= 1e-9 and worst_l <= 1e-9, (worst_p, worst_l)

@@ -15,16 +15,15 @@ from uam_sim.models.spatial.chain import SpatialChain
 
 
 def _spatial(model: types.Type) -> bool:
-    return isinstance(model, types.BaseNamedTuple) and model.instance_class is SpatialChain
+    """Whether numba's type `model` is a SpatialChain."""
+    return getattr(model, 'instance_class', None) is SpatialChain
 
 
 @overload(compiled.terms)
 def _terms(model, pose, q):
+    """(ee, J_b, J, H_b, H_bm, link CoGs) by the composite-rigid-body pass (kernels.crba)."""
     if _spatial(model):
-        def terms(model, pose, q):
-            ee, jb, jm, hb, hbm, cogs, _ = kernels.crba(model, pose, q)
-            return ModelTerms(ee, jb, jm, hb, hbm, cogs)
-        return terms
+        return lambda model, pose, q: ModelTerms(*kernels.crba(model, pose, q)[:6])
     return None
 
 

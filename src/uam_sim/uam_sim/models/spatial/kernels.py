@@ -9,8 +9,10 @@ inside the recursions is in world axes: omega_w = R omega_b, and its rate alpha_
 (R_dot omega_b = R [omega_b]x omega_b = 0). Generalized forces dual to (v, omega_b, q_dot): the force
 in world axes, R^T times the moment about the base CoG, the joint torques.
 
-The workspace: `rot` (n+1, 3, 3) the bodies' rotations (0 the base), `vec` (SLOTS, n+1, 3) their
-vectors by the slot constants below; a step allocates it once and its stages reuse it.
+The workspace (`workspace`): `rot` (n+1, 3, 3) the bodies' rotations (0 the base), `inertia` (n+1, 3, 3)
+their inertias about their CoGs in world axes, `vec` (SLOTS, n+1, 3) their vectors by the slot
+constants below, `tmp` (TMP, 3) scratch vectors, `held` (6+n) and a 3x3; a step allocates it once and
+its stages reuse it: the functions of the stages (positions to base_acceleration) allocate nothing.
 """
 
 from __future__ import annotations
@@ -24,12 +26,15 @@ jit = numba.njit(cache=True)
 
 ORIGIN, COG, AXIS, OMEGA, VELOCITY, ALPHA, ACCELERATION = range(7)
 SLOTS = 7
+TMP = 16
 PRISMATIC = 1
 
 
 @jit
 def workspace(n):
-    return np.empty((n + 1, 3, 3)), np.zeros((SLOTS, n + 1, 3))
+    """(rot, inertia, vec, tmp, held (6+n), I_G (3, 3)) for n joints (the module docstring)."""
+    return (np.empty((n + 1, 3, 3)), np.empty((n + 1, 3, 3)), np.zeros((SLOTS, n + 1, 3)), np.empty((TMP, 3)),
+            np.empty(6 + n), np.empty((3, 3)))
 
 
 @jit
@@ -55,20 +60,6 @@ def add_parallel_axis(inertia, mass, r):
 
 
 @jit
-def add_body_inertia(chain, rot, body, inertia):
-    """inertia += I_w of `body` about its CoG (world axes): R I R^T."""
-    local = chain.base_inertia if body == 0 else chain.inertias[body - 1]
-    r = rot[body]
-    for j in range(3):
-        for k in range(3):
-            total = 0.0
-            for a in range(3):
-                for b in range(3):
-                    total += r[j, a] * local[a, b] * r[k, b]
-            inertia[j, k] += total
-
-
-@jit
 def matvec(m, x, out):
     a = m[0, 0] * x[0] + m[0, 1] * x[1] + m[0, 2] * x[2]
     b = m[1, 0] * x[0] + m[1, 1] * x[1] + m[1, 2] * x[2]
@@ -79,10 +70,7 @@ def matvec(m, x, out):
 @jit
 def tmatvec(m, x, out):
     """out = m^T x."""
-    a = m[0, 0] * x[0] + m[1, 0] * x[1] + m[2, 0] * x[2]
-    b = m[0, 1] * x[0] + m[1, 1] * x[1] + m[2, 1] * x[2]
-    c = m[0, 2] * x[0] + m[1, 2] * x[1] + m[2, 2] * x[2]
-    out[0], out[1], out[2] = a, b, c
+    matvec(m.T, x, out)
 
 
 @jit
@@ -122,13 +110,11 @@ def dexp_inverse(theta, omega, out):
     else:
         a = math.sqrt(a2)
         c = (1.0 - 0.5 * a / math.tan(0.5 * a)) / a2
-    t = np.empty(3)
-    cross(theta, omega, t)
-    tx, ty, tz = t[0], t[1], t[2]
-    cross(theta, t, t)
-    out[0] = omega[0] + 0.5 * tx + c * t[0]
-    out[1] = omega[1] + 0.5 * ty + c * t[1]
-    out[2] = omega[2] + 0.5 * tz + c * t[2]
+    a, b, d = theta[0], theta[1], theta[2]
+    tx, ty, tz = b * omega[2] - d * omega[1], d * omega[0] - a * omega[2], a * omega[1] - b * omega[0]
+    out[0] = omega[0] + 0.5 * tx + c * (b * tz - d * ty)
+    out[1] = omega[1] + 0.5 * ty + c * (d * tx - a * tz)
+    out[2] = omega[2] + 0.5 * tz + c * (a * ty - b * tx)
 
 
 @jit
@@ -148,72 +134,82 @@ def joint_rotation(axis, angle, placement, out):
 
 
 @jit
-def positions(chain, p, quat, q, rot, vec):
-    """Every body's rotation, frame origin and CoG, every joint's axis (world)."""
-    n = q.shape[0]
-    quaternion_matrix(quat, rot[0])
-    vec[ORIGIN, 0, :] = p
-    vec[COG, 0, :] = p
-    placed = np.empty((3, 3))
-    offset = np.empty(3)
-    for i in range(n):
-        parent = rot[i]
-        for r in range(3):
-            for c in range(3):
-                placed[r, c] = (parent[r, 0] * chain.placement_rot[i, 0, c] + parent[r, 1] * chain.placement_rot[i, 1, c]
-                                + parent[r, 2] * chain.placement_rot[i, 2, c])
-        matvec(parent, chain.placement_pos[i], offset)
-        axis = vec[AXIS, i + 1]
-        matvec(placed, chain.axes[i], axis)
-        origin = vec[ORIGIN, i + 1]
-        origin[:] = vec[ORIGIN, i] + offset
-        if chain.kinds[i] == PRISMATIC:
-            rot[i + 1, :, :] = placed
-            origin += q[i] * axis
-        else:
-            joint_rotation(chain.axes[i], q[i], placed, rot[i + 1])
-        matvec(rot[i + 1], chain.cogs[i], offset)
-        vec[COG, i + 1, :] = origin + offset
+def world_inertia(rotation, local, out):
+    """out = R I R^T."""
+    for j in range(3):
+        for k in range(j, 3):
+            total = 0.0
+            for a in range(3):
+                row = rotation[j, 0] * local[0, a] + rotation[j, 1] * local[1, a] + rotation[j, 2] * local[2, a]
+                total += row * rotation[k, a]
+            out[j, k] = total
+            out[k, j] = total
 
 
 @jit
-def motion(chain, v, omega_b, acc, alpha_w, dq, ddq, rot, vec):
+def positions(chain, p, quat, q, rot, inertia, vec, tmp):
+    """Every body's rotation, world inertia, frame origin and CoG, every joint's axis (world)."""
+    n = q.shape[0]
+    quaternion_matrix(quat, rot[0])
+    world_inertia(rot[0], chain.base_inertia, inertia[0])
+    for k in range(3):
+        vec[ORIGIN, 0, k] = p[k]
+        vec[COG, 0, k] = p[k]
+    offset = tmp[0]
+    for i in range(n):
+        parent, placement, placed = rot[i], chain.placement_rot[i], rot[i + 1]
+        for r in range(3):
+            for c in range(3):
+                placed[r, c] = (parent[r, 0] * placement[0, c] + parent[r, 1] * placement[1, c]
+                                + parent[r, 2] * placement[2, c])
+        matvec(parent, chain.placement_pos[i], offset)
+        axis, origin = vec[AXIS, i + 1], vec[ORIGIN, i + 1]
+        matvec(placed, chain.axes[i], axis)
+        slide = q[i] if chain.kinds[i] == PRISMATIC else 0.0
+        for k in range(3):
+            origin[k] = vec[ORIGIN, i, k] + offset[k] + slide * axis[k]
+        if chain.kinds[i] != PRISMATIC:
+            joint_rotation(chain.axes[i], q[i], placed, placed)
+        world_inertia(placed, chain.inertias[i], inertia[i + 1])
+        matvec(placed, chain.cogs[i], offset)
+        for k in range(3):
+            vec[COG, i + 1, k] = origin[k] + offset[k]
+
+
+@jit
+def motion(chain, v, omega_b, acc, alpha_w, dq, ddq, rot, vec, tmp):
     """Angular velocities and accelerations, the frame origins' velocities and accelerations (world),
     outward from the base, after `positions`; `acc`, `alpha_w` the base's (world)."""
     n = dq.shape[0]
     matvec(rot[0], omega_b, vec[OMEGA, 0])
-    vec[VELOCITY, 0, :] = v
-    vec[ALPHA, 0, :] = alpha_w
-    vec[ACCELERATION, 0, :] = acc
-    r, t = np.empty(3), np.empty(3)
+    for k in range(3):
+        vec[VELOCITY, 0, k] = v[k]
+        vec[ALPHA, 0, k] = alpha_w[k]
+        vec[ACCELERATION, 0, k] = acc[k]
+    r, wr, wwr, ar, wa = tmp[0], tmp[1], tmp[2], tmp[3], tmp[4]
     for i in range(n):
         w, alpha, axis = vec[OMEGA, i], vec[ALPHA, i], vec[AXIS, i + 1]
-        r[:] = vec[ORIGIN, i + 1] - vec[ORIGIN, i]
-        cross(w, r, t)
-        vec[VELOCITY, i + 1, :] = vec[VELOCITY, i] + t
-        cross(w, t, t)                        # w x (w x r)
-        vec[ACCELERATION, i + 1, :] = vec[ACCELERATION, i] + t
-        cross(alpha, r, t)
-        vec[ACCELERATION, i + 1, :] += t
-        cross(w, axis, t)                     # w x axis
-        if chain.kinds[i] == PRISMATIC:
-            vec[VELOCITY, i + 1, :] += dq[i] * axis
-            vec[ACCELERATION, i + 1, :] += 2.0 * dq[i] * t + ddq[i] * axis
-            vec[OMEGA, i + 1, :] = w
-            vec[ALPHA, i + 1, :] = alpha
-        else:
-            vec[OMEGA, i + 1, :] = w + dq[i] * axis
-            vec[ALPHA, i + 1, :] = alpha + dq[i] * t + ddq[i] * axis
-
-
-@jit
-def body_inertia(chain, rot, body, x, out):
-    """out = I_w x, the world inertia of `body` (0 the base) about its CoG applied to x."""
-    local = chain.base_inertia if body == 0 else chain.inertias[body - 1]
-    t = np.empty(3)
-    tmatvec(rot[body], x, t)
-    matvec(local, t, out)
-    matvec(rot[body], out, out)
+        for k in range(3):
+            r[k] = vec[ORIGIN, i + 1, k] - vec[ORIGIN, i, k]
+        cross(w, r, wr)
+        cross(w, wr, wwr)
+        cross(alpha, r, ar)
+        cross(w, axis, wa)
+        rate, accel = dq[i], ddq[i]
+        prismatic = chain.kinds[i] == PRISMATIC
+        for k in range(3):
+            velocity = vec[VELOCITY, i, k] + wr[k]
+            acceleration = vec[ACCELERATION, i, k] + wwr[k] + ar[k]
+            if prismatic:
+                velocity += rate * axis[k]
+                acceleration += 2.0 * rate * wa[k] + accel * axis[k]
+                vec[OMEGA, i + 1, k] = w[k]
+                vec[ALPHA, i + 1, k] = alpha[k]
+            else:
+                vec[OMEGA, i + 1, k] = w[k] + rate * axis[k]
+                vec[ALPHA, i + 1, k] = alpha[k] + rate * wa[k] + accel * axis[k]
+            vec[VELOCITY, i + 1, k] = velocity
+            vec[ACCELERATION, i + 1, k] = acceleration
 
 
 @jit
@@ -222,14 +218,16 @@ def body_mass(chain, body):
 
 
 @jit
-def point_acceleration(vec, body, point, out):
-    """The acceleration of `point` (world) fixed in `body`, after `motion`."""
-    r, t = np.empty(3), np.empty(3)
-    r[:] = point - vec[ORIGIN, body]
+def point_acceleration(vec, body, point, tmp, out):
+    """The acceleration of `point` (world) fixed in `body`, after `motion` (tmp[5:7] scratch)."""
+    r, t = tmp[5], tmp[6]
+    for k in range(3):
+        r[k] = point[k] - vec[ORIGIN, body, k]
     cross(vec[OMEGA, body], r, t)
     cross(vec[OMEGA, body], t, out)
     cross(vec[ALPHA, body], r, t)
-    out += t + vec[ACCELERATION, body]
+    for k in range(3):
+        out[k] += t[k] + vec[ACCELERATION, body, k]
 
 
 @jit
@@ -244,11 +242,12 @@ def point_velocity(vec, body, point, out):
 def end_effector(chain, rot, vec, out):
     n = rot.shape[0] - 1
     matvec(rot[n], chain.ee, out)
-    out += vec[ORIGIN, n]
+    for k in range(3):
+        out[k] += vec[ORIGIN, n, k]
 
 
 @jit
-def inverse_dynamics(chain, rot, vec, gravity, ee_force, out):
+def inverse_dynamics(chain, rot, inertia, vec, tmp, gravity, ee_force, out):
     """The recursive Newton-Euler inward pass, after `motion`: out = (the force on the base (world),
     the moment about the base CoG (world), the joint torques) that produce the motion under gravity
     and the force `ee_force` (world) on the end-effector. With F_i, N_i what body i-1 exerts on body i
@@ -257,51 +256,68 @@ def inverse_dynamics(chain, rot, vec, gravity, ee_force, out):
         N_i = I_i alpha_i + w_i x I_i w_i + (c_i - o_i) x m_i (a_ci - g) + N_{i+1} + (o_{i+1} - o_i) x F_{i+1},
     from the tip F_{n+1} = -F_e at the end-effector."""
     n = rot.shape[0] - 1
-    tip, f, m, t, iw, lever = np.empty(3), np.empty(3), np.empty(3), np.empty(3), np.empty(3), np.empty(3)
+    tip, f, m, t, iw = tmp[0], tmp[1], tmp[2], tmp[3], tmp[4]
     end_effector(chain, rot, vec, tip)
-    f[:] = -ee_force
-    m[:] = 0.0
+    for k in range(3):
+        f[k] = -ee_force[k]
+        m[k] = 0.0
     for body in range(n, -1, -1):
-        lever[:] = tip - vec[ORIGIN, body]
+        origin, cog = vec[ORIGIN, body], vec[COG, body]
+        lever = tmp[7]
+        for k in range(3):
+            lever[k] = tip[k] - origin[k]
         cross(lever, f, t)
-        m += t
+        for k in range(3):
+            m[k] += t[k]
         mass = body_mass(chain, body)
-        point_acceleration(vec, body, vec[COG, body], t)
+        point_acceleration(vec, body, cog, tmp, t)
         t[2] += gravity
-        t *= mass                              # m (a_c - g)
-        f += t
-        lever[:] = vec[COG, body] - vec[ORIGIN, body]
+        for k in range(3):
+            t[k] *= mass                       # m (a_c - g)
+            f[k] += t[k]
+            lever[k] = cog[k] - origin[k]
         cross(lever, t, t)
-        m += t
-        body_inertia(chain, rot, body, vec[ALPHA, body], t)
-        m += t
-        body_inertia(chain, rot, body, vec[OMEGA, body], iw)
+        matvec(inertia[body], vec[ALPHA, body], lever)
+        matvec(inertia[body], vec[OMEGA, body], iw)
+        for k in range(3):
+            m[k] += t[k] + lever[k]
         cross(vec[OMEGA, body], iw, t)
-        m += t
-        tip[:] = vec[ORIGIN, body]
+        for k in range(3):
+            m[k] += t[k]
+            tip[k] = origin[k]
         if body > 0:
             axis = vec[AXIS, body]
             out[5 + body] = dot3(axis, f) if chain.kinds[body - 1] == PRISMATIC else dot3(axis, m)
-    out[0:3] = f
-    out[3:6] = m
+    for k in range(3):
+        out[k] = f[k]
+        out[3 + k] = m[k]
 
 
 @jit
-def composite(chain, rot, vec, inertia):
-    """The whole system as one rigid body: returns (M, s = sum m_i (c_i - p_B)) and fills `inertia`
-    with I_G (world) about the system CoG G = p_B + s / M."""
-    n = rot.shape[0] - 1
+def composite(chain, inertia, vec, s, out):
+    """The whole system as one rigid body: fills s = sum m_i (c_i - p_B) and `out` with I_G (world)
+    about the system CoG G = p_B + s / M; returns M."""
+    n = vec.shape[1] - 1
     total = chain.base[2]
-    s = np.zeros(3)
+    for k in range(3):
+        s[k] = 0.0
     for body in range(1, n + 1):
-        s += chain.masses[body - 1] * (vec[COG, body] - vec[COG, 0])
-    inertia[:, :] = 0.0
-    r = np.empty(3)
+        for k in range(3):
+            s[k] += chain.masses[body - 1] * (vec[COG, body, k] - vec[COG, 0, k])
+    out[:, :] = 0.0
     for body in range(n + 1):
-        r[:] = vec[COG, body] - vec[COG, 0] - s / total
-        add_body_inertia(chain, rot, body, inertia)
-        add_parallel_axis(inertia, body_mass(chain, body), r)
-    return total, s
+        mass = body_mass(chain, body)
+        rx, ry, rz = (vec[COG, body, 0] - vec[COG, 0, 0] - s[0] / total, vec[COG, body, 1] - vec[COG, 0, 1]
+                      - s[1] / total, vec[COG, body, 2] - vec[COG, 0, 2] - s[2] / total)
+        rr = rx * rx + ry * ry + rz * rz
+        out[0, 0] += inertia[body, 0, 0] + mass * (rr - rx * rx)
+        out[1, 1] += inertia[body, 1, 1] + mass * (rr - ry * ry)
+        out[2, 2] += inertia[body, 2, 2] + mass * (rr - rz * rz)
+        out[0, 1] += inertia[body, 0, 1] - mass * rx * ry
+        out[0, 2] += inertia[body, 0, 2] - mass * rx * rz
+        out[1, 2] += inertia[body, 1, 2] - mass * ry * rz
+    out[1, 0], out[2, 0], out[2, 1] = out[0, 1], out[0, 2], out[1, 2]
+    return total
 
 
 @jit
@@ -322,7 +338,7 @@ def solve3(a, b, out):
 
 
 @jit
-def base_acceleration(chain, p, quat, v, omega_b, q, dq, ddq, wrench, wind, ee_force, rot, vec, out):
+def base_acceleration(chain, p, quat, v, omega_b, q, dq, ddq, wrench, wind, ee_force, work, out):
     """(dv/dt, d(omega_b)/dt) into out (6): the base's row of the dynamics with the arm's q_ddot
     prescribed. The inverse dynamics of the arm moved by q_ddot with the base held (zero base
     acceleration) gives the base's share H_bm q_ddot + c_b + g_b - J_b^T F_e as (f_h, n_h); the
@@ -330,69 +346,80 @@ def base_acceleration(chain, p, quat, v, omega_b, q, dq, ddq, wrench, wind, ee_f
     with f = R F_body + F_wind - f_h and n = R M_body - n_h; solved as alpha = I_G^-1 (n - s x f / M),
     u = (f + s x alpha) / M (I_G about the system CoG). `wrench` (6) is the rotors' force and moment
     about the base CoG in base axes, `wind` the force on the base CoG and `ee_force` (world)."""
-    n = q.shape[0]
-    positions(chain, p, quat, q, rot, vec)
-    zero = np.zeros(3)
-    motion(chain, v, omega_b, zero, zero, dq, ddq, rot, vec)
-    held = np.empty(6 + n)
-    inverse_dynamics(chain, rot, vec, chain.base[1], ee_force, held)
-    force, moment, t = np.empty(3), np.empty(3), np.empty(3)
+    rot, inertia, vec, tmp, held, system = work
+    zero, force, moment, t, alpha, s = tmp[8], tmp[9], tmp[10], tmp[11], tmp[12], tmp[13]
+    zero[:] = 0.0
+    positions(chain, p, quat, q, rot, inertia, vec, tmp)
+    motion(chain, v, omega_b, zero, zero, dq, ddq, rot, vec, tmp)
+    inverse_dynamics(chain, rot, inertia, vec, tmp, chain.base[1], ee_force, held)
     matvec(rot[0], wrench[0:3], force)
-    force += wind - held[0:3]
     matvec(rot[0], wrench[3:6], moment)
-    moment -= held[3:6]
-    inertia = np.empty((3, 3))
-    total, s = composite(chain, rot, vec, inertia)
+    total = composite(chain, inertia, vec, s, system)
+    for k in range(3):
+        force[k] += wind[k] - held[k]
+        moment[k] -= held[3 + k]
     cross(s, force, t)
-    alpha = np.empty(3)
-    solve3(inertia, moment - t / total, alpha)
+    for k in range(3):
+        t[k] = moment[k] - t[k] / total
+    solve3(system, t, alpha)
     cross(s, alpha, t)
-    out[0:3] = (force + t) / total
+    for k in range(3):
+        out[k] = (force[k] + t[k]) / total
     tmatvec(rot[0], alpha, t)
-    out[3:6] = t
+    for k in range(3):
+        out[3 + k] = t[k]
 
 
 @jit
 def rk4_step(chain, pose, twist, q, dq, wrench, ddq, wind, ee_force, dt):
     """Classical 4th-order Runge-Kutta over dt with every input held, the attitude on SO(3) by
     Runge-Kutta-Munthe-Kaas: R = R_0 Exp(theta), theta integrated from 0 with d(theta)/dt =
-    dexp^-1_theta(omega_b), the end quaternion re-normalized. Returns (pose 7, twist 6, q, dq)."""
+    J_r(theta)^-1 omega_b (dexp_inverse), the end quaternion re-normalized. Returns (pose 7, twist 6, q, dq)."""
     n = q.shape[0]
-    rot, vec = workspace(n)
-    p0, quat0, v0, w0 = pose[0:3], pose[3:7], twist[0:3], twist[3:6]
-    kp, kt, kv, kw, kq = np.empty((4, 3)), np.empty((4, 3)), np.empty((4, 3)), np.empty((4, 3)), np.empty((4, n))
-    p, theta, v, w, qs, dqs = np.empty(3), np.zeros(3), np.empty(3), np.empty(3), np.empty(n), np.empty(n)
+    work = workspace(n)
+    # the stage state y = (p, theta, v, omega_b) (12) and (q, dq), and their rates k per stage
+    # (the rates of stage -1, read by stage 0 with h = 0, are the zeros of the last row before it is written)
+    y, rates, joints, joint_rates = np.empty(12), np.zeros((4, 12)), np.empty(2 * n), np.zeros((4, n))
     quat, acc = np.empty(4), np.empty(6)
     fractions = (0.0, 0.5, 0.5, 1.0)
     for stage in range(4):
-        if stage == 0:
-            p[:], v[:], w[:], qs[:], dqs[:] = p0, v0, w0, q, dq
-        else:
-            h = fractions[stage] * dt
-            last = stage - 1
-            p[:] = p0 + h * kp[last]
-            theta[:] = h * kt[last]
-            v[:] = v0 + h * kv[last]
-            w[:] = w0 + h * kw[last]
-            qs[:] = q + h * kq[last]
-            dqs[:] = dq + h * ddq
-        exp_product(quat0, theta, quat)
-        base_acceleration(chain, p, quat, v, w, qs, dqs, ddq, wrench, wind, ee_force, rot, vec, acc)
-        kp[stage, :] = v
-        dexp_inverse(theta, w, kt[stage])
-        kq[stage, :] = dqs
-        kv[stage, :] = acc[0:3]
-        kw[stage, :] = acc[3:6]
+        h = fractions[stage] * dt
+        last = rates[stage - 1]
+        for k in range(3):
+            y[k] = pose[k] + h * last[k]
+            y[3 + k] = h * last[3 + k]
+            y[6 + k] = twist[k] + h * last[6 + k]
+            y[9 + k] = twist[3 + k] + h * last[9 + k]
+        for i in range(n):
+            joints[i] = q[i] + h * joint_rates[stage - 1, i]
+            joints[n + i] = dq[i] + h * ddq[i]
+        exp_product(pose[3:7], y[3:6], quat)
+        base_acceleration(chain, y[0:3], quat, y[6:9], y[9:12], joints[:n], joints[n:], ddq, wrench, wind, ee_force,
+                          work, acc)
+        k_stage = rates[stage]
+        for k in range(3):
+            k_stage[k] = y[6 + k]
+            k_stage[6 + k] = acc[k]
+            k_stage[9 + k] = acc[3 + k]
+        dexp_inverse(y[3:6], y[9:12], k_stage[3:6])
+        for i in range(n):
+            joint_rates[stage, i] = joints[n + i]
     sixth = dt / 6.0
     out = np.empty(13 + 2 * n)
-    out[0:3] = p0 + sixth * (kp[0] + 2.0 * kp[1] + 2.0 * kp[2] + kp[3])
-    theta[:] = sixth * (kt[0] + 2.0 * kt[1] + 2.0 * kt[2] + kt[3])
-    exp_product(quat0, theta, quat)
-    out[3:7] = quat / math.sqrt(np.dot(quat, quat))
-    out[7:10] = v0 + sixth * (kv[0] + 2.0 * kv[1] + 2.0 * kv[2] + kv[3])
-    out[10:13] = w0 + sixth * (kw[0] + 2.0 * kw[1] + 2.0 * kw[2] + kw[3])
-    out[13:13 + n] = q + sixth * (kq[0] + 2.0 * kq[1] + 2.0 * kq[2] + kq[3])
-    out[13 + n:] = dq + dt * ddq
+    for k in range(12):
+        y[k] = sixth * (rates[0, k] + 2.0 * rates[1, k] + 2.0 * rates[2, k] + rates[3, k])
+    for k in range(3):
+        out[k] = pose[k] + y[k]
+        out[7 + k] = twist[k] + y[6 + k]
+        out[10 + k] = twist[3 + k] + y[9 + k]
+    exp_product(pose[3:7], y[3:6], quat)
+    norm = math.sqrt(quat[0] * quat[0] + quat[1] * quat[1] + quat[2] * quat[2] + quat[3] * quat[3])
+    for k in range(4):
+        out[3 + k] = quat[k] / norm
+    for i in range(n):
+        out[13 + i] = q[i] + sixth * (joint_rates[0, i] + 2.0 * joint_rates[1, i] + 2.0 * joint_rates[2, i]
+                                      + joint_rates[3, i])
+        out[13 + n + i] = dq[i] + dt * ddq[i]
     return out
 
 
@@ -402,20 +429,19 @@ def observe(chain, pose, twist, q, dq, wrench, ddq, wind, ee_force):
     of the state while these inputs act on it: P = sum m v_c, L_B = sum (c - p_B) x m v_c + I_w w about
     the base CoG (world axes, the rows of H_b, H_bm)."""
     n = q.shape[0]
-    rot, vec = workspace(n)
+    work = workspace(n)
+    rot, inertia, vec, tmp, generalized, system = work
     p, quat, v, w = pose[0:3], pose[3:7], twist[0:3], twist[3:6]
     acc = np.empty(6)
-    base_acceleration(chain, p, quat, v, w, q, dq, ddq, wrench, wind, ee_force, rot, vec, acc)
+    base_acceleration(chain, p, quat, v, w, q, dq, ddq, wrench, wind, ee_force, work, acc)
     alpha = np.empty(3)
     matvec(rot[0], acc[3:6], alpha)
-    motion(chain, v, w, acc[0:3], alpha, dq, ddq, rot, vec)
-    generalized = np.empty(6 + n)
-    inverse_dynamics(chain, rot, vec, chain.base[1], ee_force, generalized)
-    ee, ee_v = np.empty(3), np.empty(3)
+    motion(chain, v, w, acc[0:3], alpha, dq, ddq, rot, vec, tmp)
+    inverse_dynamics(chain, rot, inertia, vec, tmp, chain.base[1], ee_force, generalized)
+    ee, ee_v, s = np.empty(3), np.empty(3), np.empty(3)
     end_effector(chain, rot, vec, ee)
     point_velocity(vec, n, ee, ee_v)
-    inertia = np.empty((3, 3))
-    total, s = composite(chain, rot, vec, inertia)
+    total = composite(chain, inertia, vec, s, system)
     h = np.zeros(6)
     vc, t, lever = np.empty(3), np.empty(3), np.empty(3)
     for body in range(n + 1):
@@ -426,7 +452,7 @@ def observe(chain, pose, twist, q, dq, wrench, ddq, wind, ee_force):
         lever[:] = vec[COG, body] - p
         cross(lever, vc, t)
         h[3:6] += t
-        body_inertia(chain, rot, body, vec[OMEGA, body], t)
+        matvec(inertia[body], vec[OMEGA, body], t)
         h[3:6] += t
     return acc, generalized[6:].copy(), ee, ee_v, p + s / total, h
 
@@ -440,8 +466,8 @@ def crba(chain, pose, q):
     for j <= k, and H_bm column k = (p_k, L_k + (C_k - p_B) x p_k). The momentum rows (P, L_B) are in
     world axes: H_b = [[M I, -[s]x R], [[s]x, I_B R]] for the twist (v, omega_b)."""
     n = q.shape[0]
-    rot, vec = workspace(n)
-    positions(chain, pose[0:3], pose[3:7], q, rot, vec)
+    rot, body_inertias, vec, tmp, _, _ = workspace(n)
+    positions(chain, pose[0:3], pose[3:7], q, rot, body_inertias, vec, tmp)
     hbm, hmm, hb = np.empty((6, n)), np.empty((n, n)), np.zeros((6, 6))
     mass, cog, inertia = 0.0, np.zeros(3), np.zeros((3, 3))
     momentum, angular, t, r, column, e = np.empty(3), np.empty(3), np.empty(3), np.empty(3), np.empty(3), np.zeros(3)
@@ -458,7 +484,7 @@ def crba(chain, pose, q):
         add_parallel_axis(inertia, mass, r)
         r[:] = vec[COG, body] - new_cog
         add_parallel_axis(inertia, m_i, r)
-        add_body_inertia(chain, rot, body, inertia)
+        inertia += body_inertias[body]
         mass = merged
         cog[:] = new_cog
         if body == 0:
@@ -550,12 +576,11 @@ def bias(chain, pose, twist, q, dq, gravity):
     """The generalized forces (6+n) of zero accelerations at this velocity: c + g (the base's moment
     in base axes)."""
     n = q.shape[0]
-    rot, vec = workspace(n)
-    positions(chain, pose[0:3], pose[3:7], q, rot, vec)
+    rot, inertia, vec, tmp, out, _ = workspace(n)
+    positions(chain, pose[0:3], pose[3:7], q, rot, inertia, vec, tmp)
     zero = np.zeros(3)
-    motion(chain, twist[0:3], twist[3:6], zero, zero, dq, np.zeros(n), rot, vec)
-    out = np.empty(6 + n)
-    inverse_dynamics(chain, rot, vec, gravity, zero, out)
+    motion(chain, twist[0:3], twist[3:6], zero, zero, dq, np.zeros(n), rot, vec, tmp)
+    inverse_dynamics(chain, rot, inertia, vec, tmp, gravity, zero, out)
     t = np.empty(3)
     tmatvec(rot[0], out[3:6], t)
     out[3:6] = t
@@ -568,29 +593,29 @@ def zero_acceleration_terms(chain, pose, twist, q, dq):
     every generalized acceleration is zero (the drift terms J_dot xi_dot and H_dot xi_dot):
     P_dot = sum m a_c, L_B_dot = sum m (v_c - v_B) x v_c + (c - p_B) x m a_c + w x I_w w."""
     n = q.shape[0]
-    rot, vec = workspace(n)
+    rot, inertia, vec, tmp, _, _ = workspace(n)
     p = pose[0:3]
-    positions(chain, p, pose[3:7], q, rot, vec)
+    positions(chain, p, pose[3:7], q, rot, inertia, vec, tmp)
     zero = np.zeros(3)
-    motion(chain, twist[0:3], twist[3:6], zero, zero, dq, np.zeros(n), rot, vec)
+    motion(chain, twist[0:3], twist[3:6], zero, zero, dq, np.zeros(n), rot, vec, tmp)
     ee, a = np.empty(3), np.empty(3)
     end_effector(chain, rot, vec, ee)
-    point_acceleration(vec, n, ee, a)
+    point_acceleration(vec, n, ee, tmp, a)
     h = np.zeros(6)
     vc, ac, t, lever = np.empty(3), np.empty(3), np.empty(3), np.empty(3)
     for body in range(n + 1):
         mass = body_mass(chain, body)
         point_velocity(vec, body, vec[COG, body], vc)
-        point_acceleration(vec, body, vec[COG, body], ac)
+        point_acceleration(vec, body, vec[COG, body], tmp, ac)
         h[0:3] += mass * ac
         cross(vc - twist[0:3], vc, t)
         h[3:6] += mass * t
         lever[:] = vec[COG, body] - p
         cross(lever, ac, t)
         h[3:6] += mass * t
-        body_inertia(chain, rot, body, vec[OMEGA, body], lever)
+        matvec(inertia[body], vec[OMEGA, body], lever)
         cross(vec[OMEGA, body], lever, t)
         h[3:6] += t
-        body_inertia(chain, rot, body, vec[ALPHA, body], t)
+        matvec(inertia[body], vec[ALPHA, body], t)
         h[3:6] += t
     return a, h

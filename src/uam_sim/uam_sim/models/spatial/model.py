@@ -26,7 +26,7 @@ from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.spatial import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.spatial.chain import build
 from uam_sim.models.spatial.params import SpatialParams
-from uam_sim.models.spatial.rotors import Allocation, allocate, clipped
+from uam_sim.models.spatial.rotors import Allocation, allocate, applied_wrench, clipped
 from uam_sim.models.spatial.urdf import urdf
 from uam_sim.models.start import InitialCondition, InitialParams
 from uam_sim.params import ParameterError, UamParams, WindParams
@@ -72,8 +72,11 @@ class SpatialModel:
         return clipped(self.rotors, np.asarray(actuation, dtype=np.float64))
 
     def body_wrench(self, actuation: Vector) -> np.ndarray:
-        """The rotors' force and moment about the base CoG (6, base axes) for the actuation."""
-        return self.rotors.effectiveness @ self.allocate(actuation).thrusts
+        """The rotors' force and moment about the base CoG (6, base axes) for the actuation (the thrusts of
+        `allocate`, in one compiled call: rotors.applied_wrench)."""
+        r = self.rotors
+        return applied_wrench(r.effectiveness, r.controlled, r.inverse, r.f_max, np.asarray(actuation, np.float64),
+                              self.vehicle.actuation == 'wrench')
 
     def initial_condition(self, initial: InitialParams) -> InitialCondition:
         """At rest at initial.base_pose (x, z, pitch) in the x-z plane (pitch_pose), q given or solved for the

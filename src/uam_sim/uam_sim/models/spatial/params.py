@@ -268,7 +268,8 @@ def arm_from_mapping(data: Mapping[str, Any], where: Path | None = None) -> Spat
         path = path if path.is_absolute() or where is None else where / path
         root, tip = data.pop('root', None), data.pop('tip', None)
         if not isinstance(root, str) or not isinstance(tip, str):
-            raise ParameterError(f'plant.arm: an arm from a URDF needs its root and tip links, got {quoted((root, tip))}')
+            raise ParameterError(f'plant.arm: an arm from a URDF needs its root and tip links, got '
+                                 f'{quoted((root, tip))}')
         parsed = arm_from_urdf(path.read_text(), root, tip)
         return from_mapping(SpatialArm, {'joints': parsed.joints, 'ee': parsed.ee, **data}, 'plant.arm')
     return from_mapping(SpatialArm, data, 'plant.arm')

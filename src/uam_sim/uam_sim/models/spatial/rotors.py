@@ -101,6 +101,18 @@ def redistributed(controlled: np.ndarray, inverse: np.ndarray, f_max: np.ndarray
     return thrusts, saturated
 
 
+@numba.njit(cache=True)
+def applied_wrench(effectiveness: np.ndarray, controlled: np.ndarray, inverse: np.ndarray, f_max: np.ndarray,
+                   actuation: np.ndarray, allocating: bool) -> np.ndarray:
+    """The rotors' force and moment about the base CoG (6, base axes) for the actuation: a wrench
+    allocated (`allocating`) or thrusts held to [0, f_max]; one compiled call for the plant's step."""
+    if allocating:
+        thrusts = redistributed(controlled, inverse, f_max, actuation)[0]
+    else:
+        thrusts = np.minimum(np.maximum(actuation, 0.0), f_max)
+    return effectiveness @ thrusts
+
+
 def allocate(layout: Rotors, wrench: np.ndarray) -> Allocation:
     """The thrusts for the requested (thrust, tau_x, tau_y, tau_z) within the limits."""
     thrusts, saturated = redistributed(layout.controlled, layout.inverse, layout.f_max,

@@ -17,12 +17,12 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ElementTree
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from uam_sim.models.spatial.chain import matrix_rpy, rpy_matrix
-from uam_sim.models.spatial.params import ArmJoint, SpatialParams, Triple
+from uam_sim.models.spatial.params import ArmJoint, Matrix3, SpatialParams, Triple
 from uam_sim.params import ParameterError, quoted, vector
 
 UNBOUNDED = 1e9      # what a written limit says for none (the format has no infinity); read back as none
@@ -104,14 +104,23 @@ def _limit(joint: ElementTree.Element, name: str, none: float, where: str) -> fl
     return none if abs(value) >= UNBOUNDED else value
 
 
+def _end(joint: ElementTree.Element, tag: str) -> str:
+    """The link a joint's <parent> or <child> names."""
+    element = joint.find(tag)
+    link = None if element is None else element.get('link')
+    if link is None:
+        raise ParameterError(f"urdf joint {joint.get('name', '?')}: no <{tag} link=...>")
+    return link
+
+
 def arm_from_urdf(text: str, root: str, tip: str) -> UrdfArm:
     """The serial arm from link `root` (fixed to the base) to link `tip` of the URDF `text`."""
     try:
         robot = ElementTree.fromstring(text)
     except ElementTree.ParseError as error:
         raise ParameterError(f'urdf: not valid XML ({error})') from None
-    links = {link.get('name'): link for link in robot.findall('link')}
-    by_child = {j.find('child').get('link'): j for j in robot.findall('joint') if j.find('child') is not None}
+    links = {link.get('name', ''): link for link in robot.findall('link')}
+    by_child = {_end(j, 'child'): j for j in robot.findall('joint')}
     for name in (root, tip):
         if name not in links:
             raise ParameterError(f'urdf: no link {quoted(name)}')
@@ -120,30 +129,31 @@ def arm_from_urdf(text: str, root: str, tip: str) -> UrdfArm:
     while link != root:
         if link not in by_child:
             raise ParameterError(f'urdf: link {quoted(tip)} does not descend from {quoted(root)}')
-        joint = by_child[link]
-        path.append(joint)
-        link = joint.find('parent').get('link')
+        path.append(by_child[link])
+        link = _end(by_child[link], 'parent')
     path.reverse()
-    on_path = {root, *(j.find('child').get('link') for j in path)}
+    on_path = {root, *(_end(j, 'child') for j in path)}
     below, found = [root], set()
     while below:        # the links that descend from the root: the arm and whatever hangs on it
         parent = below.pop()
-        children = [child for child, j in by_child.items() if j.find('parent').get('link') == parent]
+        children = [child for child, j in by_child.items() if _end(j, 'parent') == parent]
         found.update(children)
         below.extend(children)
     for name in sorted(found - on_path):
-        if _inertial(links[name], f'urdf link {name}').mass > 0.0:
+        if name in links and _inertial(links[name], f'urdf link {name}').mass > 0.0:
             raise ParameterError(f'urdf: link {quoted(name)} carries mass off the chain {root} -> {tip} '
                                  '(a serial arm only)')
-    joints: list[dict] = []
+    joints: list[dict[str, Any]] = []
     bodies: list[_Body] = []
     rotation, position = np.eye(3), np.zeros(3)     # the current frame in the last movable link's (or root's)
     for element in path:
         name, kind = element.get('name', ''), element.get('type', '')
         where = f'urdf joint {name}'
-        child = element.find('child').get('link')
+        child = _end(element, 'child')
         joint_rot, joint_pos = _origin(element, where)
         rotation, position = rotation @ joint_rot, position + rotation @ joint_pos
+        if child not in links:
+            raise ParameterError(f'{where}: no link {quoted(child)}')
         body = _inertial(links[child], f'urdf link {child}')
         if kind == 'fixed':
             if not joints:
@@ -159,7 +169,7 @@ def arm_from_urdf(text: str, root: str, tip: str) -> UrdfArm:
         norm = float(np.linalg.norm(axis))
         if norm == 0.0:
             raise ParameterError(f'{where}.axis: must not be zero')
-        joints.append({'name': name, 'kind': MOVABLE[kind], 'xyz': tuple(position), 'rpy': matrix_rpy(rotation),
+        joints.append({'name': name, 'kind': MOVABLE[kind], 'xyz': _floats(position), 'rpy': matrix_rpy(rotation),
                        'axis': tuple(axis / norm),
                        'lower': -math.inf if kind == 'continuous' else _limit(element, 'lower', -math.inf, where),
                        'upper': math.inf if kind == 'continuous' else _limit(element, 'upper', math.inf, where),
@@ -169,9 +179,17 @@ def arm_from_urdf(text: str, root: str, tip: str) -> UrdfArm:
         rotation, position = np.eye(3), np.zeros(3)
     if not joints:
         raise ParameterError(f'urdf: no movable joint between {quoted(root)} and {quoted(tip)}')
-    return UrdfArm(tuple(ArmJoint(**joint, mass=body.mass, cog=tuple(body.cog), inertia=tuple(map(tuple, body.inertia)),
+    return UrdfArm(tuple(ArmJoint(**joint, mass=body.mass, cog=_floats(body.cog), inertia=_rows(body.inertia),
                                   key=f'urdf joint {joint["name"]}')
-                         for joint, body in zip(joints, bodies, strict=True)), tuple(position))
+                         for joint, body in zip(joints, bodies, strict=True)), _floats(position))
+
+
+def _floats(values: np.ndarray) -> Triple:
+    return float(values[0]), float(values[1]), float(values[2])
+
+
+def _rows(matrix: np.ndarray) -> Matrix3:
+    return _floats(matrix[0]), _floats(matrix[1]), _floats(matrix[2])
 
 
 def _fmt(*values: float) -> str:
