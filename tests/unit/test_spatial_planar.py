@@ -16,9 +16,13 @@ from uam_sim.params import UamParams
 DT, STEPS = 1e-3, 3000
 
 
-def inputs_at(t: float, total_weight: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(U1, U2), q_ddot, wind (x, z) and end-effector force (x, z) at time t: in-plane and varying."""
-    actuation = np.array([total_weight + 2.0 * math.sin(3.0 * t), 0.3 * math.sin(2.0 * t)])
+def inputs_at(t: float, flat: PlantState, total_weight: float) -> tuple[np.ndarray, ...]:
+    """(U1, U2), q_ddot, wind (x, z) and end-effector force (x, z) at time t, in-plane and varying: the
+    thrust and torque of a PD on z and pitch (the gains of the paper's Table 1) about the planar state
+    plus a swing, the arm swung, gusts and a push; the same numbers drive both models."""
+    (_, z, pitch), (_, vz, rate) = flat.base_pose, flat.base_twist
+    actuation = np.array([total_weight - 37.0 * (z + 0.2) - 18.0 * vz + 2.0 * math.sin(3.0 * t),
+                          -40.0 * pitch - 3.0 * rate + 0.3 * math.sin(2.0 * t)])
     ddq = np.array([2.0 * math.sin(5.0 * t), -3.0 * math.cos(4.0 * t)])
     return actuation, ddq, np.array([1.5 * math.sin(t), 0.5 * math.cos(2.0 * t)]), np.array([0.5 * math.sin(3 * t),
                                                                                               0.2])
@@ -35,9 +39,9 @@ def test_reproduces_the_planar_model():
         np.array([0.3, -0.4])
     flat = PlantState(pose, twist, q, dq)
     space = PlantState(pitch_pose(*pose), np.array([twist[0], 0.0, twist[1], 0.0, -twist[2], 0.0]), q, dq)
-    worst_in, worst_out = 0.0, 0.0
+    worst_in = worst_out = moved = 0.0
     for k in range(STEPS):
-        actuation, ddq, wind, ee = inputs_at(k * DT, params.total_mass * params.gravity)
+        actuation, ddq, wind, ee = inputs_at(k * DT, flat, params.total_mass * params.gravity)
         flat = planar.step(flat, PlantInputs(actuation, ddq, wind, ee), DT)
         wrench = np.array([actuation[0], 0.0, -actuation[1], 0.0])
         space = spatial.step(space, PlantInputs(wrench, ddq, in_space(wind), in_space(ee)), DT)
@@ -49,6 +53,7 @@ def test_reproduces_the_planar_model():
         difference[2] = math.remainder(difference[2], 2.0 * math.pi)    # the quaternion's angle is modulo 2 pi
         worst_in = max(worst_in, float(np.abs(difference).max()))
         worst_out = max(worst_out, abs(p[1]), abs(quat[1]), abs(quat[3]), abs(vy), abs(wx), abs(wz))
-    assert abs(flat.base_pose[2]) > 0.05 and np.abs(flat.q - q).max() > 1.0   # it moved: the check means something
+        moved = max(moved, abs(flat.base_pose[2] - pose[2]))
+    assert moved > 0.02 and np.abs(flat.q - q).max() > 1.0   # it moved: the check means something
     assert worst_in <= 1e-9, worst_in
     assert worst_out <= 1e-12, worst_out

@@ -105,12 +105,17 @@ def redistributed(controlled: np.ndarray, inverse: np.ndarray, f_max: np.ndarray
 def applied_wrench(effectiveness: np.ndarray, controlled: np.ndarray, inverse: np.ndarray, f_max: np.ndarray,
                    actuation: np.ndarray, allocating: bool) -> np.ndarray:
     """The rotors' force and moment about the base CoG (6, base axes) for the actuation: a wrench
-    allocated (`allocating`) or thrusts held to [0, f_max]; one compiled call for the plant's step."""
+    allocated (`allocating`) or thrusts held to [0, f_max]; one compiled call for the plant's step.
+    An allocated wrench that saturates no rotor is given as requested (B B^+ w = w: the rounding of
+    the round trip, ~1e-15 of the thrust, stays out of the dynamics), with the lateral force B_xy f of
+    the thrusts (zero for rotors along base z)."""
     if allocating:
-        thrusts = redistributed(controlled, inverse, f_max, actuation)[0]
-    else:
-        thrusts = np.minimum(np.maximum(actuation, 0.0), f_max)
-    return effectiveness @ thrusts
+        thrusts, saturated = redistributed(controlled, inverse, f_max, actuation)
+        out = effectiveness @ thrusts
+        if not saturated.any():
+            out[2:6] = actuation
+        return out
+    return effectiveness @ np.minimum(np.maximum(actuation, 0.0), f_max)
 
 
 def allocate(layout: Rotors, wrench: np.ndarray) -> Allocation:
