@@ -49,7 +49,7 @@ def main() -> None:
                            np.array([0.5, -0.2, 1.0, 1.5, -2.0, 2.5]), rng.uniform(-1.0, 1.0, n), np.zeros(n))
         errors = [(dt, worst_error(model, start, dt)) for dt in (4e-3, 2e-3, 1e-3)]
         line = ', '.join(f'dt {dt * 1e3:g} ms: {error:.2e}' for dt, error in errors)
-        ratios = ', '.join(f'{a[1] / b[1]:.1f}' for a, b in zip(errors, errors[1:]))
+        ratios = ', '.join(f'{a[1] / b[1]:.1f}' for a, b in zip(errors, errors[1:], strict=False))
         print(f'{n} joints, {DURATION:g} s tumbling in free fall: worst |E - E_0| / K_0 {line}; ratios {ratios}')
 
 

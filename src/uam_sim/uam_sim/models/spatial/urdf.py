@@ -113,14 +113,10 @@ def _end(joint: ElementTree.Element, tag: str) -> str:
     return link
 
 
-def arm_from_urdf(text: str, root: str, tip: str) -> UrdfArm:
-    """The serial arm from link `root` (fixed to the base) to link `tip` of the URDF `text`."""
-    try:
-        robot = ElementTree.fromstring(text)
-    except ElementTree.ParseError as error:
-        raise ParameterError(f'urdf: not valid XML ({error})') from None
-    links = {link.get('name', ''): link for link in robot.findall('link')}
-    by_child = {_end(j, 'child'): j for j in robot.findall('joint')}
+def _chain(links: dict[str, ElementTree.Element], by_child: dict[str, ElementTree.Element], root: str,
+           tip: str) -> list[ElementTree.Element]:
+    """The joints from `root` to `tip`; a ParameterError if `tip` does not descend from `root` or a link
+    with mass hangs off that chain below the root."""
     for name in (root, tip):
         if name not in links:
             raise ParameterError(f'urdf: no link {quoted(name)}')
@@ -143,6 +139,37 @@ def arm_from_urdf(text: str, root: str, tip: str) -> UrdfArm:
         if name in links and _inertial(links[name], f'urdf link {name}').mass > 0.0:
             raise ParameterError(f'urdf: link {quoted(name)} carries mass off the chain {root} -> {tip} '
                                  '(a serial arm only)')
+    return path
+
+
+def _movable(element: ElementTree.Element, kind: str, rotation: np.ndarray, position: np.ndarray,
+             where: str) -> dict[str, Any]:
+    """The fields of an ArmJoint but its link's, for a movable joint at (rotation, position) in the last
+    movable link's frame."""
+    if kind not in MOVABLE:
+        raise ParameterError(f'{where}: type {quoted(kind)} is not one of revolute, continuous, prismatic, fixed')
+    axis = _triple(element.find('axis'), 'xyz', '1 0 0', f'{where}.axis')
+    norm = float(np.linalg.norm(axis))
+    if norm == 0.0:
+        raise ParameterError(f'{where}.axis: must not be zero')
+    bounded = kind != 'continuous'
+    return {'name': element.get('name', ''), 'kind': MOVABLE[kind], 'xyz': _floats(position),
+            'rpy': matrix_rpy(rotation), 'axis': _floats(axis / norm),
+            'lower': _limit(element, 'lower', -math.inf, where) if bounded else -math.inf,
+            'upper': _limit(element, 'upper', math.inf, where) if bounded else math.inf,
+            'effort': _limit(element, 'effort', math.inf, where) or math.inf,
+            'velocity': _limit(element, 'velocity', math.inf, where) or math.inf}
+
+
+def arm_from_urdf(text: str, root: str, tip: str) -> UrdfArm:
+    """The serial arm from link `root` (fixed to the base) to link `tip` of the URDF `text`."""
+    try:
+        robot = ElementTree.fromstring(text)
+    except ElementTree.ParseError as error:
+        raise ParameterError(f'urdf: not valid XML ({error})') from None
+    links = {link.get('name', ''): link for link in robot.findall('link')}
+    by_child = {_end(j, 'child'): j for j in robot.findall('joint')}
+    path = _chain(links, by_child, root, tip)
     joints: list[dict[str, Any]] = []
     bodies: list[_Body] = []
     rotation, position = np.eye(3), np.zeros(3)     # the current frame in the last movable link's (or root's)
@@ -163,18 +190,7 @@ def arm_from_urdf(text: str, root: str, tip: str) -> UrdfArm:
                 continue
             bodies[-1] = bodies[-1].merged(body.moved(rotation, position))
             continue
-        if kind not in MOVABLE:
-            raise ParameterError(f'{where}: type {quoted(kind)} is not one of revolute, continuous, prismatic, fixed')
-        axis = _triple(element.find('axis'), 'xyz', '1 0 0', f'{where}.axis')
-        norm = float(np.linalg.norm(axis))
-        if norm == 0.0:
-            raise ParameterError(f'{where}.axis: must not be zero')
-        joints.append({'name': name, 'kind': MOVABLE[kind], 'xyz': _floats(position), 'rpy': matrix_rpy(rotation),
-                       'axis': tuple(axis / norm),
-                       'lower': -math.inf if kind == 'continuous' else _limit(element, 'lower', -math.inf, where),
-                       'upper': math.inf if kind == 'continuous' else _limit(element, 'upper', math.inf, where),
-                       'effort': _limit(element, 'effort', math.inf, where) or math.inf,
-                       'velocity': _limit(element, 'velocity', math.inf, where) or math.inf})
+        joints.append(_movable(element, kind, rotation, position, where))
         bodies.append(body)
         rotation, position = np.eye(3), np.zeros(3)
     if not joints:
