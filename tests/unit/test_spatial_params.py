@@ -11,8 +11,9 @@ import pytest
 
 from uam_sim.models.spatial.chain import build
 from uam_sim.models.spatial.model import SpatialModel
-from uam_sim.models.spatial.params import ArmJoint, RotorParams, SpatialArm, SpatialParams, load_vehicle
+from uam_sim.models.spatial.params import ArmJoint, RotorParams, SpatialArm, SpatialParams
 from uam_sim.models.spatial.urdf import MOUNT, arm_from_urdf
+from uam_sim.models.spatial.vehicle import load_vehicle
 from uam_sim.params import ParameterError, UamParams, WindParams
 
 PLANTS = Path(__file__).resolve().parents[2] / 'config' / 'plants'

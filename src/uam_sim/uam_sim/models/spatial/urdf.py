@@ -21,8 +21,8 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from uam_sim.models.spatial.chain import matrix_rpy, rpy_matrix
 from uam_sim.models.spatial.params import ArmJoint, Matrix3, SpatialParams, Triple
+from uam_sim.models.spatial.rotations import matrix_rpy, rpy_matrix
 from uam_sim.params import ParameterError, quoted, vector
 
 UNBOUNDED = 1e9      # what a written limit says for none (the format has no infinity); read back as none

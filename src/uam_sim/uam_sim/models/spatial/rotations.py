@@ -1,0 +1,25 @@
+"""Rotations as URDF writes them: fixed-axis roll, pitch, yaw (origin rpy) and their matrices."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from uam_sim.models.spatial.params import Triple
+
+
+def rpy_matrix(rpy: Triple) -> np.ndarray:
+    """URDF's fixed-axis roll, pitch, yaw: R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    (cr, sr), (cp, sp), (cy, sy) = ((math.cos(a), math.sin(a)) for a in rpy)
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+def matrix_rpy(rotation: np.ndarray) -> Triple:
+    """The (roll, pitch, yaw) of a rotation matrix, rpy_matrix's inverse (roll 0 at pitch +-90 deg)."""
+    pitch = math.atan2(-rotation[2, 0], math.hypot(rotation[0, 0], rotation[1, 0]))
+    if math.hypot(rotation[0, 0], rotation[1, 0]) < 1e-12:
+        return 0.0, pitch, math.atan2(-rotation[0, 1], rotation[1, 1])
+    return math.atan2(rotation[2, 1], rotation[2, 2]), pitch, math.atan2(rotation[1, 0], rotation[0, 0])
