@@ -25,7 +25,7 @@ from uam_sim.models.planar.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.run_end import RunEndWatch
+from uam_sim.nodes.run_end import RunEndWatch, over
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
@@ -51,7 +51,7 @@ class ClikNode(Node):
         self.dt_ns = dt_nanoseconds(self.dt)
         # The publishers before the slow set-up (the model, the compiled kernels): discovery runs meanwhile.
         self.inputs = StepInputs(self.get_name(), INPUTS, self.dt_ns)
-        self.run_end = RunEndWatch(self, self.dt_ns)
+        self.run_end = RunEndWatch(self, self.inputs)
         self.publishers_: dict[contract.Topic, Publisher[Any]] = {
             topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS) for topic in OUTPUTS}
         subscribe_when_matched(self, self.publishers_, declare_subscriber_counts(self, OUTPUTS), INPUTS,
@@ -98,12 +98,8 @@ class ClikNode(Node):
                                                       'algorithm': self.controller.algorithm})):
             self.publishers_[topic].publish(topic_codec(topic).encode({**header, **fields}))
 
-    def over(self) -> bool:
-        """Done: the state that ends the run answered (nodes/run_end.py)."""
-        return self.run_end.answered(self.inputs.step)
 
-
-MAIN = NodeMain(CLIK.name, ClikNode, done=ClikNode.over)
+MAIN = NodeMain(CLIK.name, ClikNode, done=over)
 
 
 def main() -> int:

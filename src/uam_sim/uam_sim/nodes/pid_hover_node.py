@@ -23,7 +23,7 @@ from uam_sim.models.registry import make_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.run_end import RunEndWatch
+from uam_sim.nodes.run_end import RunEndWatch, over
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
@@ -48,7 +48,7 @@ class PidHoverNode(Node):
         self.input = INPUTS[name]
         # A state out of step ends the node (nodes/step_inputs.py): it would corrupt the integrals.
         self.states = StepInputs(self.get_name(), (self.input,), self.dt_ns)
-        self.run_end = RunEndWatch(self, self.dt_ns)
+        self.run_end = RunEndWatch(self, self.states)
         # The publisher before the slow set-up (the posture): discovery runs meanwhile.
         self.publisher: Publisher[Any] = self.create_publisher(
             message_class(contract.THRUST), contract.THRUST.name, GRAPH_QOS)
@@ -69,12 +69,8 @@ class PidHoverNode(Node):
         self.publisher.publish(topic_codec(contract.THRUST).encode(
             {**header_fields(step, self.dt_ns), **contract.values(contract.THRUST, thrust)}))
 
-    def over(self) -> bool:
-        """Done: the state that ends the run answered (nodes/run_end.py)."""
-        return self.run_end.answered(self.states.step)
 
-
-MAIN = NodeMain(PID_HOVER.name, PidHoverNode, done=PidHoverNode.over)
+MAIN = NodeMain(PID_HOVER.name, PidHoverNode, done=over)
 
 
 def main() -> int:

@@ -13,20 +13,28 @@ from uam_sim import topics as contract
 from uam_sim.nodes.messages import message_class
 from uam_sim.nodes.runtime import GRAPH_QOS
 from uam_sim.nodes.stamps import step_of
+from uam_sim.nodes.step_inputs import StepInputs
 
 
 class RunEndWatch:
     """The step of the state that ends the run, once the plant has said it (None before)."""
 
-    def __init__(self, node: Node, dt_ns: int) -> None:
+    def __init__(self, node: Node, inputs: StepInputs) -> None:
         self.end_step: int | None = None
-        self._dt_ns = dt_ns
+        self._inputs = inputs
+        self._dt_ns = inputs.dt_ns
         node.create_subscription(message_class(contract.RUN_END), contract.RUN_END.name, self._on_run_end, GRAPH_QOS)
 
     def _on_run_end(self, message: Any) -> None:
         stamp = message.header.stamp
         self.end_step = step_of(stamp.sec * 1_000_000_000 + stamp.nanosec, self._dt_ns)
 
-    def answered(self, due: int) -> bool:
-        """Whether a node whose next step due is `due` has answered the state that ends the run."""
-        return self.end_step is not None and due > self.end_step
+    def answered(self) -> bool:
+        """Whether the node has answered the state that ends the run (its inputs' next step due is past it)."""
+        return self.end_step is not None and self._inputs.step > self.end_step
+
+
+def over(node: Any) -> bool:
+    """A loop node's NodeMain `done`: the state that ends the run answered (its `run_end`)."""
+    watch: RunEndWatch = node.run_end
+    return watch.answered()

@@ -19,7 +19,7 @@ from uam_sim.graph import SENSOR
 from uam_sim.models.registry import make_model
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
-from uam_sim.nodes.run_end import RunEndWatch
+from uam_sim.nodes.run_end import RunEndWatch, over
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
 from uam_sim.nodes.step_inputs import StepInputs
@@ -34,7 +34,7 @@ class SensorNode(Node):
         self.declare_parameter('noise_seed', 0, ParameterDescriptor(description='seed of the noise streams'))
         self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
         self.states = StepInputs(self.get_name(), (contract.STATE,), self.dt_ns)
-        self.run_end = RunEndWatch(self, self.dt_ns)
+        self.run_end = RunEndWatch(self, self.states)
         declare_section(self, UamParams, 'plant')
         declare_section(self, NoiseParams, 'noise')
         model = make_model(read_section(self, UamParams, 'plant'))
@@ -59,12 +59,8 @@ class SensorNode(Node):
         self.publisher.publish(topic_codec(contract.MEASURED).encode(
             {**header_fields(step, self.dt_ns), **contract.values(contract.MEASURED, measured)}))
 
-    def over(self) -> bool:
-        """Done: the state that ends the run answered (nodes/run_end.py)."""
-        return self.run_end.answered(self.states.step)
 
-
-MAIN = NodeMain(SENSOR.name, SensorNode, done=SensorNode.over)
+MAIN = NodeMain(SENSOR.name, SensorNode, done=over)
 
 
 def main() -> int:
