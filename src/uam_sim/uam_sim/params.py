@@ -219,7 +219,9 @@ class UamParams:
 
 @dataclasses.dataclass(frozen=True)
 class WindParams:
-    """Dryden gusts as a sum of sines (Eqs 29-33) and the force model (Eqs 34-36, Table 3)."""
+    """Dryden gusts as a sum of sines (Eqs 29-33) and the force model (Eqs 34-36, Table 3); the
+    MIL-F-8785C shaping filters (wind.model: mil_f_8785c, docs/wind.md) read altitude, w20_knots,
+    static_wind and airspeed_min."""
 
     enabled: bool = True
     model: str = 'paper'                               # the wind model (uam_sim.disturbances.registry)
@@ -234,6 +236,9 @@ class WindParams:
     cylinder_height: float = 0.175                     # h [m]
     alpha: float = 0.2736                              # base area fill factor
     beta: float = 0.2768                               # lateral area fill factor
+    # mil_f_8785c (docs/wind.md): the floor of the frozen-turbulence airspeed V = max(|w_0|, this);
+    # 1 m/s makes omega = Omega, the paper's own reading of Eq 30 (Omega_i t), when w_0 = 0 (hover)
+    airspeed_min: float = 1.0                          # V_min [m/s]
 
     def __post_init__(self) -> None:
         if not isinstance(self.enabled, bool):
@@ -247,7 +252,7 @@ class WindParams:
         positive('wind.altitude', self.altitude)
         check_number('wind.w20_knots', self.w20_knots, 0.0, 200.0)
         object.__setattr__(self, 'static_wind', vector('wind.static_wind', self.static_wind, 2))
-        for key in ('air_factor', 'cylinder_radius', 'cylinder_height'):
+        for key in ('air_factor', 'cylinder_radius', 'cylinder_height', 'airspeed_min'):
             positive(f'wind.{key}', getattr(self, key))
         for key in ('alpha', 'beta'):
             check_number(f'wind.{key}', getattr(self, key), 0.0, 1.0)
