@@ -283,11 +283,15 @@ class DrydenGust:
         For checks and tools (tests/unit/test_dryden.py, tools/wind_spectra.py); ignores `enabled`."""
         rng = np.random.default_rng(self.seed if seed is None else seed)
         n = self.phi.shape[0]
+        stacked = np.empty((2 * n, n_paths))          # (x_k, e_k) of every path
         x = self.p_factor @ rng.standard_normal((n, n_paths))
         out = np.empty(((n_steps + every - 1) // every, len(self.axes), n_paths))
         for k in range(n_steps):
             if k % every == 0:
-                out[k // every] = self.mean[:, None] + self.output @ x
+                np.dot(self.output, x, out=out[k // every])
             if k + 1 < n_steps:
-                x = self.transition @ np.vstack([x, rng.standard_normal((n, n_paths))])
+                stacked[:n] = x
+                rng.standard_normal(out=stacked[n:])
+                np.dot(self.transition, stacked, out=x)
+        out += self.mean[None, :, None]
         return out
