@@ -78,6 +78,20 @@ def test_discretization_is_exact(dt, speed):
         np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9 * expected[0])
 
 
+@pytest.mark.parametrize('speed', [1e3, 1e6])
+def test_discretization_decorrelated_within_a_step(speed):
+    # a_w dt = 6.7 (Van Loan) and 6.7e3 (where its expm(-A dt) would overflow: Q_d = P - Phi P Phi^T).
+    params = dataclasses.replace(PARAMS, airspeed_min=speed)
+    gust = DrydenGust.realize(params, 0, SPATIAL, 2e-2)
+    p = gust.p
+    assert np.isfinite(gust.q).all()
+    np.testing.assert_allclose(gust.phi @ p @ gust.phi.T + gust.q, p, rtol=0, atol=1e-12 * np.abs(p).max())
+    for row, component in enumerate(dryden.COMPONENTS):
+        c = gust.components[row]
+        np.testing.assert_allclose(c @ gust.phi @ p @ c, dryden.autocovariance(params, component, 2e-2, SPATIAL),
+                                   rtol=0, atol=1e-12 * c @ p @ c)
+
+
 def euler_transition(gust: DrydenGust) -> tuple[np.ndarray, np.ndarray]:
     """Euler's Phi = I + A dt, Q = B B^T dt: what the exactness test must tell apart."""
     filters = dryden.shaping_filters(gust.params, gust.axes).values()

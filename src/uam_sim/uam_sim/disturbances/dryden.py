@@ -27,7 +27,8 @@ Exact discretization (Van Loan, "Computing integrals involving the matrix expone
 23(3), 1978): expm([[-A, B B^T], [0, A^T]] dt) = [[., Phi^-1 Q_d], [0, Phi^T]], so Phi = expm(A dt)
 and Q_d = int_0^dt expm(A s) B B^T expm(A^T s) ds. x_{k+1} = Phi x_k + chol(Q_d) e_k with e_k
 standard normal is then the continuous process sampled at t = k dt exactly: its autocovariance at
-lag k is the continuous one at k dt, for any dt (no Euler or Tustin error). The state starts from
+lag k is the continuous one at k dt, for any dt (no Euler or Tustin error; past a dt = 20, where
+Van Loan's expm(-A dt) would grow as exp(a dt), Q_d = P - Phi P Phi^T: ShapingFilter.discretize). The state starts from
 the stationary distribution, x_0 = chol(P) e_init with A P + P A^T + B B^T = 0, so sigma holds from
 t = 0 on.
 
@@ -59,6 +60,7 @@ LOW_ALTITUDE_LIMIT = 1000.0 * FT             # [m] the specification's low-altit
 PLANAR, SPATIAL = ('x', 'z'), ('x', 'y', 'z')
 COMPONENTS = ('u', 'v', 'w')
 T_TOLERANCE = 1e-9                           # relative: t must be k dt within it
+VAN_LOAN_LIMIT = 20.0                        # a dt beyond which Q_d = P - Phi P Phi^T (discretize)
 NOISE_BLOCK = 256                            # steps of noise drawn at once by velocity()
 
 
@@ -146,8 +148,16 @@ class ShapingFilter:
         return np.asarray(0.5 * (p + p.T))
 
     def discretize(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """(Phi, Q_d) for the step dt [s] by Van Loan's method (module docstring)."""
+        """(Phi, Q_d) for the step dt [s] by Van Loan's method (module docstring). Its block
+        expm(-A dt) grows as exp(a dt); past a dt = VAN_LOAN_LIMIT (the field decorrelated within a
+        step; V of thousands of m/s) Q_d is taken as P - Phi P Phi^T instead, the same integral for a
+        stationary filter and exact to rounding once Phi is below exp(-VAN_LOAN_LIMIT)."""
         n = self.a.shape[0]
+        if float(np.abs(np.linalg.eigvals(self.a)).max()) * dt > VAN_LOAN_LIMIT:
+            phi = scipy.linalg.expm(self.a * dt)
+            p = self.stationary_covariance()
+            q = p - phi @ p @ phi.T
+            return phi, 0.5 * (q + q.T)
         m = np.zeros((2 * n, 2 * n))
         m[:n, :n], m[:n, n:], m[n:, n:] = -self.a, self.b @ self.b.T, self.a.T
         f = scipy.linalg.expm(m * dt)
