@@ -28,9 +28,9 @@ Exact discretization (Van Loan, "Computing integrals involving the matrix expone
 and Q_d = int_0^dt expm(A s) B B^T expm(A^T s) ds. x_{k+1} = Phi x_k + chol(Q_d) e_k with e_k
 standard normal is then the continuous process sampled at t = k dt exactly: its autocovariance at
 lag k is the continuous one at k dt, for any dt (no Euler or Tustin error; past a dt = 20, where
-Van Loan's expm(-A dt) would grow as exp(a dt), Q_d = P - Phi P Phi^T: ShapingFilter.discretize). The state starts from
-the stationary distribution, x_0 = chol(P) e_init with A P + P A^T + B B^T = 0, so sigma holds from
-t = 0 on.
+Van Loan's expm(-A dt) would grow as exp(a dt), Q_d = P - Phi P Phi^T: ShapingFilter.discretize).
+The state starts from the stationary distribution, x_0 = chol(P) e_init with
+A P + P A^T + B B^T = 0, so sigma holds from t = 0 on.
 
 Axes: u along the mean wind's horizontal direction (+x when it has none), v horizontal to its left,
 w vertical up, so (u, v, w) is right-handed. MIL-F-8785C's w is positive down (body z down) and its
