@@ -32,7 +32,7 @@ def main() -> None:
         scenario = load_scenario(SCENARIO, [f'clik.algorithm={algorithm}'])
         initial = initial_condition(scenario.plant, scenario.initial)
         clik = make_clik(scenario.clik, scenario.plant, scenario.plant, initial.q, scenario.dt)
-        reference = Trajectory(scenario.trajectory, scenario.initial.ee_start)(0.0)
+        reference = Trajectory(scenario.trajectory, scenario.initial.ee_start, ('x', 'z'))(0.0)
         measured = BaseState(np.array(initial.base_pose, float), np.zeros(len(initial.base_pose)))
         for _ in range(args.calls):   # compiled or loaded, and warm
             clik.step(measured, initial.actuation, reference)

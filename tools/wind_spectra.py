@@ -48,7 +48,7 @@ def paper_record(params: WindParams, dt: float) -> np.ndarray:
     t = np.arange(RECORD) * KEEP
     out = np.empty((RECORD, 2, PATHS))
     for path in range(PATHS):
-        gust = wind.SumOfSinesGust.realize(params, path + 1)
+        gust = wind.SumOfSinesGust.realize(params, path + 1, PLANAR, dt)
         phase = gust.omega[None, :, None] * t + gust.phases[:, :, None]
         out[:, :, path] = (gust.static[:, None] + np.sum(gust.amplitudes[:, :, None] * np.sin(phase), axis=1)).T
     return out
@@ -84,7 +84,7 @@ def main() -> None:
     su, _, sw = dryden.intensities(mil)
     print(f'specification: sigma_u {su:.3f} m/s, sigma_w {sw:.3f} m/s; L_u {dryden.length_scales(mil)[0]:.2f} m, '
           f'L_w {dryden.length_scales(mil)[2]:.2f} m; V {dryden.airspeed(mil):g} m/s')
-    exact = np.sqrt(np.sum(wind.SumOfSinesGust.realize(paper, 1).amplitudes ** 2, axis=1) / 2)
+    exact = np.sqrt(np.sum(wind.SumOfSinesGust.realize(paper, 1, PLANAR, 1e-3).amplitudes ** 2, axis=1) / 2)
     print(f'paper, exact time-averaged sigma: horizontal {exact[0]:.3f}, vertical {exact[1]:.3f} m/s')
     print(f'{PATHS} paths x {RECORD * KEEP:.0f} s; PSD over {DECADE[0]}-{DECADE[1]} rad/s in {BANDS} bands')
     print('| model | dt [s] | sigma_h / spec [m/s] | sigma_v / spec [m/s] | worst PSD error h, v [dB] | noise [dB] |')

@@ -156,7 +156,8 @@ class PointMassModel:
         self.chain = PointChain(np.array([params.uav.mass, *params.uav.joint_offset, params.gravity,
                                           params.total_mass]),
                                 np.array([params.arm.masses, params.arm.lengths]).T.copy())
-        self.dimensions = Dimensions(base_pose=('x', 'z'), base_twist=('vx', 'vz'), task=('x', 'z'),
+        self.dimensions = Dimensions(base_pose=('x', 'z'), base_twist=('vx', 'vz'), pose_tangent=('x', 'z'),
+                                     task=('x', 'z'),
                                      momentum=('px', 'pz'), joints=self.n, actuation=('fx', 'fz'),
                                      angular=frozenset())
 
@@ -205,6 +206,12 @@ class PointMassModel:
     def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
         joints = np.asarray(q, float)
         return PlantState(np.asarray(base_pose, float), np.zeros(2), joints, np.zeros_like(joints))
+
+    def displaced(self, base_pose: Vector, delta: np.ndarray) -> np.ndarray:
+        return np.asarray(base_pose) + delta
+
+    def coordinates(self, base_pose: np.ndarray) -> np.ndarray:
+        return np.asarray(base_pose)
 
     def _base_acceleration(self, pose: np.ndarray, q: np.ndarray, dq: np.ndarray, inputs: PlantInputs) -> np.ndarray:
         _, _, _, _, hbm, _ = point_terms(self.chain, pose, q)
@@ -270,6 +277,6 @@ class PointHover:
                            - g.ki_z * self.integral)
 
 
-def holding(gains: PidGains, initial: InitialCondition) -> PointHover:
+def holding(model: PointMassModel, gains: PidGains, initial: InitialCondition) -> PointHover:
     """The controller that holds the start `initial` (uam_sim.control.registry's factory)."""
     return PointHover(gains, np.array(initial.actuation, float), np.array(initial.base_pose, float))

@@ -39,7 +39,7 @@ SCRIPT = textwrap.dedent('''
         initial = initial_condition(scenario.plant, scenario.initial)
         # The CLIK node's path: measurement and thrust decoded, as its _on_input does.
         controller = make_clik(scenario.clik, scenario.plant, scenario.plant, initial.q, scenario.dt)
-        trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start)
+        trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start, ('x', 'z'))
         # The plant node's path: the commands decoded, as its _advance_if_ready does.
         simulation = PlantSimulation(scenario.plant, scenario.wind, 1, (), (initial.base_pose, initial.q),
                                      initial.actuation, scenario.dt, scenario.steps)

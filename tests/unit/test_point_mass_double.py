@@ -41,7 +41,8 @@ def test_the_registry_resolves_a_model_by_its_import_path():
     with pytest.raises(ParameterError, match=r"plant.model: 'doubles.point_mass:Nothing': module "
                                              r"doubles.point_mass has no Nothing"):
         model_class('doubles.point_mass:Nothing')
-    with pytest.raises(ParameterError, match=r"plant.model: 'spherical' is not one of planar, or an import path"):
+    with pytest.raises(ParameterError,
+                       match=r"plant.model: 'spherical' is not one of planar, spatial, or an import path"):
         model_class('spherical')
 
 

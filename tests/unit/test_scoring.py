@@ -352,8 +352,9 @@ def _records_of(data: bytes) -> list[tuple[int, int, int]]:
 
 
 @pytest.mark.parametrize('opcode, which, damage', [
-    (0x06, 1, 'chunk 2 of the .mcap (messages at t = 0.971 .. 1.952 s) fails its CRC check'),
-    (0x07, 0, 'the data section of the .mcap fails its CRC check'),    # a message index, outside the chunks
+    # a chunk is named by the times of its messages (where it starts depends on the bytes before it)
+    (0x06, 1, r'chunk 2 of the .mcap \(messages at t = (0\.9\d\d) \.\. 1\.9\d\d s\) fails its CRC check'),
+    (0x07, 0, r'the data section of the .mcap fails its CRC check'),    # a message index, outside the chunks
 ])
 def test_a_flipped_bit_is_found_by_its_crc_and_the_bag_is_corrupt(whole_bag, tmp_path, opcode, which, damage):
     # Before: every CRC was 0; a bit flipped in a chunk changed the numbers and the bag was scored completed.
@@ -364,9 +365,11 @@ def test_a_flipped_bit_is_found_by_its_crc_and_the_bag_is_corrupt(whole_bag, tmp
     data[start + length // 2] ^= 0x10
     mcap.write_bytes(bytes(data))
     score = score_recording(read_recording(synthetic_bag))
-    assert score.status == 'corrupt' and damage in score.verdict, score.verdict
-    if opcode == 0x06:   # scored up to the chunk before the damage
-        assert 'scored up to t = 0.970 s' in score.verdict
+    found = re.search(damage, score.verdict)
+    assert score.status == 'corrupt' and found, score.verdict
+    if opcode == 0x06:   # scored up to the chunk before the damage: no later than the damaged chunk's first message
+        scored = re.search(r'scored up to t = (\d+\.\d+) s', score.verdict)
+        assert scored and 0.9 < float(scored.group(1)) <= float(found.group(1)), score.verdict
 
 
 def test_the_mcap_that_metadata_yaml_names_is_read(whole_bag, tmp_path):
@@ -397,7 +400,7 @@ def _flipped_bit(bag: Path) -> str:
     _, start, length = [record for record in _records_of(bytes(data)) if record[0] == 0x06][1]
     data[start + length // 2] ^= 0x10
     mcap.write_bytes(bytes(data))
-    return 'corrupt: chunk 2 of the .mcap (messages at t = 0.971 .. 1.952 s) fails its CRC check'
+    return 'corrupt: chunk 2 of the .mcap (messages at t = '
 
 
 def _cut(bag: Path) -> str:

@@ -14,6 +14,7 @@ from uam_sim.params import ParameterError
 H = 1e-6
 
 START = InitialParams().ee_start
+PLANE = ('x', 'z')
 
 
 @pytest.mark.parametrize('profile', ['quintic', 'trapezoidal', 'cycloidal'])
@@ -37,7 +38,7 @@ def test_quintic_is_smooth_at_the_ends():
 
 @pytest.mark.parametrize('shape', ['circle', 'line'])
 def test_paths_have_analytic_derivatives(shape):
-    traj = Trajectory(TrajectoryParams(shape=shape), START)
+    traj = Trajectory(TrajectoryParams(shape=shape), START, PLANE)
     for t in np.linspace(0.1, 6.9, 25):
         x, v, a = traj(t)
         np.testing.assert_allclose(v, (traj(t + H)[0] - traj(t - H)[0]) / (2 * H), atol=1e-8)
@@ -46,7 +47,7 @@ def test_paths_have_analytic_derivatives(shape):
 
 def test_circle_geometry():
     p = TrajectoryParams()
-    traj = Trajectory(p, START)
+    traj = Trajectory(p, START, PLANE)
     start = np.asarray(START)
     center = start + np.array([0.0, 0.075])
     radii = [np.linalg.norm(traj(t)[0] - center) for t in np.linspace(0, 8, 50)]
@@ -56,13 +57,13 @@ def test_circle_geometry():
     np.testing.assert_allclose(traj(7.5)[0], start, atol=1e-12)      # held during T_post
     # Counter-clockwise from the bottom: it first moves toward +x.
     assert traj(0.5)[0][0] > start[0]
-    assert Trajectory(TrajectoryParams(clockwise=True), START)(0.5)[0][0] < start[0]
+    assert Trajectory(TrajectoryParams(clockwise=True), START, PLANE)(0.5)[0][0] < start[0]
 
 
 def test_line_and_hold():
-    line = Trajectory(TrajectoryParams(shape='line', length=0.1), START)
+    line = Trajectory(TrajectoryParams(shape='line', length=0.1), START, PLANE)
     np.testing.assert_allclose(line(7.0)[0] - line(0.0)[0], [0.1, 0.0], atol=1e-15)
-    hold = Trajectory(TrajectoryParams(shape='hold'), START)
+    hold = Trajectory(TrajectoryParams(shape='hold'), START, PLANE)
     np.testing.assert_array_equal(hold(3.0)[1], [0.0, 0.0])
 
 
@@ -73,3 +74,11 @@ def test_bad_trajectory_parameters():
         TrajectoryParams(profile='cubic')
     with pytest.raises(ParameterError, match=r'trajectory.t_path: 0 is outside the allowed range \(0, inf\]'):
         TrajectoryParams(t_path=0.0)
+
+
+def test_a_path_in_space_is_the_planar_one_at_y_0():
+    planar, spatial = (Trajectory(TrajectoryParams(), START, axes) for axes in (PLANE, ('x', 'y', 'z')))
+    for t in (0.0, 2.5, 7.5):
+        for flat, embedded in zip(planar(t), spatial(t), strict=True):
+            np.testing.assert_array_equal(embedded[[0, 2]], flat)
+            assert embedded[1] == 0.0

@@ -12,6 +12,7 @@ from uam_sim.disturbances import wind
 from uam_sim.params import WindParams
 
 PARAMS = WindParams()
+PLANE, SPACE, DT = ('x', 'z'), ('x', 'y', 'z'), 1e-3
 
 
 def test_turbulence_scales_from_eq33():
@@ -27,7 +28,7 @@ def test_turbulence_scales_from_eq33():
 
 def test_amplitudes_follow_the_psd():
     # Eq 31 with Eq 32 written out independently here.
-    gust = wind.SumOfSinesGust.realize(PARAMS, seed=1)
+    gust = wind.SumOfSinesGust.realize(PARAMS, 1, PLANE, DT)
     omega = np.linspace(0.1, 1.5, 40)
     d_omega = 1.4 / 39
     lh, lv = wind.length_scales(PARAMS)
@@ -42,7 +43,7 @@ def test_amplitudes_follow_the_psd():
 def test_long_record_variance_and_spectrum():
     # Time-averaged variance of a sum of sines with distinct frequencies is sum a_i^2 / 2;
     # cross terms average out as 1 / (T dOmega) ~ 3e-3 for T = 10^4 s, so 1 % is safe.
-    gust = wind.SumOfSinesGust.realize(PARAMS, seed=3)
+    gust = wind.SumOfSinesGust.realize(PARAMS, 3, PLANE, DT)
     t = np.arange(0.0, 10_000.0, 0.25)
     w = np.array([gust.velocity(tk) for tk in t[:8]])  # the public call, spot-checked
     phase = gust.omega[None, :, None] * t + gust.phases[:, :, None]
@@ -59,9 +60,9 @@ def test_long_record_variance_and_spectrum():
 
 
 def test_seeds():
-    a = wind.SumOfSinesGust.realize(PARAMS, 11)
-    b = wind.SumOfSinesGust.realize(PARAMS, 11)
-    c = wind.SumOfSinesGust.realize(PARAMS, 12)
+    a = wind.SumOfSinesGust.realize(PARAMS, 11, PLANE, DT)
+    b = wind.SumOfSinesGust.realize(PARAMS, 11, PLANE, DT)
+    c = wind.SumOfSinesGust.realize(PARAMS, 12, PLANE, DT)
     t = 3.21
     np.testing.assert_array_equal(a.velocity(t), b.velocity(t))
     assert np.linalg.norm(a.velocity(t) - c.velocity(t)) > 1e-3
@@ -70,9 +71,9 @@ def test_seeds():
 
 def test_static_wind_and_disabled():
     steady = dataclasses.replace(PARAMS, static_wind=(2.0, -0.5), n_sines=1, w20_knots=0.0)
-    np.testing.assert_allclose(wind.SumOfSinesGust.realize(steady, 0).velocity(5.0), [2.0, -0.5], atol=1e-15)
+    np.testing.assert_allclose(wind.SumOfSinesGust.realize(steady, 0, PLANE, DT).velocity(5.0), [2.0, -0.5], atol=1e-15)
     off = dataclasses.replace(PARAMS, enabled=False)
-    np.testing.assert_array_equal(wind.SumOfSinesGust.realize(off, 0).velocity(1.0), [0.0, 0.0])
+    np.testing.assert_array_equal(wind.SumOfSinesGust.realize(off, 0, PLANE, DT).velocity(1.0), [0.0, 0.0])
 
 
 def test_force_model_eq35_as_printed():
@@ -91,6 +92,35 @@ def test_force_model_eq35_as_printed():
 @pytest.mark.parametrize('seed', [0, 1, 2])
 def test_gust_force_is_of_the_papers_order(seed):
     # Fig 6 shows forces of a few tenths of a newton: check the order of magnitude only.
-    gust = wind.SumOfSinesGust.realize(PARAMS, seed)
+    gust = wind.SumOfSinesGust.realize(PARAMS, seed, PLANE, DT)
     forces = np.array([wind.wind_force(PARAMS, gust.velocity(t)) for t in np.arange(0, 8, 0.01)])
     assert 0.01 < np.abs(forces).max() < 5.0
+
+
+def test_the_spatial_gust_holds_the_planar_one_in_its_x_z_plane():
+    """In space x and z are the planar realization's, sample for sample; y is a horizontal gust of
+    its own with the horizontal spectrum (the same amplitudes, other phases)."""
+    planar, spatial = (wind.SumOfSinesGust.realize(PARAMS, 5, axes, DT) for axes in (PLANE, SPACE))
+    for t in (0.0, 0.37, 4.2):
+        np.testing.assert_array_equal(spatial.velocity(t)[[0, 2]], planar.velocity(t))
+    np.testing.assert_array_equal(spatial.amplitudes[1], spatial.amplitudes[0])
+    assert not np.allclose(spatial.phases[1], spatial.phases[0])
+    times = np.arange(0.0, 400.0, 0.05)
+    y = np.array([spatial.velocity(t)[1] for t in times])
+    x = np.array([spatial.velocity(t)[0] for t in times])
+    # the same spectrum, so the same variance sum a_i^2 / 2 over a long window, another realization
+    expected = np.sqrt(np.sum(spatial.amplitudes[1] ** 2) / 2)
+    assert abs(np.std(y) / expected - 1.0) < 0.1 and abs(np.std(x) / expected - 1.0) < 0.1
+    assert np.max(np.abs(x - y)) > 0.1 * expected
+
+
+def test_the_spatial_force_is_eq_35_in_the_plane_and_symmetric_about_z():
+    s_ex, s_ez = wind.effective_areas(PARAMS)
+    w = np.array([1.3, 0.0, -0.4])
+    np.testing.assert_allclose(wind.wind_force(PARAMS, w)[[0, 2]], wind.wind_force(PARAMS, w[[0, 2]]), rtol=1e-14)
+    assert wind.wind_force(PARAMS, w)[1] == 0.0
+    turned = np.array([0.0, 1.3, -0.4])                 # the same wind from 90 degrees about z
+    np.testing.assert_allclose(wind.wind_force(PARAMS, turned)[[1, 0, 2]], wind.wind_force(PARAMS, w), atol=1e-15)
+    speed = np.linalg.norm(w)
+    np.testing.assert_allclose(wind.wind_force(PARAMS, w), PARAMS.air_factor * speed * np.array([s_ex, s_ex, s_ez]) * w)
+    np.testing.assert_array_equal(wind.wind_force(PARAMS, np.zeros(3)), np.zeros(3))

@@ -12,7 +12,7 @@ import numpy as np
 from uam_bringup.configuration.run_info import RunInfo
 from uam_sim import topics as contract
 from uam_sim.disturbances.impulse import Impulse
-from uam_sim.models.base import Dimensions
+from uam_sim.models.base import Dimensions, PlantModel
 from uam_sim.models.registry import make_model
 from uam_sim.params import DT, UamParams
 from uam_sim.termination import ExitStatus, RunEnd
@@ -36,9 +36,14 @@ class Recording:
         return self.run_info.scenario.dt if self.run_info else DT
 
     @property
+    def model(self) -> PlantModel:
+        """The run's plant model (the planar model for a bag without run info)."""
+        return make_model(self.run_info.scenario.plant if self.run_info else UamParams())
+
+    @property
     def dimensions(self) -> Dimensions:
-        """The coordinates of the run's plant model (the planar model's for a bag without run info)."""
-        return make_model(self.run_info.scenario.plant if self.run_info else UamParams()).dimensions
+        """The coordinates of the run's plant model."""
+        return self.model.dimensions
 
     @property
     def end(self) -> RunEnd | None:

@@ -120,10 +120,21 @@ def _manipulability(gram):
 
 
 @jit
+def _gram(a):
+    """The smaller Gram matrix of A: A A^T (A has no more rows than columns: a task the joints can
+    meet, the paper's case), else A^T A (more task coordinates than joints: a 2-link arm's position
+    in space). Its determinant is the product of A's squared singular values either way."""
+    if a.shape[0] <= a.shape[1]:
+        return a @ a.T
+    return a.T @ a
+
+
+@jit
 def arm_singular(jm, threshold):
-    """(w_arm, singular): the manipulability sqrt(det(J J^T)) of the arm's own Jacobian, and whether
-    it is below the threshold (or not a number): the one singularity measure of every algorithm."""
-    gram = jm @ jm.T
+    """(w_arm, singular): the manipulability sqrt(det(J J^T)) (sqrt(det(J^T J)) for more task rows than
+    joints) of the arm's own Jacobian, and whether it is below the threshold (or not a number): the one
+    singularity measure of every algorithm."""
+    gram = _gram(jm)
     if not np.isfinite(gram).all():
         return np.nan, True
     w = _manipulability(gram)
@@ -134,33 +145,37 @@ def arm_singular(jm, threshold):
 def robust_solve(a, b, damped, damping):
     """Minimum-norm solution A^T (A A^T)^-1 b of A x = b, with the manipulability
     w = sqrt(det(A A^T)); damped least squares A^T (A A^T + lambda^2 I)^-1 b when `damped`
-    (the arm singular). Returns (x, w): NaN for a non-finite system (a diverged state), where
-    numba's solve raises."""
-    gram = a @ a.T
+    (the arm singular). With more rows than columns, the least-squares solution (A^T A)^-1 A^T b
+    ((A^T A + lambda^2 I)^-1 A^T b damped), w = sqrt(det(A^T A)): A^+ b either way. Returns (x, w): NaN
+    for a non-finite system (a diverged state), where numba's solve raises."""
+    gram = _gram(a)
     if not (np.isfinite(gram).all() and np.isfinite(b).all()):
         return np.full(a.shape[1], np.nan), _manipulability(gram)
     w = _manipulability(gram)
     if damped:
         gram = gram + damping ** 2 * np.eye(gram.shape[0])
-    return a.T @ np.linalg.solve(gram, b), w
+    if a.shape[0] <= a.shape[1]:
+        return a.T @ np.linalg.solve(gram, b), w
+    return np.linalg.solve(gram, a.T @ b), w
 
 
 @jit
 def _pinv(a, damped, damping):
-    """A^+ = A^T (A A^T)^-1 (full row rank), or A^T (A A^T + lambda^2 I)^-1 when damped; NaN for a
-    non-finite A."""
-    gram = a @ a.T
+    """A^+ = A^T (A A^T)^-1 (full row rank) or (A^T A)^-1 A^T (full column rank), the Gram matrix
+    + lambda^2 I when damped; NaN for a non-finite A."""
+    gram = _gram(a)
     if not np.isfinite(gram).all():
         return np.full(a.T.shape, np.nan)
     if damped:
         gram = gram + damping ** 2 * np.eye(gram.shape[0])
-    return a.T @ np.linalg.inv(gram)
+    if a.shape[0] <= a.shape[1]:
+        return a.T @ np.linalg.inv(gram)
+    return np.linalg.inv(gram) @ a.T
 
 
 @jit
 def _arm_manipulability(model, pose, q):
-    jm = model_terms.terms(model, pose, q).jm
-    return _manipulability(jm @ jm.T)
+    return _manipulability(_gram(model_terms.terms(model, pose, q).jm))
 
 
 @jit
@@ -261,9 +276,21 @@ def acceleration_step(model, gravity, measured, actuation, reference, q, dq, mem
     z2 = reference.acceleration - ee_acc0 + gains.kp * error + gains.kd * error_rate
     m, b = t.hb.shape
     tasks = t.jb.shape[0]
+    w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
+    if tasks > n:
+        # More task coordinates than joints (docs/controllers.md, "Tasks the arm cannot span"): the
+        # momentum rows are the plant's dynamics and hold exactly, x_b_ddot = H_b^-1 (z1 - H_bm q_ddot),
+        # and the task rows in least squares, J_gen q_ddot = z2 - J_b H_b^-1 z1.
+        columns = np.empty((m, n + 1))
+        columns[:, :n] = t.hbm
+        columns[:, n] = h_dot - h_dot0
+        hb_inv = _solve(t.hb, columns)
+        j_gen = t.jm - t.jb @ np.ascontiguousarray(hb_inv[:, :n])
+        ddq, w = robust_solve(j_gen, z2 - t.jb @ np.ascontiguousarray(hb_inv[:, n]), singular, gains.damping)
+        q_new = q + dt * dq + 0.5 * dt ** 2 * ddq
+        return _result(q_new, dq + dt * ddq, ddq, error, w, w_arm, singular, h, wrench, twist)
     stacked = np.empty((m + tasks, b + n))
     stacked[:m, :b], stacked[:m, b:], stacked[m:, :b], stacked[m:, b:] = t.hb, t.hbm, t.jb, t.jm
-    w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
     solution, w = robust_solve(stacked, np.concatenate((h_dot - h_dot0, z2)), singular, gains.damping)
     if options.null_space != NO_TASK:
         # The secondary task in the null space of the stacked matrix (the momentum and end-effector

@@ -5,6 +5,10 @@ T_path, then held at its end for T_post. The paper's s(t) (its Fig 4) is not
 given; the default is the quintic polynomial with zero speed and acceleration at
 both ends; trapezoidal (constant acceleration, cruise, constant deceleration) and
 cycloidal profiles are options. Every quantity is analytic. Units: m, s.
+
+Every path lies in the world's x-z plane (the paper's), through the end-effector's start; a model
+with a y axis (the spatial one) follows it at y = 0, the start's (uam_sim.disturbances.base,
+"World axes").
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from uam_sim.disturbances.base import world_indices
 from uam_sim.params import ParameterError, check_number
 from uam_sim.vectors import Vector
 
@@ -101,21 +106,35 @@ class TrajectoryParams:
 class Reference(NamedTuple):
     """The desired end-effector motion at one instant (the fields of uam_sim.topics.EE_REFERENCE)."""
 
-    position: np.ndarray        # x_e,des (2,) [m]
-    velocity: np.ndarray        # (2,) [m/s]
-    acceleration: np.ndarray    # (2,) [m/s^2]
+    position: np.ndarray        # x_e,des in the world axes [m]
+    velocity: np.ndarray        # [m/s]
+    acceleration: np.ndarray    # [m/s^2]
 
 
 class Trajectory:
-    """x_e,des(t), its velocity and acceleration (2,) each, from `start` (the end-effector
-    at t = 0, initial.ee_start)."""
+    """x_e,des(t), its velocity and acceleration in the world `axes` (the model's Dimensions.task), from
+    `start` (the end-effector at t = 0 in the x-z plane, initial.ee_start)."""
 
-    def __init__(self, params: TrajectoryParams, start: Vector) -> None:
+    def __init__(self, params: TrajectoryParams, start: Vector, axes: tuple[str, ...]) -> None:
         self.params = params
         self.abscissa = Abscissa(params.t_path, params.profile)
         self._start = np.array(start, dtype=float)
+        self._plane = [world_indices(axes).index(i) for i in world_indices(('x', 'z'))]   # where x, z go
+        self._size = len(axes)
 
     def __call__(self, t: float) -> Reference:
+        """The reference at time t [s]."""
+        planar = self._in_plane(t)
+        if self._size == 2:
+            return planar
+        embedded = []
+        for vector in planar:
+            out = np.zeros(self._size)
+            out[self._plane] = vector
+            embedded.append(out)
+        return Reference(*embedded)
+
+    def _in_plane(self, t: float) -> Reference:
         p = self.params
         s, ds, dds = self.abscissa(t)
         x0, z0 = self._start

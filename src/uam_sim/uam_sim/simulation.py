@@ -21,7 +21,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from uam_sim.disturbances.impulse import Impulse, ee_force
+from uam_sim.disturbances.base import world_indices
+from uam_sim.disturbances.impulse import Impulse, ee_force, in_world
 from uam_sim.disturbances.registry import make_wind
 from uam_sim.models import servo
 from uam_sim.models.base import Observation, PlantInputs, PlantState
@@ -33,9 +34,9 @@ from uam_sim.vectors import Vector
 
 @dataclasses.dataclass(slots=True)
 class DisturbanceSample:
-    wind_velocity: np.ndarray   # (2,) [m/s]
-    wind_force: np.ndarray      # (2,) on the base CoG [N]
-    ee_force: np.ndarray        # (2,) on the end-effector [N]
+    wind_velocity: np.ndarray   # in the model's world axes (uam_sim.disturbances.base) [m/s]
+    wind_force: np.ndarray      # on the base CoG [N], world axes
+    ee_force: np.ndarray        # on the end-effector [N], world axes
 
 
 @dataclasses.dataclass(slots=True)
@@ -55,15 +56,17 @@ class PlantSimulation:
         """The plant of `params` at rest at `start` = (base pose, q), under the actuation `hover`
         (the model's, Dimensions.actuation) until the first commands, for `steps` steps of dt [s]."""
         self.plant = make_model(params)
-        self.wind = make_wind(wind, wind_seed)
-        self.impulses = tuple(impulses)
+        world = self.plant.dimensions.task
+        self.axes = world_indices(world)
+        self.wind = make_wind(wind, wind_seed, world, dt)
+        self.impulses = tuple(in_world(f'impulses[{i}]', impulse, self.axes) for i, impulse in enumerate(impulses))
         self.dt = dt
         self.steps = steps
         self.step = 0
         self.end: RunEnd | None = None
         self.state = self.plant.at_rest(*start)
-        self._last_inputs = PlantInputs(np.asarray(hover, dtype=float), np.zeros(params.arm.n), np.zeros(2),
-                                        np.zeros(2))
+        self._last_inputs = PlantInputs(np.asarray(hover, dtype=float), np.zeros(params.arm.n), np.zeros(len(world)),
+                                        np.zeros(len(world)))
         self._saturation = np.zeros(params.arm.n, np.uint8)
         self._limits = servo.limits_array(params.joint_limits, params.arm.n) if params.joint_limits.any else None
         self._disturbance = self._disturbance_at(0.0)
@@ -77,7 +80,7 @@ class PlantSimulation:
         # then cost, not every impulse of the run. A retired one added exactly 0 to the force.
         self.impulses = tuple(impulse for impulse in self.impulses if not impulse.finished(t))
         velocity = self.wind.velocity(t)
-        return DisturbanceSample(velocity, self.wind.force(velocity), ee_force(self.impulses, t))
+        return DisturbanceSample(velocity, self.wind.force(velocity), ee_force(self.impulses, t, self.axes))
 
     def sample(self) -> PlantSample:
         """State k, its observation, and the disturbances that act over step k."""

@@ -14,6 +14,7 @@ import dataclasses
 import numpy as np
 
 from uam_bringup.record import Topics
+from uam_sim.models.base import PlantModel
 from uam_sim.topics import EE_REFERENCE, STATE
 
 THRESHOLD = 0.005      # [m] "below 5 mm" (Sec 5.1.1)
@@ -75,11 +76,12 @@ def impulse_response(t: np.ndarray, e: np.ndarray, start: float, band: float = S
     return ImpulseResponse(start, float(ea[k]), float(ta[k]), settling)
 
 
-def base_excursion(topics: Topics, coordinates: tuple[str, ...]) -> dict[str, float]:
-    """Per base coordinate (the model's, e.g. x, z, pitch) its largest magnitude `max_abs_<name>`;
-    the drift of the first from start to end; and the largest offset of the whole system's CoG
-    from the base CoG along the first axis (the paper's alignment, Sec 4)."""
-    pose = topics[STATE.name]['base_pose']
+def base_excursion(topics: Topics, model: PlantModel) -> dict[str, float]:
+    """Per base coordinate of the model (Dimensions.pose_tangent, e.g. x, z, pitch; PlantModel.coordinates)
+    its largest magnitude `max_abs_<name>`; the drift of the first from start to end; and the largest
+    offset of the whole system's CoG from the base CoG along the first axis (the paper's alignment, Sec 4)."""
+    coordinates = model.dimensions.pose_tangent
+    pose = model.coordinates(topics[STATE.name]['base_pose'])
     cog = topics[STATE.name]['cog_position']
     excursion = {f'max_abs_{name}': float(np.abs(pose[:, i]).max()) for i, name in enumerate(coordinates)}
     return {**excursion, f'{coordinates[0]}_drift': float(pose[-1, 0] - pose[0, 0]),

@@ -136,11 +136,12 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
     status_topic = topics[CLIK_STATUS.name]
     events = singular_events(status_topic['step'] * dt, status_topic['singular']) if len(status_topic['step']) else []
     state, actuation = topics[STATE.name], topics[THRUST.name]['actuation']
-    dimensions = recording.dimensions
+    model = recording.model
+    dimensions = model.dimensions
     effort = {**{name: _peak_rms(actuation[:, i]) for i, name in enumerate(dimensions.actuation)},
               'joint_rate': _peak_rms(state['dq']), 'joint_acceleration': _peak_rms(state['ddq']),
               'joint_torque': _peak_rms(state['tau'])}
-    units = {name: 'rad' if name in dimensions.angular else 'm' for name in dimensions.base_pose}
+    units = {name: 'rad' if name in dimensions.angular else 'm' for name in dimensions.pose_tangent}
     limits = {where: counts for where, counts in (
         ('servo', limit_counts(state['step'] * dt, state['saturation'], dt)),
         ('clik', limit_counts(status_topic['step'] * dt, status_topic['saturation'], dt))) if counts}
@@ -161,4 +162,4 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
     return Score(str(recording.path), scenario.name if scenario else recording.path.name,
                  scenario.clik.algorithm if scenario else 'unknown', scenario.seed if scenario else None,
                  status, verdict, float(t[-1]), t_path, threshold, band, phases, impulses,
-                 base_excursion(topics, dimensions.base_pose), effort, events, limits, units)
+                 base_excursion(topics, model), effort, events, limits, units)

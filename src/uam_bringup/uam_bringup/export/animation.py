@@ -21,6 +21,7 @@ from matplotlib.artist import Artist  # noqa: E402
 from uam_bringup.record import Recording  # noqa: E402
 from uam_sim.models.planar.newton_euler import positions  # noqa: E402
 from uam_sim.params import ParameterError  # noqa: E402
+from uam_sim.recording.standard import check_drawn  # noqa: E402
 from uam_sim.topics import DISTURBANCE, EE_REFERENCE, STATE  # noqa: E402
 
 FORCE_SCALE = 0.01     # [m/N] of the drawn force arrow: 12 N is 12 cm
@@ -50,7 +51,7 @@ def animate(recording: Recording, out: Path, fps: float = 20.0, speed: float = 1
     if recording.run_info is None:
         raise ParameterError(f'{recording.path}: the bag has no run info, so its plant is unknown')
     scenario = recording.run_info.scenario
-    params, radius = scenario.plant, scenario.wind.cylinder_radius
+    params, radius = check_drawn(scenario.plant), scenario.wind.cylinder_radius
     state, reference = recording.topics[STATE.name], recording.topics[EE_REFERENCE.name]
     force = recording.topics[DISTURBANCE.name]['ee_force']
     frames = _frames(recording, fps, speed)

@@ -34,6 +34,7 @@ from uam_sim.graph import CLIK, ENDPOINTS, GRAPH, LOOP, NODES, OBSERVER, PLANT, 
 from uam_sim.models.registry import initial_condition
 from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError, flat_parameters, unflatten
+from uam_sim.recording.standard import check_drawn
 from uam_sim.termination import ExitStatus, RunEnd
 from uam_sim.topics import subscribers_parameter
 
@@ -212,6 +213,8 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
     `live_port`, the recorder serves the run to Foxglove there; with `standard`, the
     standard_topics node publishes the standard ROS 2 messages and the bag holds them
     (docs/viewing.md); with `process_per_node`, every node runs in a process of its own."""
+    if standard or live_port:
+        check_drawn(scenario.plant)
     try:
         logs.mkdir(parents=True)
     except FileExistsError:

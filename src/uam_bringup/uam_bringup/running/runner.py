@@ -101,12 +101,12 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
     `on_step` is told each step reached (a progress display).
     """
     dt, seeds = scenario.dt, scenario.seeds
-    trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start)
     if initial is None:
         initial = initial_condition(scenario.plant, scenario.initial)
     simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
                                  (initial.base_pose, initial.q), initial.actuation, dt, scenario.steps)
-    sensor = BaseSensor(scenario.noise, seeds.noise, simulation.plant.dimensions)
+    sensor = BaseSensor(scenario.noise, seeds.noise, simulation.plant)
+    trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start, simulation.plant.dimensions.task)
     pid = make_hover(simulation.plant, scenario.pid, initial)
     model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
     gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model

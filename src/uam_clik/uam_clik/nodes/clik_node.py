@@ -22,6 +22,7 @@ from uam_clik.trajectory import Trajectory, TrajectoryParams
 from uam_sim import topics as contract
 from uam_sim.graph import CLIK
 from uam_sim.models.planar.model_error import controller_model
+from uam_sim.models.registry import make_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
 from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
@@ -60,7 +61,8 @@ class ClikNode(Node):
         params = read_section(self, ClikParams, 'clik')
         model = controller_model(plant, read_section(self, ModelErrorParams, 'model_error'),
                                  self.get_parameter('model_error_seed').value)
-        self.trajectory = Trajectory(read_section(self, TrajectoryParams, 'trajectory'), start.ee_start)
+        self.trajectory = Trajectory(read_section(self, TrajectoryParams, 'trajectory'), start.ee_start,
+                                     make_model(plant).dimensions.task)
         gravity = plant if params.gravity_masses == 'true' else model
         self.controller = make_clik(params, model, gravity, initial.q, self.dt)
         # A throwaway controller takes one step now, so its kernels are compiled (or loaded from

@@ -26,6 +26,7 @@ import dataclasses
 import numpy as np
 
 from uam_sim.control.base import BaseCommand
+from uam_sim.models.base import PlantModel
 from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError, check_number
 from uam_sim.vectors import Vector
@@ -33,7 +34,9 @@ from uam_sim.vectors import Vector
 
 @dataclasses.dataclass(frozen=True)
 class PidGains:
-    """Table 1."""
+    """Table 1; roll and yaw for the spatial base (uam_sim.control.spatial_pid): roll the pitch's
+    (the paper's octocopter has I_xx = I_yy), yaw the pitch's times I_zz / I_yy = 2 (the same
+    closed-loop poles on an axis twice as heavy; docs/spatial_model.md)."""
 
     kp_z: float = 37.0
     kd_z: float = 18.0
@@ -41,6 +44,12 @@ class PidGains:
     kp_pitch: float = 40.0
     kd_pitch: float = 3.0
     ki_pitch: float = 35.0
+    kp_roll: float = 40.0
+    kd_roll: float = 3.0
+    ki_roll: float = 35.0
+    kp_yaw: float = 80.0
+    kd_yaw: float = 6.0
+    ki_yaw: float = 70.0
     control_x: bool = False   # the base position loop (not in the paper)
     kp_x: float = 0.2         # [rad/m]
     kd_x: float = 0.3         # [rad/(m/s)]
@@ -74,7 +83,7 @@ class PidHover:
         self.integral_pitch = 0.0
 
     @classmethod
-    def holding(cls, gains: PidGains, initial: InitialCondition) -> PidHover:
+    def holding(cls, model: PlantModel, gains: PidGains, initial: InitialCondition) -> PidHover:
         """The PID that holds the start `initial`: its hover command the feed-forward, its pose
         the references (docs/conventions.md)."""
         u1, u2 = (float(value) for value in initial.actuation)

@@ -9,14 +9,15 @@ from collections.abc import Callable
 
 from uam_sim.control.base import HoverController
 from uam_sim.control.pid_hover import PidGains, PidHover
+from uam_sim.control.spatial_pid import SpatialPid
 from uam_sim.models.base import PlantModel
 from uam_sim.models.start import InitialCondition
 from uam_sim.plugins import resolve
 
-HoverFactory = Callable[[PidGains, InitialCondition], HoverController]
-CONTROLLERS: dict[str, HoverFactory] = {'pid': PidHover.holding}
+HoverFactory = Callable[[PlantModel, PidGains, InitialCondition], HoverController]
+CONTROLLERS: dict[str, HoverFactory] = {'pid': PidHover.holding, 'spatial_pid': SpatialPid.holding}
 
 
 def make_hover(model: PlantModel, gains: PidGains, initial: InitialCondition) -> HoverController:
     """The base controller of `model`, holding it at the start `initial` with `gains`."""
-    return resolve(f'{model.name} model: hover controller', CONTROLLERS, model.hover)(gains, initial)
+    return resolve(f'{model.name} model: hover controller', CONTROLLERS, model.hover)(model, gains, initial)

@@ -7,11 +7,15 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from uam_sim.disturbances.base import Wind
+from uam_sim.disturbances.dryden import DrydenGust
 from uam_sim.disturbances.wind import SumOfSinesGust
 from uam_sim.params import WindParams
 from uam_sim.plugins import resolve
 
-WIND_MODELS: dict[str, Callable[[WindParams, int], Wind]] = {'paper': SumOfSinesGust.realize}
+# A model's realization of (its parameters, the run's wind seed, the world axes of the plant model
+# (uam_sim.disturbances.base), the step dt [s]).
+WindFactory = Callable[[WindParams, int, tuple[str, ...], float], Wind]
+WIND_MODELS: dict[str, WindFactory] = {'paper': SumOfSinesGust.realize, 'mil_f_8785c': DrydenGust.realize}
 
 
 def check_wind(name: str) -> str:
@@ -20,6 +24,6 @@ def check_wind(name: str) -> str:
     return name
 
 
-def make_wind(params: WindParams, seed: int) -> Wind:
-    """The realization of the wind model `params.model` for `seed`."""
-    return resolve('wind.model', WIND_MODELS, params.model)(params, seed)
+def make_wind(params: WindParams, seed: int, axes: tuple[str, ...], dt: float) -> Wind:
+    """The realization of the wind model `params.model` for `seed`, in the world `axes`, sampled every dt [s]."""
+    return resolve('wind.model', WIND_MODELS, params.model)(params, seed, axes, dt)

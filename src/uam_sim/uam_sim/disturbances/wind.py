@@ -18,6 +18,12 @@ constant (phi = 0): S_ex = S_ez = alpha pi r h.
 Equal spacing: Omega_i = linspace(omega_min, omega_max, n); dOmega is their spacing
 (omega_max - omega_min) / (n - 1). Phases are uniform in [0, 2 pi) from the seed,
 drawn separately for the horizontal and vertical components.
+
+In space (docs/wind.md). The paper's horizontal component is x; y is a second horizontal one with
+the same spectrum Phi_h and phases of its own, drawn after the paper's (so x and z are the planar
+realization's for the same seed), and no static part. The base is the paper's upright cylinder,
+symmetric about z: a horizontal wind meets the lateral area whichever way it blows, so
+F = A |w| (S_ex w_x, S_ex w_y, S_ez w_z), which is Eq 35 in the x-z plane.
 """
 
 from __future__ import annotations
@@ -27,6 +33,7 @@ import math
 
 import numpy as np
 
+from uam_sim.disturbances.base import world_indices
 from uam_sim.params import KNOTS_TO_MPS, WindParams
 
 
@@ -76,22 +83,32 @@ class SumOfSinesGust:
 
     params: WindParams
     omega: np.ndarray                 # (n,)
-    amplitudes: np.ndarray            # (2, n): horizontal, vertical [m/s]
-    phases: np.ndarray                # (2, n) [rad]
-    static: np.ndarray                # w_0 of Eq 29 (2,) [m/s]
+    amplitudes: np.ndarray            # (axes, n): per world axis [m/s] (planar: horizontal, vertical)
+    phases: np.ndarray                # (axes, n) [rad]
+    static: np.ndarray                # w_0 of Eq 29 (axes,) [m/s]
 
     @classmethod
-    def realize(cls, params: WindParams, seed: int) -> SumOfSinesGust:
+    def realize(cls, params: WindParams, seed: int, axes: tuple[str, ...], dt: float) -> SumOfSinesGust:
+        """The realization of `seed` in the world `axes` (uam_sim.disturbances.base); a sum of sines
+        is a function of t, whatever the step dt."""
+        rows = list(world_indices(axes))
         omega = frequencies(params)
         step = frequency_step(params)
-        amplitudes = np.sqrt(step * np.vstack([psd_horizontal(params, omega), psd_vertical(params, omega)]))
-        phases = np.random.default_rng(seed).uniform(0.0, 2.0 * np.pi, size=(2, params.n_sines))
-        return cls(params, omega, amplitudes, phases, np.asarray(params.static_wind, dtype=float))
+        horizontal, vertical = psd_horizontal(params, omega), psd_vertical(params, omega)
+        amplitudes = np.sqrt(step * np.vstack([horizontal, horizontal, vertical]))
+        rng = np.random.default_rng(seed)
+        paper = rng.uniform(0.0, 2.0 * np.pi, size=(2, params.n_sines))
+        lateral = rng.uniform(0.0, 2.0 * np.pi, size=params.n_sines)
+        phases = np.vstack([paper[0], lateral, paper[1]])
+        w0_h, w0_v = params.static_wind
+        static = np.array([w0_h, 0.0, w0_v])
+        return cls(params, omega, amplitudes[rows], phases[rows], static[rows])
 
     def velocity(self, t: float) -> np.ndarray:
-        """w(t) = w_0 + dw(t) (Eqs 29, 30): (horizontal, vertical) [m/s]; zero when disabled."""
+        """w(t) = w_0 + dw(t) (Eqs 29, 30) in the world axes [m/s] (planar: horizontal, vertical);
+        zero when disabled."""
         if not self.params.enabled:
-            return np.zeros(2)
+            return np.zeros(len(self.static))
         gust = np.sum(self.amplitudes * np.sin(self.omega * t + self.phases), axis=1)
         return self.static + gust
 
@@ -110,7 +127,10 @@ def effective_areas(params: WindParams, theta: float = 0.0, phi: float = 0.0) ->
 
 
 def wind_force(params: WindParams, velocity: np.ndarray) -> np.ndarray:
-    """Aerodynamic force on the base CoG (Eq 35) [N], along the wind direction psi_w."""
+    """Aerodynamic force on the base CoG (Eq 35) [N] of the wind `velocity`: (x, z), along the wind
+    direction psi_w, or (x, y, z) as the module docstring gives it."""
+    if len(velocity) == 3:
+        return _spatial_force(params, velocity)
     wx, wz = float(velocity[0]), float(velocity[1])
     speed_sq = wx * wx + wz * wz
     if speed_sq == 0.0:
@@ -119,3 +139,11 @@ def wind_force(params: WindParams, velocity: np.ndarray) -> np.ndarray:
     s_ex, s_ez = effective_areas(params)
     return np.array([s_ex * params.air_factor * speed_sq * math.cos(psi),
                      s_ez * params.air_factor * speed_sq * math.sin(psi)])
+
+
+def _spatial_force(params: WindParams, velocity: np.ndarray) -> np.ndarray:
+    """F = A |w| (S_ex w_x, S_ex w_y, S_ez w_z) [N] (the module docstring, "In space")."""
+    s_ex, s_ez = effective_areas(params)
+    w = np.asarray(velocity, dtype=float)
+    scale = params.air_factor * math.sqrt(float(w @ w))
+    return np.array([scale * s_ex * w[0], scale * s_ex * w[1], scale * s_ez * w[2]])

@@ -57,11 +57,15 @@ class Dimensions(NamedTuple):
 
     base_pose: tuple[str, ...]     # e.g. ('x', 'z', 'pitch')
     base_twist: tuple[str, ...]    # e.g. ('vx', 'vz', 'pitch_rate')
+    pose_tangent: tuple[str, ...]  # a small displacement of the pose (PlantModel.displaced): the pose's
+                                   # own coordinates where they are a vector space, e.g. ('x', 'z', 'pitch');
+                                   # position and rotation vector where an attitude lives on SO(3)
     task: tuple[str, ...]          # the end-effector's coordinates, e.g. ('x', 'z')
     momentum: tuple[str, ...]      # e.g. ('px', 'pz', 'K')
     joints: int
     actuation: tuple[str, ...]     # what the base controller commands, e.g. ('u1', 'u2'): thrust [N], torque [N m]
-    angular: frozenset[str]        # the base coordinates (pose and twist) that are angles [rad] or rates [rad/s]
+    angular: frozenset[str]        # the base coordinates (pose, its tangent, twist) that are angles [rad] or
+                                   # rates [rad/s]
 
 
 class PlantModel(Protocol):
@@ -84,6 +88,14 @@ class PlantModel(Protocol):
 
     def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
         """The state at (base_pose, q) with every rate zero."""
+
+    def displaced(self, base_pose: Vector, delta: np.ndarray) -> np.ndarray:
+        """The pose `base_pose` moved by the small displacement `delta` (Dimensions.pose_tangent): what
+        the sensor's noise does to a pose."""
+
+    def coordinates(self, base_pose: np.ndarray) -> np.ndarray:
+        """Base poses (k, len(base_pose)) in the coordinates Dimensions.pose_tangent names (k, len(pose_tangent)):
+        what scoring and plots read (the pose itself where it is a vector space)."""
 
     def step(self, state: PlantState, inputs: PlantInputs, dt: float) -> PlantState:
         """The state dt [s] later with `inputs` held over the step."""

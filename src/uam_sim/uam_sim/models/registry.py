@@ -6,11 +6,12 @@ from __future__ import annotations
 
 from uam_sim.models.base import PlantModel
 from uam_sim.models.planar.model import PlanarModel
+from uam_sim.models.spatial.model import SpatialModel
 from uam_sim.models.start import InitialCondition, InitialParams
 from uam_sim.params import UamParams
 from uam_sim.plugins import resolve
 
-MODELS: dict[str, type[PlantModel]] = {PlanarModel.name: PlanarModel}
+MODELS: dict[str, type[PlantModel]] = {model.name: model for model in (PlanarModel, SpatialModel)}
 
 
 def model_class(name: str) -> type[PlantModel]:

@@ -39,7 +39,7 @@ class SensorNode(Node):
         declare_section(self, NoiseParams, 'noise')
         model = make_model(read_section(self, UamParams, 'plant'))
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value,
-                                 model.dimensions)
+                                 model)
         self.publisher: Publisher[Any] = self.create_publisher(
             message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.MEASURED: self.publisher},

@@ -30,7 +30,7 @@ from rosbags.typesys.store import Typestore
 from uam_sim import topics as contract
 from uam_sim.models.planar.frames import FrameTrack, end_effector_angle, frame_tracks, plane_quaternion
 from uam_sim.models.planar.urdf import WORLD, joint_names
-from uam_sim.params import UamParams
+from uam_sim.params import ParameterError, UamParams, quoted
 from uam_sim.vectors import Vector
 
 MARKER_LINE = 0.004                           # [m] width of the drawn path and trace
@@ -57,13 +57,26 @@ class StepValues:
     wind_force: np.ndarray       # (2,) the step's wind force on the base, over [t_k, t_k+1) [N]
 
 
+DRAWN_MODELS = ('planar',)   # the plant models whose frames, efforts and poses this module draws
+
+
+def check_drawn(params: UamParams) -> UamParams:
+    """`params` if the standard topics (and the animation) draw its model; a ParameterError naming
+    plant.model otherwise (the spatial model's /tf and joint states are not drawn yet: docs/viewing.md)."""
+    if params.model not in DRAWN_MODELS:
+        raise ParameterError(f'plant.model: the standard topics, the live view and the export draw the '
+                             f"{', '.join(DRAWN_MODELS)} model only so far, not {quoted(params.model)} "
+                             '(its own topics are recorded and scored as any run\'s)')
+    return params
+
+
 class StandardMessages:
     """Builds the standard messages of one run's plant with a typestore that knows their types.
     `step` is called once per step, in step order: a step's efforts are the thrust and wind of the
     step before (at t = 0, its own), which it keeps."""
 
     def __init__(self, store: Typestore, params: UamParams) -> None:
-        self.store, self.types, self.params = store, store.types, params
+        self.store, self.types, self.params = store, store.types, check_drawn(params)
         self.names = list(joint_names(params.arm.n))
         self._before: tuple[float, float, float, np.ndarray] | None = None   # u1, u2, pitch, wind
 

@@ -1,10 +1,13 @@
 """Gaussian measurement noise on the base state (paper Sec 4.2, Table 4).
 
-Each measured quantity (the model's base coordinates, then their rates: planar x, z, pitch, vx,
-vz, pitch_rate) has its own random stream, spawned from one seed in that order, so that
-changing one sigma leaves the others' noise sequences unchanged. A coordinate's sigma is
+Each measured quantity (the coordinates of a small displacement of the model's base pose, then
+the base's rates: planar x, z, pitch, vx, vz, pitch_rate; spatial x, y, z, the rotation vector
+rx, ry, rz, vx, vy, vz, wx, wy, wz) has its own random stream, spawned from one seed in that order,
+so that changing one sigma leaves the others' noise sequences unchanged. A coordinate's sigma is
 noise.angle or noise.position, by whether the model names it angular; a rate's noise.angular_rate
-or noise.velocity.
+or noise.velocity. The pose's noise is a displacement the model applies (PlantModel.displaced):
+added where the pose is a vector space (planar), a small rotation of the base where the attitude
+is a quaternion (spatial), so the measured attitude stays a rotation.
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from uam_sim.models.base import Dimensions
+from uam_sim.models.base import PlantModel
 from uam_sim.params import NoiseParams
 from uam_sim.vectors import Vector
 
@@ -30,11 +33,13 @@ BLOCK = 1024   # samples drawn from each stream at once
 class BaseSensor:
     """Adds zero-mean Gaussian noise to (base_pose, base_twist), one sample per call."""
 
-    def __init__(self, params: NoiseParams, seed: int, dimensions: Dimensions) -> None:
+    def __init__(self, params: NoiseParams, seed: int, model: PlantModel) -> None:
         self.params = params
+        dimensions = model.dimensions
         angular = dimensions.angular
-        self._pose = len(dimensions.base_pose)
-        self.sigma = np.array([params.angle if name in angular else params.position for name in dimensions.base_pose]
+        self._displaced = model.displaced
+        self._pose = len(dimensions.pose_tangent)
+        self.sigma = np.array([params.angle if name in angular else params.position for name in dimensions.pose_tangent]
                               + [params.angular_rate if name in angular else params.velocity
                                  for name in dimensions.base_twist])
         self._streams = [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(len(self.sigma))]
@@ -46,7 +51,7 @@ class BaseSensor:
         if not self.params.enabled:
             return BaseState(np.array(base_pose, float), np.array(base_twist, float))
         noise = self.sigma * self._draw()
-        return BaseState(np.asarray(base_pose) + noise[:self._pose], np.asarray(base_twist) + noise[self._pose:])
+        return BaseState(self._displaced(base_pose, noise[:self._pose]), np.asarray(base_twist) + noise[self._pose:])
 
     def _draw(self) -> np.ndarray:
         """One standard normal sample per stream. Drawn BLOCK at a time: a Generator yields the

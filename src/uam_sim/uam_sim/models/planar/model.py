@@ -47,7 +47,8 @@ class PlanarModel:
         self.n = params.arm.n
         self.chain = chain(params)
         self.dimensions = Dimensions(
-            base_pose=('x', 'z', 'pitch'), base_twist=('vx', 'vz', 'pitch_rate'), task=('x', 'z'),
+            base_pose=('x', 'z', 'pitch'), base_twist=('vx', 'vz', 'pitch_rate'), pose_tangent=('x', 'z', 'pitch'),
+            task=('x', 'z'),
             momentum=('px', 'pz', 'K'), joints=self.n, actuation=ACTUATION, angular=frozenset(('pitch', 'pitch_rate')))
 
     def initial_condition(self, initial: InitialParams) -> InitialCondition:
@@ -61,6 +62,14 @@ class PlanarModel:
     def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
         joints = np.asarray(q, float)
         return PlantState(np.asarray(base_pose, float), np.zeros(3), joints, np.zeros_like(joints))
+
+    def displaced(self, base_pose: Vector, delta: np.ndarray) -> np.ndarray:
+        """base_pose + delta: (x, z, pitch) is a vector space."""
+        return np.asarray(base_pose) + delta
+
+    def coordinates(self, base_pose: np.ndarray) -> np.ndarray:
+        """The poses themselves: (x, z, pitch) are the scored coordinates."""
+        return np.asarray(base_pose)
 
     def _arguments(self, state: PlantState, inputs: PlantInputs) -> tuple[Any, ...]:
         actuation, wind, ee = inputs.actuation, inputs.wind_force, inputs.ee_force

@@ -26,6 +26,7 @@ from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.spatial import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.spatial.chain import build
 from uam_sim.models.spatial.params import SpatialParams
+from uam_sim.models.spatial.rotations import quaternion_rpy
 from uam_sim.models.spatial.rotors import Allocation, allocate, applied_wrench, clipped
 from uam_sim.models.spatial.urdf import urdf
 from uam_sim.models.start import InitialCondition, InitialParams
@@ -46,7 +47,7 @@ class SpatialModel:
     """The PlantModel of uam_sim.models.base for a spatial vehicle (SpatialParams)."""
 
     name: ClassVar[str] = 'spatial'
-    hover: ClassVar[str] = 'se3'    # its base controller: the control issue's (not in uam_sim.control yet)
+    hover: ClassVar[str] = 'spatial_pid'    # its base controller (uam_sim.control.registry)
 
     def __init__(self, params: UamParams, vehicle: SpatialParams | None = None) -> None:
         """The vehicle `vehicle`; by default the planar plant `params` as a spatial one (SpatialParams.from_planar)."""
@@ -62,8 +63,9 @@ class SpatialModel:
         actuation = WRENCH if self.vehicle.actuation == 'wrench' else tuple(f'f_{i + 1}' for i in range(rotors))
         self.dimensions = Dimensions(
             base_pose=('x', 'y', 'z', 'qw', 'qx', 'qy', 'qz'), base_twist=('vx', 'vy', 'vz', 'wx', 'wy', 'wz'),
-            task=('x', 'y', 'z'), momentum=('px', 'py', 'pz', 'Lx', 'Ly', 'Lz'), joints=self.n,
-            actuation=actuation, angular=frozenset(('wx', 'wy', 'wz')))
+            pose_tangent=('x', 'y', 'z', 'roll', 'pitch', 'yaw'), task=('x', 'y', 'z'),
+            momentum=('px', 'py', 'pz', 'Lx', 'Ly', 'Lz'), joints=self.n, actuation=actuation,
+            angular=frozenset(('roll', 'pitch', 'yaw', 'wx', 'wy', 'wz')))
 
     def allocate(self, actuation: Vector) -> Allocation:
         """The rotor thrusts the actuation gives, with the saturation report (rotors.py)."""
@@ -118,6 +120,22 @@ class SpatialModel:
     def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
         joints = np.asarray(q, float)
         return PlantState(np.asarray(base_pose, float), np.zeros(6), joints, np.zeros_like(joints))
+
+    def displaced(self, base_pose: Vector, delta: np.ndarray) -> np.ndarray:
+        """The position moved by delta[:3] [m]; the attitude turned by the rotation vector delta[3:] [rad]
+        in base axes, q exp(delta/2) (a small rotation of the body, as an attitude sensor errs; its
+        components are small roll, pitch and yaw increments)."""
+        pose = np.asarray(base_pose, dtype=np.float64)
+        out = np.empty(7)
+        out[:3] = pose[:3] + delta[:3]
+        kernels.exp_product(pose[3:7], np.asarray(delta[3:6], np.float64), out[3:7])
+        return out
+
+    def coordinates(self, base_pose: np.ndarray) -> np.ndarray:
+        """Base poses (k, 7) as (x, y, z, roll, pitch, yaw) (k, 6) [m, rad], the angles Z-Y-X about the base's
+        axes (rotations.quaternion_rpy); the planar model's pitch is this pitch's negative (about -y)."""
+        pose = np.asarray(base_pose, dtype=float)
+        return np.concatenate([pose[..., :3], quaternion_rpy(pose[..., 3:7])], axis=-1)
 
     def _arguments(self, state: PlantState, inputs: PlantInputs) -> tuple[Any, ...]:
         floats = np.float64

@@ -1,4 +1,5 @@
-"""Rotations as URDF writes them: fixed-axis roll, pitch, yaw (origin rpy) and their matrices."""
+"""Rotations as URDF writes them: fixed-axis roll, pitch, yaw (origin rpy), their matrices, and the
+roll, pitch, yaw of attitude quaternions."""
 
 from __future__ import annotations
 
@@ -23,3 +24,13 @@ def matrix_rpy(rotation: np.ndarray) -> Triple:
     if math.hypot(rotation[0, 0], rotation[1, 0]) < 1e-12:
         return 0.0, pitch, math.atan2(-rotation[0, 1], rotation[1, 1])
     return math.atan2(rotation[2, 1], rotation[2, 2]), pitch, math.atan2(rotation[1, 0], rotation[0, 0])
+
+
+def quaternion_rpy(quaternions: np.ndarray) -> np.ndarray:
+    """(roll, pitch, yaw) [rad] of unit quaternions (w, x, y, z) (..., 4) -> (..., 3), the same angles as
+    rpy_matrix's: R = Rz(yaw) Ry(pitch) Rx(roll) (pitch clipped to +-pi/2 against rounding)."""
+    w, x, y, z = np.moveaxis(np.asarray(quaternions, dtype=float), -1, 0)
+    roll = np.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
+    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return np.stack([roll, pitch, yaw], axis=-1)
