@@ -19,7 +19,7 @@ from rosbags.rosbag2 import Reader
 from uam_bringup.analysis.bag_reader import read_recording
 from uam_bringup.export.standard import standard_messages
 from uam_sim.recording.bag import message_dir, project_typestore
-from uam_sim.topics import STANDARD_STEPPED
+from uam_sim.topics import EE_TRACKING, STANDARD_STEPPED
 
 websockets = pytest.importorskip('websockets.sync.client')
 
@@ -86,6 +86,9 @@ def test_the_live_view_serves_the_run_and_takes_an_impulse(tmp_path):
     assert received['/tf'] > 100 and received['/uam/state'] > 100 and received['/robot_description'] >= 1
     assert b'end_effector' in payloads['/tf'] and b'<robot name="uam">' in payloads['/robot_description']
     assert received['/uam/markers'] >= 10 and b'end-effector trace' in payloads['/uam/markers']
+    for topic in EE_TRACKING:      # the layout's poses and true error, as an export has them
+        assert received[topic.bag_name] >= 90 and by_topic[topic.bag_name]['schemaName'] == topic.msgtype, topic
+    assert f'uam run: live view for Foxglove on ws://127.0.0.1:{port}' in err
     applied = read_recording(bag).topics['uam/impulse_applied']
     assert len(applied['step']) == 1 and applied['peak'][0] == 5.0
 

@@ -1,14 +1,18 @@
 """Viewing runs (docs/viewing.md). `uam export`: the URDF's frames over a run are the plant's
 kinematics (pinocchio on the URDF, the project's recursion), the exported topics hold the
 recorded numbers, every recorded message is kept byte for byte, and evo reads the poses and
-gives the translation RMSE `uam score` gives. `uam animate`: one frame per 1/fps of the run."""
+gives the translation RMSE `uam score` gives. `uam animate`: one frame per 1/fps of the run.
+The Foxglove layout plots the true end-effector error, labels the CLIK's estimate as such, and
+names only topics the live view serves; `uam run --live` prints the viewer's address."""
 
 from __future__ import annotations
 
 import json
 import re
+import socket
 import subprocess
 import sys
+import types
 import zipfile
 from pathlib import Path
 
@@ -19,11 +23,12 @@ from rosbags.typesys import Stores, get_typestore
 
 from uam_bringup.analysis.bag_reader import read_recording
 from uam_bringup.analysis.score import score_recording
+from uam_bringup.cli.main import main
 from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.export.animation import animate
 from uam_bringup.export.bag import write_bag
-from uam_bringup.export.foxglove_layout import layout_json
+from uam_bringup.export.foxglove_layout import ESTIMATED_ERROR, TRUE_ERROR, layout_json
 from uam_bringup.export.standard import export
 from uam_bringup.running.runner import run_scenario
 from uam_sim import topics as contract
@@ -31,7 +36,10 @@ from uam_sim.models.planar.frames import FrameTrack, frame_tracks
 from uam_sim.models.planar.newton_euler import positions
 from uam_sim.models.planar.urdf import WORLD, joint_names, link_names, urdf
 from uam_sim.params import ParameterError
+from uam_sim.recording import live
+from uam_sim.recording.bag import message_dir, project_typestore
 from uam_sim.recording.live import impulse_request
+from uam_sim.recording.standard import StandardMessages
 
 from model_states import params_for, random_state
 
@@ -99,7 +107,7 @@ def test_the_export_holds_the_run_and_its_standard_topics(exported):
         assert new[topic] == payloads, topic                      # byte for byte, in order
     steps = record.scenario.steps + 1
     assert {topic.bag_name for topic in contract.STANDARD} <= set(new)
-    for topic in (contract.JOINT_STATES, contract.EE_POSE, contract.EE_POSE_REFERENCE, contract.EE_WRENCH):
+    for topic in contract.STANDARD_STEPPED:
         assert len(new[topic.bag_name]) == steps, topic.name
     assert len(new[contract.TF.bag_name]) == (steps - 1) // 10 + 1    # 100 Hz at dt = 1 ms
     store = get_typestore(Stores.ROS2_KILTED)
@@ -121,6 +129,11 @@ def test_the_export_holds_the_run_and_its_standard_topics(exported):
     reference = record.topics[contract.EE_REFERENCE.name]['position']
     np.testing.assert_array_equal([(p.x, p.z) for p in path.points], reference[::10])
     np.testing.assert_array_equal([(p.x, p.z) for p in trace.points], state['ee_position'][::10])
+    # The true error: the recorded end-effector less its recorded reference, (x, 0, z) in world.
+    errors = [store.deserialize_cdr(data, contract.EE_ERROR.msgtype) for _, data in new[contract.EE_ERROR.bag_name]]
+    assert {e.header.frame_id for e in errors} == {WORLD}
+    np.testing.assert_array_equal([(e.vector.x, e.vector.z) for e in errors], state['ee_position'] - reference)
+    assert {e.vector.y for e in errors} == {0.0}
     tf = store.deserialize_cdr(new['/tf'][3][1], contract.TF.msgtype)
     assert [(t.header.frame_id, t.child_frame_id) for t in tf.transforms][-1] == ('link_2', 'end_effector')
     assert tf.transforms[0].header.stamp.nanosec == 30_000_000
@@ -155,9 +168,13 @@ def test_the_shipped_foxglove_layout_is_the_generated_one():
     shipped = (ROOT / 'config/foxglove/uam.json').read_text()
     assert shipped == layout_json(), 'regenerate: uam layout > config/foxglove/uam.json'
     known = {topic.bag_name for topic in (*contract.RECORDED, *contract.STANDARD)}
-    text = json.loads(shipped)
-    found = re.findall(r'"(/[a-z_/]+)(?:\.[a-z_\[\]0-9.]+)?"', json.dumps(text))
-    assert found and set(found) <= known, set(found) - known
+    found = layout_topics(shipped)
+    assert found and found <= known, found - known
+
+
+def layout_topics(text: str) -> set[str]:
+    """The topics a layout's JSON names (a topic, or a message path on one)."""
+    return set(re.findall(r'"(/[a-z_/]+)(?:\.[a-z_\[\]0-9.]+)?"', json.dumps(json.loads(text))))
 
 
 @pytest.mark.parametrize('data, message', [
@@ -172,3 +189,89 @@ def test_a_live_impulse_request_of_the_wrong_shape_is_refused_naming_the_field(d
         impulse_request(data)
     assert impulse_request(b'{"header": {}, "start": 1, "peak": 12, "profile": "half_sine"}') == {
         'start': 1.0, 'peak': 12.0, 'profile': 'half_sine'}
+
+
+def _plots(layout: dict) -> dict[str, list[dict]]:
+    """The layout's plot panels: title -> series."""
+    found: dict[str, list[dict]] = {}
+
+    def walk(item: object) -> None:
+        if isinstance(item, dict):
+            if item.get('type') == 'Plot' or ('paths' in item.get('config', {})):
+                found[item['title']] = item['config']['paths']
+            for value in item.values():
+                walk(value)
+        elif isinstance(item, list):
+            for value in item:
+                walk(value)
+    walk(layout)
+    return found
+
+
+def test_the_layout_plots_the_true_error_and_labels_the_estimate():
+    plots = _plots(json.loads(layout_json()))
+    error = contract.EE_ERROR.bag_name
+    assert [(s['value'], s['label']) for s in plots[TRUE_ERROR]] == [(f'{error}.vector.x', 'x'),
+                                                                      (f'{error}.vector.z', 'z')]
+    assert [s['value'] for s in plots[ESTIMATED_ERROR]] == [f'{contract.CLIK_STATUS.bag_name}.error_norm']
+    assert 'estimate' in ESTIMATED_ERROR and 'true' in TRUE_ERROR
+    # The estimate is plotted nowhere else.
+    assert [title for title, series in plots.items() if any('error_norm' in s['value'] for s in series)] == [
+        ESTIMATED_ERROR]
+
+
+def test_the_layout_names_only_what_the_live_view_serves():
+    served = {topic.bag_name for topic in (*live.SERVED, *live.TAKEN)}
+    named = layout_topics(layout_json())
+    assert {contract.EE_POSE.bag_name, contract.EE_POSE_REFERENCE.bag_name, contract.EE_ERROR.bag_name} <= named
+    assert named <= served, named - served
+
+
+class _Log:
+    def __init__(self) -> None:
+        self.logged: list[tuple[bytes, int]] = []
+
+    def log(self, data: bytes, log_time: int) -> None:
+        self.logged.append((bytes(data), log_time))
+
+
+@pytest.mark.parametrize('reference_first', [True, False])
+def test_the_live_view_serves_the_end_effector_poses_and_true_error(reference_first):
+    params = params_for(2)
+    store = project_typestore(message_dir())
+    names = {topic: topic.bag_name for topic in live.FORWARDED}
+    view = live.LiveView(0, store, names, params, 1, lambda fields: None)
+    try:
+        view.tracking = {topic: _Log() for topic in contract.EE_TRACKING}
+        base_pose, q = np.array([0.1, 1.0, 0.05]), np.array([-0.6, 1.2])
+        ee, reference, stamp = np.array([0.5, 0.6]), np.array([0.51, 0.58]), 7_000_000
+        if reference_first:
+            view.reference(stamp, reference)
+        view.state(stamp, base_pose, q, ee)
+        if not reference_first:
+            view.reference(stamp, reference)
+        expected = StandardMessages(store, params).tracking(stamp, base_pose, q, ee, reference)
+        assert [(topic, view.tracking[topic].logged) for topic, _ in expected] == [
+            (topic, [(data, stamp)]) for topic, data in expected]
+        error = store.deserialize_cdr(expected[-1][1], contract.EE_ERROR.msgtype).vector
+        assert (error.x, error.y, error.z) == pytest.approx((-0.01, 0.0, 0.02), abs=1e-15)
+    finally:
+        view.close()
+
+
+class _Started(Exception):
+    pass
+
+
+def test_a_live_run_prints_the_viewer_address_on_stderr(capsys, tmp_path, monkeypatch):
+    # The graph is not started (ROS is not importable here): the launcher stops at its start.
+    def run_graph(*args, **kwargs):
+        raise _Started
+    monkeypatch.setitem(sys.modules, 'uam_bringup.running.launcher', types.SimpleNamespace(run_graph=run_graph))
+    with socket.socket() as probe:
+        probe.bind(('127.0.0.1', 0))
+        port = probe.getsockname()[1]
+    with pytest.raises(_Started):
+        main(['run', 'fig12_acc', '--live', str(port), '--out', str(tmp_path / 'bag')])
+    lines = [line for line in capsys.readouterr().err.splitlines() if live.address(port) in line]
+    assert len(lines) == 1 and lines[0].startswith('uam run: live view for Foxglove on ws://127.0.0.1:')

@@ -101,13 +101,19 @@ JOINT_STATES = Topic('joint_states', 'sensor_msgs/msg/JointState')
 EE_POSE = Topic('uam/ee_pose', 'geometry_msgs/msg/PoseStamped')
 EE_POSE_REFERENCE = Topic('uam/ee_pose_reference', 'geometry_msgs/msg/PoseStamped')
 EE_WRENCH = Topic('uam/ee_wrench', 'geometry_msgs/msg/WrenchStamped')
+# The true end-effector position error [m], the plant's end-effector less its reference, (x, 0, z)
+# in `world`: what EE_POSE and EE_POSE_REFERENCE differ by, for plots (CLIK_STATUS.error is the
+# controller's estimate, from the measured base).
+EE_ERROR = Topic('uam/ee_error', 'geometry_msgs/msg/Vector3Stamped')
 TF = Topic('/tf', 'tf2_msgs/msg/TFMessage')
 # The desired path and the end-effector's trace so far, as two line strips (exports, the live view).
 MARKERS = Topic('uam/markers', 'visualization_msgs/msg/MarkerArray')
-STANDARD = (ROBOT_DESCRIPTION, JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH, TF, MARKERS)
+STANDARD = (ROBOT_DESCRIPTION, JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_ERROR, EE_WRENCH, TF, MARKERS)
 # What the node that publishes them live (uam_sim.graph.OBSERVER) takes, and gives.
 OBSERVED = (STATE, EE_REFERENCE, THRUST, DISTURBANCE)
-STANDARD_STEPPED = (JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_WRENCH)   # one message per step, live
+STANDARD_STEPPED = (JOINT_STATES, EE_POSE, EE_POSE_REFERENCE, EE_ERROR, EE_WRENCH)   # one message per step, live
+# The end-effector's messages of a step, built from its state and reference alone (the live view's too).
+EE_TRACKING = (EE_POSE, EE_POSE_REFERENCE, EE_ERROR)
 def subscribers_parameter(topic: Topic) -> str:
     """The publishing node's parameter that holds how many subscribers of `topic` to wait for."""
     return f'subscribers.{topic.name.rsplit("/", 1)[-1]}'

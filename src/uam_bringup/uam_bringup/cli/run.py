@@ -30,7 +30,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help='override a scenario value, e.g. --set clik.kp=50 (repeatable)')
     parser.add_argument('--seed', type=int)
     parser.add_argument('--standard', action='store_true',
-                        help='also publish and record joint_states, end-effector poses, wrench (docs/viewing.md)')
+                        help='also publish and record joint_states, end-effector poses, true error, wrench '
+                        '(docs/viewing.md)')
     parser.add_argument('--process-per-node', action='store_true',
                         help='every node in a process of its own, as `ros2 run` starts them (default: the '
                         'plant, sensor, PID and CLIK share one; docs/architecture.md)')
@@ -56,6 +57,10 @@ def command(args: argparse.Namespace) -> int:
     print(f'uam run: {scenario.name} ({scenario.description}), {scenario.duration:g} s, seed {scenario.seed}')
     if args.in_process:
         return run_in_process(scenario, bag)
+    if args.live:
+        from uam_sim.recording.live import address
+        print(f'uam run: live view for Foxglove on {address(args.live)} (Open connection -> Foxglove WebSocket; '
+              'served once the graph is up)', file=sys.stderr, flush=True)
     from uam_bringup.running.launcher import run_graph
     result = run_graph(scenario, bag, logs_of(bag), repository_root(),
                        progress=lambda line: print(f'  {line}', flush=True), command_timeout_s=args.command_timeout,

@@ -4,8 +4,10 @@
 
 Left: a 3D panel in `world` with the robot (its URDF from /robot_description, placed by /tf), the
 end-effector's pose and reference, and the desired path and trace (uam/markers). Right, stacked:
-the end-effector error, the thrust, the arm's joint angles, and a Publish panel that pushes the
-end-effector (/uam/impulse, live only).
+the true end-effector error (uam/ee_error: the plant's end-effector less its reference, x and z),
+the CLIK's estimate of it (clik_status.error_norm, from the measured base: noisier), the thrust,
+the arm's joint angles, and a Publish panel that pushes the end-effector (/uam/impulse, live only).
+Every topic it names is one the live view serves (uam_sim.recording.live.SERVED, TAKEN).
 `uam layout` prints it; a test keeps the shipped file equal to it.
 """
 
@@ -21,9 +23,14 @@ from uam_sim.models.planar.urdf import WORLD
 PUSH = {'start': 0.0, 'duration': 0.2, 'peak': 12.0, 'direction': 3.141592653589793, 'profile': 'triangular'}
 
 
-def _plot(title: str, *paths: str) -> fl.SplitItem:
-    series = [fl.PlotSeries(value=path, timestamp_method='headerStamp') for path in paths]
-    return fl.SplitItem(content=fl.PlotPanel(title=title, config=fl.PlotConfig(paths=series)))
+TRUE_ERROR = 'end-effector error [m], true (plant)'
+ESTIMATED_ERROR = "CLIK's estimate of the error norm [m] (measured base, noisy)"
+
+
+def _plot(title: str, *series: tuple[str, str]) -> fl.SplitItem:
+    """A plot panel of (label, message path) series against their header stamps."""
+    paths = [fl.PlotSeries(value=path, label=label, timestamp_method='headerStamp') for label, path in series]
+    return fl.SplitItem(content=fl.PlotPanel(title=title, config=fl.PlotConfig(paths=paths)))
 
 
 ROBOT_LAYER = 'uam-urdf'
@@ -41,9 +48,11 @@ def layout() -> fl.Layout:
     scene = fl.ThreeDeePanel(title='x-z plane', config=fl.ThreeDeeConfig(
         follow_tf=WORLD, fixed_frame=WORLD, layers={ROBOT_LAYER: robot}, topics=poses))
     state, status, thrust = contract.STATE.bag_name, contract.CLIK_STATUS.bag_name, contract.THRUST.bag_name
-    plots = [_plot('end-effector error [m]', f'{status}.error_norm'),
-             _plot('thrust U1 [N], U2 [N m]', f'{thrust}.actuation[0]', f'{thrust}.actuation[1]'),
-             _plot('joint angles [rad]', f'{state}.q[0]', f'{state}.q[1]'),
+    error = contract.EE_ERROR.bag_name
+    plots = [_plot(TRUE_ERROR, ('x', f'{error}.vector.x'), ('z', f'{error}.vector.z')),
+             _plot(ESTIMATED_ERROR, ('|e| estimated', f'{status}.error_norm')),
+             _plot('thrust U1 [N], U2 [N m]', ('U1', f'{thrust}.actuation[0]'), ('U2', f'{thrust}.actuation[1]')),
+             _plot('joint angles [rad]', ('q1', f'{state}.q[0]'), ('q2', f'{state}.q[1]')),
              fl.SplitItem(content=fl.PublishPanel(title='push the end-effector (live)', config=fl.PublishConfig(
                  topic_name=contract.IMPULSE.bag_name, datatype=contract.IMPULSE.msgtype.replace('/msg/', '/'),
                  button_text='push', advanced_view=True, value=json.dumps(PUSH))))]

@@ -133,7 +133,7 @@ class RecorderNode(Node):
                              self.get_parameter('live_every').value, self._requests.put)
         self.create_subscription(message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name,
                                  lambda message: view.set_description(message.data), DESCRIPTION_QOS)
-        self.get_logger().info(f'live view for Foxglove on ws://{live.HOST}:{view.port}')
+        self.get_logger().info(f'live view for Foxglove on {live.address(view.port)}')
         return view
 
     def _publish_impulses(self) -> None:
@@ -167,7 +167,7 @@ class RecorderNode(Node):
                 state = topic_codec(contract.STATE).decode(data)
                 self.live.state(stamp, state['base_pose'], state['q'], state['ee_position'])
             elif topic is contract.EE_REFERENCE:
-                self.live.reference(topic_codec(contract.EE_REFERENCE).decode(data)['position'])
+                self.live.reference(stamp, topic_codec(contract.EE_REFERENCE).decode(data)['position'])
 
     def _end_at(self, step: int) -> None:
         """The run ends at `step`: the stepped topics are whole once they hold steps 0 .. step."""

@@ -1,13 +1,14 @@
 """The standard_topics node: the run's standard ROS 2 messages, live (`uam run --standard`).
 
 It watches the lock-step without taking part in it: from each step's state, reference, thrust
-and disturbance it publishes joint_states, uam/ee_pose, uam/ee_pose_reference and uam/ee_wrench
-stamped with the step (uam_sim.recording.standard, the builder `uam export` uses, so the bytes
-are those of an export). Nothing waits for its output; the publishers of its inputs wait for its
-subscriptions at start-up (uam_sim.topics.ENDPOINTS, OBSERVER), and it subscribes once the
-recorder has its outputs matched. Where tf2_msgs is installed (a full ROS 2 install; it has no
-wheel on PyPI) it also publishes /tf at TF_RATE, for RViz and robot-state tools; not recorded,
-and not exercised by the tests here.
+and disturbance it publishes joint_states, uam/ee_pose, uam/ee_pose_reference, uam/ee_error (the
+true end-effector error) and uam/ee_wrench stamped with the step (uam_sim.recording.standard,
+the builder `uam export` uses, so the bytes are those of an export). Nothing waits for its
+output; the publishers of its inputs wait for its subscriptions at start-up
+(uam_sim.topics.ENDPOINTS, OBSERVER), and it subscribes once the recorder has its outputs
+matched. Where tf2_msgs is installed (a full ROS 2 install; it has no wheel on PyPI) it also
+publishes /tf at TF_RATE, for RViz and robot-state tools; not recorded, and not exercised by the
+tests here.
 """
 
 from __future__ import annotations

@@ -3,7 +3,9 @@ Foxglove WebSocket server (foxglove-sdk) on 127.0.0.1, fed by the recorder with 
 (docs/viewing.md, "Live").
 
 Every `every`-th step of the forwarded topics goes out as it is (CDR, schema `ros2msg`, the
-message definitions of the bag), so Foxglove decodes them as it decodes the bag; `/tf` carries
+message definitions of the bag), so Foxglove decodes them as it decodes the bag; `uam/ee_pose`,
+`uam/ee_pose_reference` and `uam/ee_error` (the true end-effector error) are built from that
+step's state and reference as `uam export` builds them (uam_sim.recording.standard); `/tf` carries
 the URDF's frames of that step's state (uam_sim.models.planar.frames) as foxglove FrameTransforms,
 `uam/markers` the desired path and the end-effector's trace so far (every tenth such step), and
 `/robot_description` the URDF (the plant's, relayed), sent again to each client that subscribes.
@@ -36,6 +38,14 @@ HOST = '127.0.0.1'        # this host only, as the graph's DDS traffic
 FORWARDED = (contract.STATE, contract.EE_REFERENCE, contract.CLIK_STATUS, contract.THRUST, contract.DISTURBANCE)
 IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction', 'profile')
 MARKER_EVERY = 10         # shown states between two updates of the path and trace
+# Every topic the server offers (SERVED) and takes from clients (TAKEN): what a layout may name.
+SERVED = (*FORWARDED, *contract.EE_TRACKING, contract.TF, contract.MARKERS, contract.ROBOT_DESCRIPTION)
+TAKEN = (contract.IMPULSE,)
+
+
+def address(port: int) -> str:
+    """The viewer's WebSocket address on `port`, as Foxglove's "Open connection" takes it."""
+    return f'ws://{HOST}:{port}'
 
 
 def _timestamp(stamp_ns: int) -> Timestamp:
@@ -109,6 +119,10 @@ class LiveView:
                                                      contract.ROBOT_DESCRIPTION.msgtype, store)
         self.tf = FrameTransformsChannel(contract.TF.bag_name)
         self.markers = self._raw_channel(contract.MARKERS.bag_name, contract.MARKERS.msgtype, store)
+        self.tracking = {topic: self._raw_channel(topic.bag_name, topic.msgtype, store)
+                         for topic in contract.EE_TRACKING}
+        self._states: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}   # by stamp, awaiting the reference
+        self._references: dict[int, np.ndarray] = {}                               # by stamp, awaiting the state
         self._build = StandardMessages(store, params)
         self._path: list[np.ndarray] = []
         self._trace: list[np.ndarray] = []
@@ -133,13 +147,31 @@ class LiveView:
         """A recorded message of a FORWARDED topic, as it is."""
         self.channels[topic].log(bytes(data), log_time=stamp_ns)
 
-    def reference(self, position: np.ndarray) -> None:
-        """The reference of a shown step: the desired path so far."""
-        self._path.append(np.asarray(position, dtype=float))
+    def reference(self, stamp_ns: int, position: np.ndarray) -> None:
+        """The reference position (x, z) [m] of a shown step: the desired path so far, and with the
+        step's state the end-effector's messages."""
+        position = np.asarray(position, dtype=float)
+        self._path.append(position)
+        state = self._states.pop(stamp_ns, None)
+        if state is None:
+            self._references[stamp_ns] = position
+        else:
+            self._track(stamp_ns, *state, position)
+
+    def _track(self, stamp_ns: int, base_pose: np.ndarray, q: np.ndarray, ee_position: np.ndarray,
+               reference: np.ndarray) -> None:
+        for topic, data in self._build.tracking(stamp_ns, base_pose, q, ee_position, reference):
+            self.tracking[topic].log(data, log_time=stamp_ns)
 
     def state(self, stamp_ns: int, base_pose: np.ndarray, q: np.ndarray, ee_position: np.ndarray) -> None:
-        """The frames of one state on /tf, the simulated time, and now and then the path and trace."""
+        """The frames of one state on /tf, the simulated time, with the step's reference the
+        end-effector's messages, and now and then the path and trace (SI units: m, rad)."""
         self._trace.append(np.asarray(ee_position, dtype=float))
+        reference = self._references.pop(stamp_ns, None)
+        if reference is None:
+            self._states[stamp_ns] = (np.asarray(base_pose), np.asarray(q), self._trace[-1])
+        else:
+            self._track(stamp_ns, np.asarray(base_pose), np.asarray(q), self._trace[-1], reference)
         if len(self._trace) % MARKER_EVERY == 1:
             path, trace = np.array(self._path).reshape(-1, 2), np.array(self._trace)
             self.markers.log(self._build.markers(stamp_ns, path, trace), log_time=stamp_ns)

@@ -12,6 +12,8 @@ the state (as UamState.tau is):
 - `uam/ee_pose`, `uam/ee_pose_reference` (frame `world`): the end-effector and its reference at
   (x, 0, z), both with the last link's orientation (the reference has none of its own), so that a
   pose error is the position error;
+- `uam/ee_error` (frame `world`): the true end-effector error, the end-effector less its
+  reference, (x, 0, z) [m] (what the two poses differ by; the CLIK's `error` is its estimate);
 - `uam/ee_wrench` (frame `world`): the impulse force on the end-effector.
 
 And `/tf`, every transform of the URDF tree (uam_sim.models.planar.frames), the URDF itself, and
@@ -38,7 +40,7 @@ MARKER_COLORS = {'desired path': (0.2, 0.75, 0.9), 'end-effector trace': (0.1, 0
 
 # The inputs of a step's messages, and the messages every step has.
 INPUTS = (contract.STATE, contract.EE_REFERENCE, contract.THRUST, contract.DISTURBANCE)
-PER_STEP = (contract.JOINT_STATES, contract.EE_POSE, contract.EE_POSE_REFERENCE, contract.EE_WRENCH)
+PER_STEP = (contract.JOINT_STATES, *contract.EE_TRACKING, contract.EE_WRENCH)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -100,12 +102,30 @@ class StandardMessages:
             position=np.concatenate([v.base_pose, v.q]).astype(np.float64),
             velocity=np.concatenate([v.base_twist, v.dq]).astype(np.float64),
             effort=np.concatenate([base_force, v.tau]).astype(np.float64))
-        rotation = plane_quaternion(end_effector_angle(np.asarray(v.base_pose)[None], np.asarray(v.q)[None]))[0]
         wrench = self.types['geometry_msgs/msg/Wrench'](force=self.vector((v.ee_force[0], 0.0, v.ee_force[1])),
                                                         torque=self.vector((0.0, 0.0, 0.0)))
-        messages = (joints, self._pose(stamp_ns, v.ee_position, rotation), self._pose(stamp_ns, v.reference, rotation),
+        messages = (joints, *self._tracking(stamp_ns, v.base_pose, v.q, v.ee_position, v.reference),
                     self.types[contract.EE_WRENCH.msgtype](header=self.header(stamp_ns, WORLD), wrench=wrench))
         return [(topic, self.serialize(message, topic)) for topic, message in zip(PER_STEP, messages, strict=True)]
+
+    def _tracking(self, stamp_ns: int, base_pose: Vector, q: Vector, ee_position: Vector,
+                  reference: Vector) -> tuple[Any, Any, Any]:
+        """The messages of EE_TRACKING: the end-effector's pose, its reference's, and the true error
+        (end-effector less reference, (x, 0, z) [m]), from a state's base pose [m, m, rad], joint
+        angles [rad] and end-effector position (x, z) [m], and the step's reference (x, z) [m]."""
+        rotation = plane_quaternion(end_effector_angle(np.asarray(base_pose)[None], np.asarray(q)[None]))[0]
+        error = np.asarray(ee_position, dtype=float) - np.asarray(reference, dtype=float)
+        return (self._pose(stamp_ns, np.asarray(ee_position), rotation),
+                self._pose(stamp_ns, np.asarray(reference), rotation),
+                self.types[contract.EE_ERROR.msgtype](header=self.header(stamp_ns, WORLD),
+                                                      vector=self.vector((error[0], 0.0, error[1]))))
+
+    def tracking(self, stamp_ns: int, base_pose: Vector, q: Vector, ee_position: Vector,
+                 reference: Vector) -> list[tuple[contract.Topic, bytes]]:
+        """The messages of EE_TRACKING of one step, serialized (those of `step`; for the live view)."""
+        messages = self._tracking(stamp_ns, base_pose, q, ee_position, reference)
+        return [(topic, self.serialize(message, topic))
+                for topic, message in zip(contract.EE_TRACKING, messages, strict=True)]
 
     def tf(self, stamp_ns: int, base_pose: Vector, q: Vector) -> bytes:
         """/tf with every transform of the URDF tree in one state."""
