@@ -1,13 +1,21 @@
-"""Parameter dataclasses: the paper's defaults, and errors that name the key and range."""
+"""Parameter dataclasses: the paper's defaults, and errors that name the key and range; the table of
+their units and meanings (uam_sim.parameter_docs) holds every field, and the ranges the nodes' descriptors
+state are those of the checks."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
 import pytest
 
+from uam_clik.params import ClikParams
+from uam_clik.trajectory import TrajectoryParams
+from uam_sim.control.pid_hover import MAX_TILT, PidGains
 from uam_sim.disturbances.impulse import Impulse, impulses_from_list
+from uam_sim.models.start import InitialParams
+from uam_sim.parameter_docs import SECTION_DOCS
 from uam_sim.params import (
     ArmParams,
     ModelErrorParams,
@@ -16,6 +24,8 @@ from uam_sim.params import (
     UamParams,
     UavParams,
     WindParams,
+    allowed_range,
+    flat_parameters,
     from_mapping,
 )
 from uam_sim.plant_config import PlantConfig, load_plant_config
@@ -100,3 +110,35 @@ def test_flat_parameters_write_a_float_field_as_a_float():
     assert clik['clik.algorithm'] == 'acceleration'
     assert type(flat_parameters(TrajectoryParams(t_post=0), 'trajectory')['trajectory.t_post']) is float
     assert type(flat_parameters(UamParams(), 'plant')['plant.arm.masses']) is list
+
+
+SECTIONS = {'plant': UamParams, 'initial': InitialParams, 'wind': WindParams, 'noise': NoiseParams,
+            'model_error': ModelErrorParams, 'pid': PidGains, 'clik': ClikParams, 'trajectory': TrajectoryParams}
+
+
+def test_the_parameter_table_holds_every_section_parameter_and_no_other():
+    flat = {name for prefix, cls in SECTIONS.items() for name in flat_parameters(cls(), prefix)}
+    impulses = {f'impulses.{field.name}' for field in dataclasses.fields(Impulse)}
+    assert set(SECTION_DOCS) == flat | impulses
+    for name, (unit, meaning) in SECTION_DOCS.items():
+        assert unit and len(meaning) >= 12, name
+
+
+def test_a_parameter_range_is_that_of_its_dataclass_check():
+    def text(cls, prefix, name):
+        allowed = allowed_range(cls, prefix, name, flat_parameters(cls(), prefix)[name])
+        return allowed and allowed.text()
+    assert text(UamParams, 'plant', 'plant.uav.mass') == '(0, inf]'
+    assert text(UamParams, 'plant', 'plant.gravity') == '[0, 100]'
+    assert text(UamParams, 'plant', 'plant.joint_limits.torque') == '(0, inf]'
+    assert text(UamParams, 'plant', 'plant.model') is None
+    assert text(WindParams, 'wind', 'wind.n_sines') == '[1, 10000]'
+    # A bound on another field's value is not a fixed range: the check states it.
+    assert text(WindParams, 'wind', 'wind.omega_max') == '(0, inf]'
+    assert text(UamParams, 'plant', 'plant.arm.com_distances') == '[0, inf]'
+    assert text(PidGains, 'pid', 'pid.max_tilt') == f'[0, {MAX_TILT:g}]'
+    assert text(ClikParams, 'clik', 'clik.damping') == '(0, 1000]'
+    assert text(TrajectoryParams, 'trajectory', 'trajectory.t_post') == '[0, inf]'
+    assert text(InitialParams, 'initial', 'initial.base_pose') == '[-inf, inf]'
+    with pytest.raises(ParameterError, match=r'wind.omega_max: 0.05 is outside the allowed range \(0.1, inf\]'):
+        WindParams(omega_max=0.05)

@@ -18,10 +18,21 @@ from typing import Any, TypeVar
 KNOTS_TO_MPS = 0.514444
 DT = 1e-3                 # [s] the time step: 1 kHz of simulated time
 DT_RANGE = (1e-6, 0.1)    # [s] the steps a run accepts
+MAX_STEPS = 100_000_000   # the most steps a node runs or records
+COMMAND_TIMEOUT_RANGE = (0.01, 3600.0)   # [s] the plant's wait for a step's commands (uam run --command-timeout)
 
 
 class ParameterError(ValueError):
     """A parameter value outside its allowed range; the message names the key."""
+
+
+class RangeError(ParameterError):
+    """A number outside a fixed range: the key, and the range [low, high] (None: unbounded;
+    `low_open`: low itself is outside). What `allowed_range` reads a field's range from."""
+
+    def __init__(self, message: str, key: str, low: float | None, high: float | None, low_open: bool) -> None:
+        super().__init__(message)
+        self.key, self.low, self.high, self.low_open = key, low, high, low_open
 
 
 QUOTE_LIMIT = 80
@@ -43,7 +54,10 @@ def shortened(text: str, limit: int = QUOTE_LIMIT) -> str:
 
 
 def check_number(key: str, value: Any, low: float | None = None, high: float | None = None,
-                  low_open: bool = False) -> float:
+                  low_open: bool = False, relative: bool = False) -> float:
+    """`value` as a float if it is a finite number in the range; else ParameterError naming `key`.
+    A range of fixed numbers raises RangeError, which states the range (the parameters' descriptors
+    take it from there); `relative`: the range depends on other values, a plain ParameterError."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise ParameterError(f'{key}: expected a number, got {quoted(value)}')
     value = float(value)
@@ -54,7 +68,16 @@ def check_number(key: str, value: Any, low: float | None = None, high: float | N
         lo = '-inf' if low is None else f'{low:g}'
         hi = 'inf' if high is None else f'{high:g}'
         bracket = '(' if low_open else '['
-        raise ParameterError(f'{key}: {value:g} is outside the allowed range {bracket}{lo}, {hi}]')
+        message = f'{key}: {value:g} is outside the allowed range {bracket}{lo}, {hi}]'
+        raise ParameterError(message) if relative else RangeError(message, key, low, high, low_open)
+    return value
+
+
+def check_integer(key: str, value: Any, low: int, high: int) -> int:
+    """`value` if it is an integer (not a bool) in [low, high]; else RangeError naming `key`."""
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        raise RangeError(f'{key}: {quoted(value)} is outside the allowed range [{low}, {high}]', key, low, high,
+                         False)
     return value
 
 
@@ -104,7 +127,8 @@ class ArmParams:
             object.__setattr__(self, name, values)
         distances = vector('arm.com_distances', self.com_distances, n)
         for i, (a, length) in enumerate(zip(distances, self.lengths, strict=True)):
-            check_number(f'arm.com_distances[{i}]', a, 0.0, length)
+            check_number(f'arm.com_distances[{i}]', a, 0.0, None)
+            check_number(f'arm.com_distances[{i}]', a, 0.0, length, relative=True)
         object.__setattr__(self, 'com_distances', distances)
 
     @property
@@ -240,10 +264,10 @@ class WindParams:
             raise ParameterError(f'wind.enabled: expected true or false, got {quoted(self.enabled)}')
         if not isinstance(self.model, str):   # which names exist, the registry checks (make_wind)
             raise ParameterError(f'wind.model: expected a name, got {quoted(self.model)}')
-        if isinstance(self.n_sines, bool) or not isinstance(self.n_sines, int) or not 1 <= self.n_sines <= 10000:
-            raise ParameterError(f'wind.n_sines: {quoted(self.n_sines)} is outside the allowed range [1, 10000]')
+        check_integer('wind.n_sines', self.n_sines, 1, 10000)
         positive('wind.omega_min', self.omega_min)
-        check_number('wind.omega_max', self.omega_max, self.omega_min, None, low_open=True)
+        positive('wind.omega_max', self.omega_max)
+        check_number('wind.omega_max', self.omega_max, self.omega_min, None, low_open=True, relative=True)
         positive('wind.altitude', self.altitude)
         check_number('wind.w20_knots', self.w20_knots, 0.0, 200.0)
         object.__setattr__(self, 'static_wind', vector('wind.static_wind', self.static_wind, 2))
@@ -368,3 +392,47 @@ def flat_parameters(instance: Any, prefix: str) -> dict[str, Any]:
         else:
             values[name] = value
     return values
+
+
+@dataclasses.dataclass(frozen=True)
+class AllowedRange:
+    """The fixed range of a number (or of each number of a list) [low, high]; None: unbounded."""
+
+    low: float | None
+    high: float | None
+    low_open: bool = False
+
+    def text(self) -> str:
+        """As the checks' messages write it: '(0, inf]', '[1, 10000]'."""
+        lo = '-inf' if self.low is None else f'{self.low:g}'
+        hi = 'inf' if self.high is None else f'{self.high:g}'
+        return f"{'(' if self.low_open else '['}{lo}, {hi}]"
+
+
+PROBE = 1e300   # a number beyond every fixed bound of the checks, finite
+
+
+def allowed_range(cls: type, prefix: str, name: str, default: Any) -> AllowedRange | None:
+    """The fixed range the dataclass `cls` (a section at `prefix`) allows its flat parameter `name`
+    (uam_sim.params.flat_parameters), read from its own checks: built with -PROBE and +PROBE there,
+    the RangeError that names the parameter states the bound (none: unbounded on that side). None
+    for what is not a number or a list of numbers. A bound that depends on another value (e.g.
+    wind.omega_max above wind.omega_min) is not a fixed one: the check states it, not this."""
+    if isinstance(default, (bool, str)) or isinstance(default, list) and any(
+            isinstance(v, (bool, str)) for v in default):
+        return None
+    leaf = name.split('.', 1)[1] if '.' in name else name   # 'plant.uav.mass' -> 'uav.mass'
+    found: dict[float, RangeError] = {}
+    for probe in (-PROBE, PROBE):
+        value: Any = [probe] * len(default) if isinstance(default, list) and default else probe
+        try:
+            from_mapping(cls, unflatten({name: value})[prefix], prefix)
+        except RangeError as error:
+            key = error.key.split('[', 1)[0]
+            if key in (name, leaf) or name.endswith(f'.{key}'):
+                found[probe] = error
+        except (ParameterError, TypeError, ValueError):
+            pass
+    below, above = found.get(-PROBE), found.get(PROBE)
+    return AllowedRange(below.low if below else None, above.high if above else None,
+                        bool(below and below.low_open))

@@ -15,7 +15,7 @@ from uam_bringup.cli import scenarios
 from uam_bringup.cli.score import score_summary
 from uam_bringup.configuration.paths import default_bag, logs_of, repository_root, scenario_path
 from uam_clik.params import ALGORITHMS
-from uam_sim.params import ParameterError, check_number
+from uam_sim.params import COMMAND_TIMEOUT_RANGE, ParameterError, check_number
 from uam_sim.termination import ExitStatus, RunEnd
 
 if TYPE_CHECKING:
@@ -90,7 +90,7 @@ def _scenario(args: argparse.Namespace) -> Scenario:
 
 def _check_options(args: argparse.Namespace) -> None:
     """The options that need a graph run, or a value in range."""
-    check_number('--command-timeout', args.command_timeout, 0.01, 3600.0)
+    check_number('--command-timeout', args.command_timeout, *COMMAND_TIMEOUT_RANGE)
     if args.live is not None:
         _check_live_port(args.live, args.in_process)
     if args.process_per_node and args.in_process:

@@ -12,19 +12,18 @@ import sys
 from typing import Any
 
 import numpy as np
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.publisher import Publisher
 
 from uam_clik.algorithms import make_clik
-from uam_clik.params import ALGORITHMS, ClikParams
+from uam_clik.params import ClikParams
 from uam_clik.trajectory import Trajectory, TrajectoryParams
 from uam_sim import topics as contract
 from uam_sim.graph import CLIK
 from uam_sim.models.planar.model_error import controller_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
-from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
+from uam_sim.nodes.parameters import SEED_RANGE, declare, declare_dt, declare_section, read_section
 from uam_sim.nodes.run_end import RunEndWatch, over
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
@@ -39,13 +38,12 @@ class ClikNode(Node):
 
     def __init__(self) -> None:
         super().__init__(CLIK.name)
-        self.dt = declare_dt(self, 'control step [s]')
-        self.declare_parameter('model_error_seed', 0, ParameterDescriptor(
-            description="seed of a sampled model error (model_error.mode: sampled)"))
+        self.dt = declare_dt(self, 'the control step')
+        declare(self, 'model_error_seed', 0, 'seed', 'the seed of a sampled model error (model_error.mode: sampled)',
+                *SEED_RANGE)
         declare_initial(self)
         declare_section(self, ModelErrorParams, 'model_error')
-        declare_section(self, ClikParams, 'clik',
-                        {'clik.algorithm': f"CLIK algorithm, one of: {' | '.join(ALGORITHMS)}"})
+        declare_section(self, ClikParams, 'clik')
         declare_section(self, TrajectoryParams, 'trajectory')
 
         self.dt_ns = dt_nanoseconds(self.dt)

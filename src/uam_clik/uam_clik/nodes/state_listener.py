@@ -11,10 +11,10 @@ import time
 from typing import TYPE_CHECKING
 
 import rclpy
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 
 from uam_sim.nodes.messages import message_class
+from uam_sim.nodes.parameters import declare
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
 from uam_sim.topics import STATE
 
@@ -26,12 +26,8 @@ class StateListener(Node):
 
     def __init__(self) -> None:
         super().__init__('state_listener')
-        self.declare_parameter('expected', 10, ParameterDescriptor(
-            description='messages to receive before exiting',
-            integer_range=[IntegerRange(from_value=1, to_value=1_000_000, step=1)]))
-        self.declare_parameter('timeout_s', 30.0, ParameterDescriptor(
-            description='wall time to wait for them [s]',
-            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=3600.0)]))
+        declare(self, 'expected', 10, 'messages', 'the messages to receive before exiting', 1, 1_000_000)
+        declare(self, 'timeout_s', 30.0, 's', 'the wall time to wait for them', 0.1, 3600.0)
         self.expected = self.get_parameter('expected').value
         self.timeout_s = self.get_parameter('timeout_s').value
         self.steps: list[int] = []

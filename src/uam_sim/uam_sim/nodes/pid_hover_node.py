@@ -11,7 +11,6 @@ from __future__ import annotations
 import sys
 from typing import Any
 
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.publisher import Publisher
 
@@ -22,7 +21,7 @@ from uam_sim.graph import PID_HOVER
 from uam_sim.models.registry import make_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
-from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
+from uam_sim.nodes.parameters import declare, declare_dt, declare_section, read_section
 from uam_sim.nodes.run_end import RunEndWatch, over
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
@@ -36,9 +35,8 @@ class PidHoverNode(Node):
 
     def __init__(self) -> None:
         super().__init__(PID_HOVER.name)
-        self.declare_parameter('input_topic', contract.STATE.name, ParameterDescriptor(
-            description=f"base state to hold: {' or '.join(INPUTS)}"))
-        self.dt = declare_dt(self, 'step of the integrals [s]')
+        declare(self, 'input_topic', contract.STATE.name, 'topic', f"the base state to hold: {' or '.join(INPUTS)}")
+        self.dt = declare_dt(self, 'the step of the integrals')
         self.dt_ns = dt_nanoseconds(self.dt)
         declare_initial(self)
         declare_section(self, PidGains, 'pid')

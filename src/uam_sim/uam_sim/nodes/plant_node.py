@@ -20,7 +20,6 @@ import sys
 import time
 from typing import TYPE_CHECKING, Any
 
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.publisher import Publisher
@@ -31,7 +30,15 @@ from uam_sim.graph import PLANT
 from uam_sim.models.planar.urdf import WORLD
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import fill, message_class, topic_codec
-from uam_sim.nodes.parameters import array_value, declare_array, declare_dt, declare_section, read_section
+from uam_sim.nodes.parameters import (
+    SEED_RANGE,
+    array_value,
+    declare,
+    declare_array,
+    declare_dt,
+    declare_section,
+    read_section,
+)
 from uam_sim.nodes.runtime import (
     DESCRIPTION_QOS,
     GRAPH_QOS,
@@ -43,7 +50,8 @@ from uam_sim.nodes.runtime import (
 )
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields, stamp, time_fields
 from uam_sim.nodes.step_inputs import StepInputs
-from uam_sim.params import ParameterError, WindParams
+from uam_sim.parameter_docs import SECTION_DOCS
+from uam_sim.params import COMMAND_TIMEOUT_RANGE, MAX_STEPS, ParameterError, WindParams, allowed_range
 from uam_sim.simulation import PlantSample, PlantSimulation
 from uam_sim.termination import ExitStatus
 
@@ -62,22 +70,18 @@ class PlantNode(Node):
 
     def __init__(self) -> None:
         super().__init__(PLANT.name)
-        self.dt = declare_dt(self, 'integration step [s]')
-        self.declare_parameter('steps', 8000, ParameterDescriptor(
-            description='steps to simulate; the last state published is step `steps`',
-            integer_range=[IntegerRange(from_value=1, to_value=100_000_000, step=1)]))
-        self.declare_parameter('wind_seed', 0, ParameterDescriptor(description='seed of the gust phases'))
-        for name in IMPULSE_FIELDS:
-            declare_array(self, f'impulses.{name}', Parameter.Type.DOUBLE_ARRAY,
-                          f'impulse {name}s, one per impulse (docs/model.md)')
-        declare_array(self, 'impulses.profile', Parameter.Type.STRING_ARRAY,
-                      'impulse profiles: triangular | rectangular | half_sine (default triangular)')
-        self.declare_parameter('command_timeout_s', 10.0, ParameterDescriptor(
-            description='wall time to wait for the commands of a step before failing [s]',
-            floating_point_range=[FloatingPointRange(from_value=0.01, to_value=3600.0)]))
-        self.declare_parameter('startup_timeout_s', 60.0, ParameterDescriptor(
-            description='wall time to wait for the graph to connect [s]',
-            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=3600.0)]))
+        self.dt = declare_dt(self, 'the integration step')
+        declare(self, 'steps', 8000, 'steps', 'the steps to simulate; the last state published is step `steps`',
+                1, MAX_STEPS)
+        declare(self, 'wind_seed', 0, 'seed', 'the seed of the gust phases', *SEED_RANGE)
+        for name in (*IMPULSE_FIELDS, 'profile'):   # the ranges of Impulse's checks, for each entry
+            key = f'impulses.{name}'
+            unit, meaning = SECTION_DOCS[key]
+            declare_array(self, key, Parameter.Type.STRING_ARRAY if name == 'profile' else Parameter.Type.DOUBLE_ARRAY,
+                          meaning, unit, allowed_range(Impulse, 'impulse', f'impulse.{name}', getattr(Impulse(), name)))
+        declare(self, 'command_timeout_s', 10.0, 's', 'the wall time to wait for the commands of a step before failing',
+                *COMMAND_TIMEOUT_RANGE)
+        declare(self, 'startup_timeout_s', 60.0, 's', 'the wall time to wait for the graph to connect', 0.1, 3600.0)
         declare_initial(self)
         declare_section(self, WindParams, 'wind')
 

@@ -21,7 +21,6 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.publisher import Publisher
@@ -30,11 +29,11 @@ from uam_sim import topics as contract
 from uam_sim.cdr import stamp_ns
 from uam_sim.graph import RECORDER
 from uam_sim.nodes.messages import message_class, topic_codec
-from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
+from uam_sim.nodes.parameters import declare, declare_dt, declare_section, read_section
 from uam_sim.nodes.runtime import DESCRIPTION_QOS, GRAPH_QOS, MATCH_POLL_S, NodeMain, run_nodes
 from uam_sim.nodes.stamps import dt_nanoseconds
 from uam_sim.nodes.step_inputs import check_next
-from uam_sim.params import ParameterError, UamParams
+from uam_sim.params import MAX_STEPS, ParameterError, UamParams
 from uam_sim.recording import live
 from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
 
@@ -56,22 +55,20 @@ class RecorderNode(Node):
 
     def __init__(self) -> None:
         super().__init__(RECORDER.name)
-        self.declare_parameter('bag_path', '', ParameterDescriptor(description='new rosbag2 directory to write'))
-        self.declare_parameter('steps', 0, ParameterDescriptor(
-            description='stop once the whole run of this many steps is recorded (0: record until stopped)',
-            integer_range=[IntegerRange(from_value=0, to_value=100_000_000, step=1)]))
-        self.declare_parameter('run_info', '', ParameterDescriptor(
-            description='YAML of the scenario, parameters and git revision, stored in the bag'))
+        declare(self, 'bag_path', '', 'path', 'the new rosbag2 directory to write')
+        declare(self, 'steps', 0, 'steps', 'stop once the whole run of this many steps is recorded (0: until stopped)',
+                0, MAX_STEPS)
+        declare(self, 'run_info', '', 'YAML', 'the scenario, parameters and git revision, stored in the bag')
         path = self.get_parameter('bag_path').value
         if not path:
             raise ParameterError('bag_path: required (a directory that does not exist yet)')
         if Path(path).exists():
             raise ParameterError(f'bag_path: {path} exists already; a bag is never overwritten')
         self.steps = self.get_parameter('steps').value
-        self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
+        self.dt_ns = dt_nanoseconds(declare_dt(self, 'the simulation step'))
         run_info = self.get_parameter('run_info').value
-        self.declare_parameter('standard', False, ParameterDescriptor(
-            description='also record the standard topics of the standard_topics node (uam run --standard)'))
+        declare(self, 'standard', False, 'true/false',
+                'also record the standard topics of the standard_topics node (uam run --standard)')
         standard = contract.STANDARD_STEPPED if self.get_parameter('standard').value else ()
         stepped = (*contract.LOCK_STEPPED, *standard)
         self.channels = [Channel(topic, self.resolve_topic_name(topic.name), topic in stepped)
@@ -114,12 +111,9 @@ class RecorderNode(Node):
             self.destroy_timer(self._subscriber)
 
     def _start_live(self, store: Any) -> live.LiveView | None:
-        self.declare_parameter('live_port', 0, ParameterDescriptor(
-            description='serve the run to Foxglove on ws://127.0.0.1:PORT (0: no live view)',
-            integer_range=[IntegerRange(from_value=0, to_value=65535, step=1)]))
-        self.declare_parameter('live_every', 10, ParameterDescriptor(
-            description='steps between the states the live view shows',
-            integer_range=[IntegerRange(from_value=1, to_value=100_000, step=1)]))
+        declare(self, 'live_port', 0, 'port', 'serve the run to Foxglove on ws://127.0.0.1:PORT (0: no live view)',
+                0, 65535)
+        declare(self, 'live_every', 10, 'steps', 'the steps between the states the live view shows', 1, 100_000)
         port = self.get_parameter('live_port').value
         if not port:
             return None

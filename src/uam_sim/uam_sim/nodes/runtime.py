@@ -9,7 +9,6 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import rclpy
-from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
@@ -20,6 +19,7 @@ from rclpy.publisher import Publisher
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from uam_sim.graph import ENDPOINTS
+from uam_sim.nodes.parameters import declare
 from uam_sim.nodes.step_inputs import LockStepError
 from uam_sim.params import ParameterError
 from uam_sim.topics import QOS_DEPTH, Topic, subscribers_parameter
@@ -61,10 +61,9 @@ def declare_subscriber_counts(node: Node, topics: tuple[Topic, ...]) -> dict[Top
     for topic in topics:
         name = subscribers_parameter(topic)
         listeners = ENDPOINTS[topic][1]
-        node.declare_parameter(name, len(listeners), ParameterDescriptor(
-            description=f'subscribers of {topic.name} matched before its first message ({", ".join(listeners)})',
-            integer_range=[IntegerRange(from_value=0, to_value=100, step=1)]))
-        counts[topic] = node.get_parameter(name).value
+        counts[topic] = declare(node, name, len(listeners), 'subscribers',
+                                f'the subscribers of {topic.name} matched before its first message '
+                                f'({", ".join(listeners)})', 0, 100)
     return counts
 
 

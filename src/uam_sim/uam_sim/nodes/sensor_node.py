@@ -10,7 +10,6 @@ from __future__ import annotations
 import sys
 from typing import Any
 
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from rclpy.publisher import Publisher
 
@@ -18,7 +17,7 @@ from uam_sim import topics as contract
 from uam_sim.graph import SENSOR
 from uam_sim.models.registry import make_model
 from uam_sim.nodes.messages import message_class, topic_codec
-from uam_sim.nodes.parameters import declare_dt, declare_section, read_section
+from uam_sim.nodes.parameters import SEED_RANGE, declare, declare_dt, declare_section, read_section
 from uam_sim.nodes.run_end import RunEndWatch, over
 from uam_sim.nodes.runtime import GRAPH_QOS, NodeMain, declare_subscriber_counts, run_nodes, subscribe_when_matched
 from uam_sim.nodes.stamps import dt_nanoseconds, header_fields
@@ -31,8 +30,8 @@ class SensorNode(Node):
 
     def __init__(self) -> None:
         super().__init__(SENSOR.name)
-        self.declare_parameter('noise_seed', 0, ParameterDescriptor(description='seed of the noise streams'))
-        self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
+        declare(self, 'noise_seed', 0, 'seed', 'the seed of the noise streams', *SEED_RANGE)
+        self.dt_ns = dt_nanoseconds(declare_dt(self, 'the simulation step'))
         self.states = StepInputs(self.get_name(), (contract.STATE,), self.dt_ns)
         self.run_end = RunEndWatch(self, self.states)
         declare_section(self, UamParams, 'plant')

@@ -38,7 +38,7 @@ class StandardTopicsNode(Node):
 
     def __init__(self) -> None:
         super().__init__(OBSERVER.name)
-        self.dt_ns = dt_nanoseconds(declare_dt(self, 'simulation step [s]'))
+        self.dt_ns = dt_nanoseconds(declare_dt(self, 'the simulation step'))
         declare_section(self, UamParams, 'plant')
         self.build = StandardMessages(project_typestore(message_dir()), read_section(self, UamParams, 'plant'))
         self.publishers_: dict[contract.Topic, Publisher[Any]] = {

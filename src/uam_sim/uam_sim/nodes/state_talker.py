@@ -10,12 +10,12 @@ import sys
 from typing import Any
 
 import rclpy
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.publisher import Publisher
 
 from uam_sim.nodes.messages import message_class
+from uam_sim.nodes.parameters import declare
 from uam_sim.nodes.runtime import GRAPH_QOS, spin_until_shutdown
 from uam_sim.topics import STATE
 
@@ -24,15 +24,10 @@ class StateTalker(Node):
 
     def __init__(self) -> None:
         super().__init__('state_talker')
-        self.declare_parameter('count', 10, ParameterDescriptor(
-            description='messages to publish once a subscriber is matched (0: forever)',
-            integer_range=[IntegerRange(from_value=0, to_value=1_000_000, step=1)]))
-        self.declare_parameter('rate_hz', 100.0, ParameterDescriptor(
-            description='publishing rate [Hz]',
-            floating_point_range=[FloatingPointRange(from_value=0.1, to_value=10000.0)]))
-        self.declare_parameter('n_joints', 2, ParameterDescriptor(
-            description='length of the joint arrays',
-            integer_range=[IntegerRange(from_value=1, to_value=64, step=1)]))
+        declare(self, 'count', 10, 'messages', 'the messages to publish once a subscriber is matched (0: forever)',
+                0, 1_000_000)
+        declare(self, 'rate_hz', 100.0, 'Hz', 'the publishing rate', 0.1, 10000.0)
+        declare(self, 'n_joints', 2, 'joints', 'the length of the joint arrays', 1, 64)
         self._count = self.get_parameter('count').value
         self._n = self.get_parameter('n_joints').value
         self._sent = 0
