@@ -64,6 +64,11 @@ def assert_equal_to_in_process(bag: Path) -> None:
     # steps) given as a list with a null; every node in its own process
     ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.2, peak: 12.0}]', '--set', 'pid.control_x=true',
                            '--set', 'plant.joint_limits.torque=[3.0, null]'], ['--process-per-node']),
+    # the spatial model (quaternion pose, three task axes, four actuation values), the stateful Dryden
+    # wind stepped by the plant node, an impulse across the arm's plane (its heading a parameter array)
+    ('spatial_hover', ['--set', 'wind.model=mil_f_8785c',
+                       '--set', 'impulses=[{start: 0.2, peak: 12.0, direction: 0.0, heading: 1.5707963267948966}]'],
+     []),
 ])
 def test_graph_run_records_the_in_process_run(tmp_path, scenario, extra, layout):
     bag = tmp_path / 'bag'

@@ -58,7 +58,7 @@ class Recording:
         live = self.topics.get(contract.IMPULSE_APPLIED.name)
         if not live:
             return scripted
-        fields = contract.IMPULSE_APPLIED.fields
+        fields = [name for name in contract.IMPULSE_APPLIED.fields if name in live]   # a bag before `heading`: 0
         rows = zip(*(live[name].tolist() for name in fields), strict=True)
         return scripted + tuple(Impulse(**dict(zip(fields, values, strict=True))) for values in rows)
 

@@ -4,5 +4,7 @@ std_msgs/Header header
 float64 start                # simulated time [s]
 float64 duration             # [s], > 0
 float64 peak                 # [N], >= 0
-float64 direction            # [rad], CCW from +x toward +z (pi pushes toward -x)
+float64 direction            # [rad], in the vertical plane of `heading`, CCW from its horizontal toward +z
+                             # (pi pushes toward -x at heading 0)
 string profile               # triangular | rectangular | half_sine
+float64 heading              # [rad], that plane about z, CCW from +x (0: the x-z plane, the planar model's)

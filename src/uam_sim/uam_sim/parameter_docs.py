@@ -45,6 +45,7 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'wind.cylinder_height': ('m', 'h, the height of that cylinder'),
     'wind.alpha': ('1', 'the fill factor of the base area (Eq 35)'),
     'wind.beta': ('1', 'the fill factor of the lateral area (Eq 36)'),
+    'wind.airspeed_min': ('m/s', 'V_min, the least frozen-turbulence airspeed of wind.model mil_f_8785c'),
     # noise: uam_sim.params.NoiseParams (Table 4)
     'noise.enabled': ('true/false', 'whether the base measurement is noisy'),
     'noise.position': ('m', 'the standard deviation of the measured base position'),
@@ -65,7 +66,14 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'pid.kp_pitch': ('N m/rad', 'k_Pphi, the proportional gain of the pitch loop'),
     'pid.kd_pitch': ('N m s/rad', 'k_Dphi, the derivative gain of the pitch loop'),
     'pid.ki_pitch': ('N m/(rad s)', 'k_Iphi, the integral gain of the pitch loop'),
-    'pid.control_x': ('true/false', 'whether an outer loop holds the base x through the pitch (not in the paper)'),
+    'pid.kp_roll': ('N m/rad', 'the proportional gain of the roll loop (the spatial base)'),
+    'pid.kd_roll': ('N m s/rad', 'the derivative gain of the roll loop (the spatial base)'),
+    'pid.ki_roll': ('N m/(rad s)', 'the integral gain of the roll loop (the spatial base)'),
+    'pid.kp_yaw': ('N m/rad', 'the proportional gain of the yaw loop (the spatial base)'),
+    'pid.kd_yaw': ('N m s/rad', 'the derivative gain of the yaw loop (the spatial base)'),
+    'pid.ki_yaw': ('N m/(rad s)', 'the integral gain of the yaw loop (the spatial base)'),
+    'pid.control_x': ('true/false', 'whether an outer loop holds the base x (and y in space) through the tilt '
+                      '(not in the paper)'),
     'pid.kp_x': ('rad/m', 'k_Px, the tilt asked per metre of x error'),
     'pid.kd_x': ('rad s/m', 'k_Dx, the tilt asked per m/s of x velocity'),
     'pid.max_tilt': ('rad', 'the largest pitch offset the x loop asks for'),
@@ -95,7 +103,8 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'impulses.start': ('s', 'the time each impulse starts'),
     'impulses.duration': ('s', 'how long each impulse lasts, at least one step'),
     'impulses.peak': ('N', 'the peak force of each impulse on the end-effector'),
-    'impulses.direction': ('rad', 'the direction of each force in the x-z plane (pi: toward -x)'),
+    'impulses.direction': ('rad', 'the direction of each force in its vertical plane (pi: toward -x at heading 0)'),
+    'impulses.heading': ('rad', 'the vertical plane of each force about z (0: the x-z plane)'),
     'impulses.profile': ('name', 'the profile of each impulse, a name of uam_sim.disturbances.impulse.PROFILES '
                          '(default triangular)'),
 }

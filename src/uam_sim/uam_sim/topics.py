@@ -77,8 +77,10 @@ IMPULSE = Topic('uam/impulse', 'uam_interfaces/msg/ImpulseRequest')
 # An impulse the plant took from IMPULSE while running, as it applies it: stamped with the step
 # at which it took it, `start` the time from which it acts. With the scenario's own impulses it
 # makes a run replayable from its bag (`uam run --replay`).
+# Its fields are an impulse's (uam_sim.disturbances.impulse.Impulse): the one list of them that the
+# plant's parameters, the scenario's impulses sent to it and the live view's requests use.
 IMPULSE_APPLIED = Topic('uam/impulse_applied', 'uam_interfaces/msg/ImpulseRequest',
-                        ('start', 'duration', 'peak', 'direction', 'profile'))
+                        ('start', 'duration', 'peak', 'direction', 'profile', 'heading'))
 # How the run ended (uam_sim.termination), published by the plant once, stamped with the state
 # that ends it: the last step of the run, or the one where it failed.
 RUN_END = Topic('uam/run_end', 'uam_interfaces/msg/RunEnd', ('status', 'reason'))

@@ -36,7 +36,7 @@ from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError, flat_parameters, unflatten
 from uam_sim.recording.standard import check_drawn
 from uam_sim.termination import ExitStatus, RunEnd
-from uam_sim.topics import subscribers_parameter
+from uam_sim.topics import IMPULSE_APPLIED, subscribers_parameter
 
 # The lock-step loop's nodes take turns, so one process runs them as fast as four, and their
 # messages to each other skip the inter-process transport (docs/architecture.md, "Processes").
@@ -118,9 +118,8 @@ def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path, co
 def _impulse_parameters(scenario: Scenario) -> dict[str, list[Any]]:
     """The plant's `impulses` section: one list per field, an entry per impulse; none for no
     impulse (an empty list has no type in a parameter file)."""
-    fields = ('start', 'duration', 'peak', 'direction', 'profile')
     return {f'impulses.{name}': [getattr(impulse, name) for impulse in scenario.impulses]
-            for name in fields} if scenario.impulses else {}
+            for name in IMPULSE_APPLIED.fields} if scenario.impulses else {}
 
 
 class Stopped(KeyboardInterrupt):

@@ -25,7 +25,7 @@ from rclpy.parameter import Parameter
 from rclpy.publisher import Publisher
 
 from uam_sim import progress, topics as contract
-from uam_sim.disturbances.impulse import Impulse, check_duration
+from uam_sim.disturbances.impulse import Impulse, check_duration, in_world
 from uam_sim.graph import PLANT
 from uam_sim.models.planar.urdf import WORLD
 from uam_sim.nodes.initial import declare_initial, read_initial
@@ -58,7 +58,7 @@ from uam_sim.termination import ExitStatus
 if TYPE_CHECKING:
     from uam_interfaces.msg import ImpulseRequest
 
-IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction')
+IMPULSE_NUMBERS = tuple(name for name in contract.IMPULSE_APPLIED.fields if name != 'profile')
 PROGRESS_EVERY = 250   # steps between progress events on stdout
 FOREIGN_CHECK_S = 0.5  # [s] wall time between looks for publishers that are not the graph's
 OUTPUTS = PLANT.outputs
@@ -74,7 +74,7 @@ class PlantNode(Node):
         declare(self, 'steps', 8000, 'steps', 'the steps to simulate; the last state published is step `steps`',
                 1, MAX_STEPS)
         declare(self, 'wind_seed', 0, 'seed', 'the seed of the gust phases', *SEED_RANGE)
-        for name in (*IMPULSE_FIELDS, 'profile'):   # the ranges of Impulse's checks, for each entry
+        for name in contract.IMPULSE_APPLIED.fields:   # the ranges of Impulse's checks, for each entry
             key = f'impulses.{name}'
             unit, meaning = SECTION_DOCS[key]
             declare_array(self, key, Parameter.Type.STRING_ARRAY if name == 'profile' else Parameter.Type.DOUBLE_ARRAY,
@@ -125,7 +125,7 @@ class PlantNode(Node):
         self.simulation.plant.step(sample.state, sample.inputs, self.dt)
 
     def _impulses(self) -> tuple[Impulse, ...]:
-        columns = {name: array_value(self, f'impulses.{name}') for name in IMPULSE_FIELDS}
+        columns = {name: array_value(self, f'impulses.{name}') for name in IMPULSE_NUMBERS}
         count = len(columns['start'])
         for name, values in columns.items():
             if len(values) != count:
@@ -133,7 +133,7 @@ class PlantNode(Node):
         profiles = [p for p in array_value(self, 'impulses.profile') if p] or ['triangular'] * count
         if len(profiles) != count:
             raise ParameterError(f'impulses.profile: expected {count} values, got {len(profiles)}')
-        return tuple(check_duration(f'impulses[{i}]', Impulse(**{name: columns[name][i] for name in IMPULSE_FIELDS},
+        return tuple(check_duration(f'impulses[{i}]', Impulse(**{name: columns[name][i] for name in IMPULSE_NUMBERS},
                                                               profile=profiles[i]), self.dt)
                      for i in range(count))
 
@@ -174,7 +174,8 @@ class PlantNode(Node):
                 raise ParameterError(f'{MAX_PENDING_IMPULSES} impulses are acting or due already, the most '
                                      'a run holds at once; send it once one has finished')
             impulse = check_duration('impulse', Impulse(start, message.duration, message.peak, message.direction,
-                                                        message.profile or 'triangular'), self.dt)
+                                                        message.profile or 'triangular', message.heading), self.dt)
+            in_world('impulse', impulse, self.simulation.axes)
         except ParameterError as error:
             self._refuse(str(error))
             return

@@ -36,7 +36,7 @@ from uam_sim.recording.standard import StandardMessages
 PORT = 8765               # Foxglove's default
 HOST = '127.0.0.1'        # this host only, as the graph's DDS traffic
 FORWARDED = (contract.STATE, contract.EE_REFERENCE, contract.CLIK_STATUS, contract.THRUST, contract.DISTURBANCE)
-IMPULSE_FIELDS = ('start', 'duration', 'peak', 'direction', 'profile')
+IMPULSE_FIELDS = contract.IMPULSE_APPLIED.fields   # what a client's request may hold
 MARKER_EVERY = 10         # shown states between two updates of the path and trace
 # Every topic the server offers (SERVED) and takes from clients (TAKEN): what a layout may name.
 SERVED = (*FORWARDED, *contract.EE_TRACKING, contract.TF, contract.MARKERS, contract.ROBOT_DESCRIPTION)
