@@ -30,6 +30,8 @@
   <exec_depend>python3-pil</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
+  <!-- make test spreads the unit tests over the cores, a file per worker -->
+  <test_depend>python3-pytest-xdist</test_depend>
   <test_depend>python3-mypy</test_depend>
   <test_depend>python3-psutil</test_depend>
   <test_depend>ruff-pip</test_depend>
