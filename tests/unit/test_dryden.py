@@ -21,7 +21,7 @@ STEPS = (1e-4, 1e-3, 2e-2)
 
 
 def test_scales_from_the_specification():
-    # Written out here in ft from REFERENCE.md: h = 3 m = 9.8425 ft; 15 kt.
+    # Written out here in ft from MIL-F-8785C's low-altitude formulas: h = 3 m = 9.8425 ft; 15 kt.
     h = 3.0 / 0.3048
     base = 0.177 + 0.000823 * h
     sigma_w = 0.1 * 15.0 * KNOTS_TO_MPS
@@ -31,7 +31,7 @@ def test_scales_from_the_specification():
     assert math.isclose(lu, h / base ** 1.2 * 0.3048, rel_tol=1e-12) and lv == lu
     assert math.isclose(sw, sigma_w, rel_tol=1e-12)
     assert math.isclose(su, sigma_w / base ** 0.4, rel_tol=1e-12) and sv == su
-    assert round(su, 2) == 1.52 and round(sw, 2) == 0.77        # REFERENCE.md's numbers
+    assert round(su, 2) == 1.52 and round(sw, 2) == 0.77        # the specification's values at 3 m, 15 kt
     # The paper's Eq 33 is the same formula with z in m (0.0027 = 0.000823 / 0.3048, rounded).
     assert math.isclose(lu, wind.length_scales(PARAMS)[0], rel_tol=1e-3)
 

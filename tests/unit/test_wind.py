@@ -16,7 +16,7 @@ PLANE, SPACE, DT = ('x', 'z'), ('x', 'y', 'z'), 1e-3
 
 
 def test_turbulence_scales_from_eq33():
-    # sigma_v = 0.1 w20 with w20 = 15 kt = 7.7167 m/s; L_v = z = 3 m (REFERENCE.md).
+    # sigma_v = 0.1 w20 with w20 = 15 kt = 7.7167 m/s; L_v = z = 3 m (the paper's Sec 4.1).
     sigma_h, sigma_v = wind.intensities(PARAMS)
     lh, lv = wind.length_scales(PARAMS)
     assert math.isclose(sigma_v, 0.77167, rel_tol=1e-4)
