@@ -9,7 +9,17 @@ import pytest
 
 pytest.importorskip('pinocchio')
 
-from oracle.spatial import worst  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from uam_sim.models.spatial.model import SpatialModel  # noqa: E402
+from uam_sim.models.spatial.vehicle import load_vehicle  # noqa: E402
+from uam_sim.params import UamParams  # noqa: E402
+
+from oracle.spatial import QUANTITIES, Oracle, random_inputs, random_state, worst  # noqa: E402
+
+VEHICLES = Path(__file__).resolve().parents[2] / 'config' / 'plants'
 
 TOLERANCE = 1e-10
 
@@ -17,3 +27,15 @@ TOLERANCE = 1e-10
 def test_agrees_with_pinocchio():
     errors = worst(seed=24, vehicles=5, states=10)    # 6 arms x 5 vehicles x 10 states = 300 states
     assert max(errors.values()) <= TOLERANCE, errors
+
+
+@pytest.mark.parametrize('vehicle', sorted(VEHICLES.glob('*.yaml')), ids=lambda path: path.stem)
+def test_the_reference_vehicles_agree_with_pinocchio(vehicle):
+    """Every vehicle of config/plants/ (the paper's octocopter, the hexarotor with its 6-DOF arm), read
+    from its file, in random states."""
+    model = SpatialModel(UamParams(), load_vehicle(vehicle))
+    oracle, rng, found = Oracle(model), np.random.default_rng(7), dict.fromkeys(QUANTITIES, 0.0)
+    for _ in range(40):
+        for name, error in oracle.errors(random_state(rng, model), random_inputs(rng, model)).items():
+            found[name] = max(found[name], error)
+    assert max(found.values()) <= TOLERANCE, found
