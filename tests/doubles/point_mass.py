@@ -203,7 +203,7 @@ class PointMassModel:
             parent = child
         return ElementTree.tostring(robot, encoding='unicode')
 
-    def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
+    def at_rest(self, base_pose: Vector, q: Vector, actuation: Vector) -> PlantState:
         joints = np.asarray(q, float)
         return PlantState(np.asarray(base_pose, float), np.zeros(2), joints, np.zeros_like(joints))
 

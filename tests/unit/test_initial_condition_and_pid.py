@@ -31,7 +31,7 @@ def test_start_posture_is_aligned_and_in_equilibrium(n):
     assert ic.actuation[1] == pytest.approx(gravity_forces(params, ic.base_pose, ic.q)[2], abs=1e-15)
     # Hover: with the feed-forward the system stays put (drift < 1e-9 m over 1 s).
     plant = PlanarModel(params)
-    state = plant.at_rest(ic.base_pose, ic.q)
+    state = plant.at_rest(ic.base_pose, ic.q, ic.actuation)
     for _ in range(1000):
         state = plant.step(state, PlantInputs(ic.actuation, np.zeros(n), np.zeros(2), np.zeros(2)), 1e-3)
     assert np.max(np.abs(state.base_pose - ic.base_pose)) < 1e-9

@@ -148,7 +148,7 @@ def test_hover_feed_forward_holds_the_system_at_rest():
     params = params_for(2)
     plant = PlanarModel(params)
     q = np.array([-1.2, -0.5])   # CoG not under the base: U2 must balance a gravity moment
-    state = plant.at_rest(np.zeros(3), q)
+    state = plant.at_rest(np.zeros(3), q, ())
     u2 = dyn.gravity_forces(params, state.base_pose, q)[2]
     assert abs(u2) > 0.1
     inputs = PlantInputs(np.array([params.total_mass * params.gravity, u2]), np.zeros(2), np.zeros(2), np.zeros(2))

@@ -49,7 +49,7 @@ def test_the_registry_resolves_a_model_by_its_import_path():
 def test_with_nothing_acting_the_momentum_and_the_centre_of_mass_stay():
     # Zero gravity, no actuation: the arm swinging moves the base, not the whole system's CoG.
     model = PointMassModel(UamParams(gravity=0.0))
-    state = model.at_rest(np.array([0.1, -0.2]), np.array([-1.2, 0.7]))
+    state = model.at_rest(np.array([0.1, -0.2]), np.array([-1.2, 0.7]), ())
     _, cog = _momentum_and_cog(model, state)
     for k in range(300):
         ddq = np.array([10.0, -6.0]) * (1.0 if k < 200 else -0.5)
@@ -63,7 +63,7 @@ def test_with_nothing_acting_the_momentum_and_the_centre_of_mass_stay():
 def test_the_energy_changes_by_the_work_of_the_actuation_and_the_joint_torques():
     # dE/dt = F . v_B + tau . q_dot: tau from the torque map, so a wrong torque or base equation fails.
     model = PointMassModel(UamParams())
-    state = model.at_rest(np.array([0.0, 0.0]), np.array([-1.3, 0.6]))
+    state = model.at_rest(np.array([0.0, 0.0]), np.array([-1.3, 0.6]), ())
     inputs = PlantInputs(np.array([3.0, 50.0]), np.array([8.0, -5.0]), np.zeros(2), np.zeros(2))
     dt = 1e-4
 

@@ -49,7 +49,7 @@ def test_the_compiled_interface_predicts_the_plant():
 def test_the_hover_command_balances_the_weight():
     model = SpatialModel(UamParams())
     start = model.initial_condition(InitialParams())
-    state = model.at_rest(start.base_pose, start.q)
+    state = model.at_rest(start.base_pose, start.q, start.actuation)
     seen = model.observe(state, PlantInputs(start.actuation, np.zeros(2), np.zeros(3), np.zeros(3)))
     np.testing.assert_allclose(seen.base_acceleration, 0.0, atol=1e-12)
     np.testing.assert_allclose(model.terms(start.base_pose, start.q).ee, [-0.12941, 0.0, -0.49902], atol=1e-9)

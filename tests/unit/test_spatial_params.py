@@ -34,10 +34,7 @@ PLANTS = Path(__file__).resolve().parents[2] / 'config' / 'plants'
     (lambda: SpatialArm(()), 'plant.arm.joints: need at least one joint'),
     (lambda: ArmJoint(lower=1.0, upper=0.0), 'the lower limit 1 must be below the upper one 0'),
     (lambda: SpatialParams(actuation='throttle'), "plant.actuation: 'throttle' is not one of wrench, rotors"),
-    (lambda: SpatialModel(UamParams(), SpatialParams(rotors=tuple(RotorParams(position=r.position, spin=r.spin,
-                                                                              time_constant=0.02)
-                                                                  for r in SpatialParams().rotors))),
-     r'plant.rotors\[0\].time_constant: 0.02: the motor lag is not modelled yet'),
+    (lambda: RotorParams(time_constant=-0.01), r'plant.rotors\[0\].time_constant: -0.01 is outside the allowed range'),
 ])
 def test_checks_name_the_key(make, message):
     with pytest.raises(ParameterError, match=message):

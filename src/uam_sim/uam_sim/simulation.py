@@ -64,7 +64,7 @@ class PlantSimulation:
         self.steps = steps
         self.step = 0
         self.end: RunEnd | None = None
-        self.state = self.plant.at_rest(*start)
+        self.state = self.plant.at_rest(*start, hover)
         self._last_inputs = PlantInputs(np.asarray(hover, dtype=float), np.zeros(params.arm.n), np.zeros(len(world)),
                                         np.zeros(len(world)))
         self._saturation = np.zeros(params.arm.n, np.uint8)

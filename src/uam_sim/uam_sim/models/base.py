@@ -19,6 +19,8 @@ from uam_sim.models.start import InitialCondition, InitialParams
 from uam_sim.params import UamParams, WindParams
 from uam_sim.vectors import Vector
 
+NO_ACTUATORS = np.zeros(0)   # the actuator state of a model without actuator dynamics (never written to)
+
 
 @dataclasses.dataclass(slots=True)
 class PlantState:
@@ -28,6 +30,9 @@ class PlantState:
     base_twist: np.ndarray   # their rates (Dimensions.base_twist)
     q: np.ndarray            # (n,)
     dq: np.ndarray           # (n,)
+    actuators: np.ndarray = dataclasses.field(default_factory=lambda: NO_ACTUATORS)
+                             # the model's actuator states: the spatial model's rotor thrusts under motor
+                             # lag [N]; empty for a model whose actuation acts at once
 
 
 @dataclasses.dataclass(slots=True)
@@ -86,8 +91,8 @@ class PlantModel(Protocol):
     def description(self, wind: WindParams) -> str:
         """Its URDF (robot_description, the viewers' model), the base drawn as the body the wind acts on."""
 
-    def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
-        """The state at (base_pose, q) with every rate zero."""
+    def at_rest(self, base_pose: Vector, q: Vector, actuation: Vector) -> PlantState:
+        """The state at (base_pose, q) with every rate zero, its actuators settled to `actuation`."""
 
     def displaced(self, base_pose: Vector, delta: np.ndarray) -> np.ndarray:
         """The pose `base_pose` moved by the small displacement `delta` (Dimensions.pose_tangent): what

@@ -59,7 +59,7 @@ class PlanarModel:
         """Its URDF (urdf.py)."""
         return urdf(self.params, wind)
 
-    def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
+    def at_rest(self, base_pose: Vector, q: Vector, actuation: Vector) -> PlantState:
         joints = np.asarray(q, float)
         return PlantState(np.asarray(base_pose, float), np.zeros(3), joints, np.zeros_like(joints))
 

@@ -21,7 +21,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from uam_sim.models.base import Dimensions, Observation, PlantInputs, PlantState
+from uam_sim.models.base import NO_ACTUATORS, Dimensions, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.spatial import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.spatial.chain import build
@@ -53,10 +53,8 @@ class SpatialModel:
         """The vehicle `vehicle`; by default the planar plant `params` as a spatial one (SpatialParams.from_planar)."""
         self.params = params
         self.vehicle = SpatialParams.from_planar(params) if vehicle is None else vehicle
-        for i, rotor in enumerate(self.vehicle.rotors):
-            if rotor.time_constant != 0.0:
-                raise ParameterError(f'plant.rotors[{i}].time_constant: {rotor.time_constant:g}: the motor lag '
-                                     'is not modelled yet; 0 (ideal) is the only value this model takes')
+        self.time_constants = np.array([rotor.time_constant for rotor in self.vehicle.rotors])   # [s]
+        self.lagged = bool(self.time_constants.any())
         self.n = self.vehicle.arm.n
         self.chain, self.rotors = build(self.vehicle)
         rotors = len(self.vehicle.rotors)
@@ -117,9 +115,24 @@ class SpatialModel:
         """Its URDF (urdf.py), the base drawn as the wind's cylinder."""
         return urdf(self.vehicle, wind.cylinder_radius, wind.cylinder_height)
 
-    def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
+    def at_rest(self, base_pose: Vector, q: Vector, actuation: Vector) -> PlantState:
+        """At rest, the rotors (under motor lag) turning at the thrusts `actuation` gives."""
         joints = np.asarray(q, float)
-        return PlantState(np.asarray(base_pose, float), np.zeros(6), joints, np.zeros_like(joints))
+        rotors = self.allocate(actuation).thrusts if self.lagged else NO_ACTUATORS
+        return PlantState(np.asarray(base_pose, float), np.zeros(6), joints, np.zeros_like(joints), rotors)
+
+    def lag(self, thrusts: np.ndarray, actuation: Vector, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """(mean, end) [N]: the rotors' thrusts over a step of dt [s] from `thrusts` under the command
+        `actuation` held over it, f' = (f_c - f) / tau per rotor (f_c the commanded thrusts: the
+        allocation's, or the thrusts clipped): f(dt) = f_c + (f - f_c) e^(-dt/tau), and the step's mean
+        f_c + (f - f_c) (tau/dt) (1 - e^(-dt/tau)), which held over the step gives its impulse exactly
+        (a rotor with tau = 0 follows at once)."""
+        commanded = self.allocate(actuation).thrusts
+        tau = self.time_constants
+        lagging = tau > 0.0
+        decay = np.where(lagging, np.exp(-dt / np.where(lagging, tau, 1.0)), 0.0)
+        mean_share = np.where(lagging, tau / dt * (1.0 - decay), 0.0)
+        return commanded + (thrusts - commanded) * mean_share, commanded + (thrusts - commanded) * decay
 
     def displaced(self, base_pose: Vector, delta: np.ndarray) -> np.ndarray:
         """The position moved by delta[:3] [m]; the attitude turned by the rotation vector delta[3:] [rad]
@@ -137,22 +150,34 @@ class SpatialModel:
         pose = np.asarray(base_pose, dtype=float)
         return np.concatenate([pose[..., :3], quaternion_rpy(pose[..., 3:7])], axis=-1)
 
-    def _arguments(self, state: PlantState, inputs: PlantInputs) -> tuple[Any, ...]:
+    def _arguments(self, state: PlantState, inputs: PlantInputs, wrench: np.ndarray | None = None) -> tuple[Any, ...]:
+        """The kernels' arguments; the rotors' wrench `wrench`, by default that of the state's thrusts under
+        motor lag, else of the actuation."""
         floats = np.float64
+        if wrench is None:
+            wrench = (self.rotors.effectiveness @ state.actuators if self.lagged
+                      else self.body_wrench(inputs.actuation))
         return (self.chain, np.asarray(state.base_pose, floats), np.asarray(state.base_twist, floats),
-                np.asarray(state.q, floats), np.asarray(state.dq, floats), self.body_wrench(inputs.actuation),
+                np.asarray(state.q, floats), np.asarray(state.dq, floats), wrench,
                 np.asarray(inputs.ddq, floats), np.asarray(inputs.wind_force, floats),
                 np.asarray(inputs.ee_force, floats))
 
     def step(self, state: PlantState, inputs: PlantInputs, dt: float) -> PlantState:
-        """Advance the plant by dt [s]: RK4 with the inputs held over the step (kernels.rk4_step)."""
+        """Advance the plant by dt [s]: RK4 with the inputs held over the step (kernels.rk4_step); under
+        motor lag the rotors' wrench is that of their mean thrusts over the step (`lag`)."""
         n = self.n
-        end = kernels.rk4_step(*self._arguments(state, inputs), dt)
-        return PlantState(end[:7], end[7:13], end[13:13 + n], end[13 + n:])
+        if self.lagged:
+            mean, rotors = self.lag(state.actuators, inputs.actuation, dt)
+            end = kernels.rk4_step(*self._arguments(state, inputs, self.rotors.effectiveness @ mean), dt)
+        else:
+            rotors = NO_ACTUATORS
+            end = kernels.rk4_step(*self._arguments(state, inputs), dt)
+        return PlantState(end[:7], end[7:13], end[13:13 + n], end[13 + n:], rotors)
 
     def observe(self, state: PlantState, inputs: PlantInputs) -> Observation:
         """Base acceleration (dv/dt world, d(omega_b)/dt base axes), joint torques, end-effector position and
-        velocity, system CoG, momentum (P, L about the base CoG, world axes)."""
+        velocity, system CoG, momentum (P, L about the base CoG, world axes); under motor lag with the state's
+        rotor thrusts."""
         return Observation(*kernels.observe(*self._arguments(state, inputs)))
 
     def torque_map(self, state: PlantState, inputs: PlantInputs) -> tuple[np.ndarray, np.ndarray]:
