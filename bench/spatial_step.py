@@ -51,7 +51,7 @@ def vehicle_timings(path: Path, rng: np.random.Generator) -> tuple[int, float, f
     arguments = model._arguments(state, inputs)
     wind = DrydenGust.realize(WindParams(model='mil_f_8785c'), 1, model.dimensions.task, DT)
     steps = iter(range(10 ** 9))
-    sensor = BaseSensor(NoiseParams(), 1, model)
+    sensor = BaseSensor(NoiseParams(), 1, model, DT)
     return (model.n, per_call_us(lambda: kernels.rk4_step(*arguments, DT)),
             per_call_us(lambda: wind.velocity(next(steps) * DT)),
             per_call_us(lambda: sensor.measure(state.base_pose, state.base_twist)))

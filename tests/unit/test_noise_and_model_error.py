@@ -25,7 +25,7 @@ def _record(sensor, n=N):
 def test_noise_matches_table4():
     # The sample std of N Gaussian draws has a relative standard error 1/sqrt(2N) = 0.22 %:
     # 1.5 % is ~7 standard errors; a wrong sigma (e.g. position for angle) is off by 400 %.
-    errors = _record(BaseSensor(NoiseParams(), seed=5, model=PLANAR))
+    errors = _record(BaseSensor(NoiseParams(), seed=5, model=PLANAR, dt=1e-3))
     np.testing.assert_allclose(errors.std(axis=0), [0.005, 0.005, 0.001, 0.005, 0.005, 0.005], rtol=0.015)
     np.testing.assert_allclose(errors.mean(axis=0), 0.0, atol=5 * 0.005 / np.sqrt(N))
     # Independent streams: correlations ~ 1/sqrt(N) = 0.003.
@@ -34,15 +34,15 @@ def test_noise_matches_table4():
 
 
 def test_noise_seeded_and_disabled():
-    a, b, c = (_record(BaseSensor(NoiseParams(), s, model=PLANAR), 10) for s in (1, 1, 2))
+    a, b, c = (_record(BaseSensor(NoiseParams(), s, model=PLANAR, dt=1e-3), 10) for s in (1, 1, 2))
     np.testing.assert_array_equal(a, b)
     assert not np.allclose(a, c)
-    np.testing.assert_array_equal(_record(BaseSensor(NoiseParams(enabled=False), 1, model=PLANAR), 10), 0.0)
+    np.testing.assert_array_equal(_record(BaseSensor(NoiseParams(enabled=False), 1, model=PLANAR, dt=1e-3), 10), 0.0)
 
 
 def test_streams_do_not_shift_when_one_sigma_changes():
-    base = _record(BaseSensor(NoiseParams(), 3, model=PLANAR), 50)
-    other = _record(BaseSensor(dataclasses.replace(NoiseParams(), angle=0.01), 3, model=PLANAR), 50)
+    base = _record(BaseSensor(NoiseParams(), 3, model=PLANAR, dt=1e-3), 50)
+    other = _record(BaseSensor(dataclasses.replace(NoiseParams(), angle=0.01), 3, model=PLANAR, dt=1e-3), 50)
     np.testing.assert_allclose(other[:, 2], 10 * base[:, 2], rtol=1e-12)
     np.testing.assert_array_equal(other[:, [0, 1, 3, 4, 5]], base[:, [0, 1, 3, 4, 5]])
 
@@ -78,7 +78,25 @@ def test_noise_drawn_in_blocks_is_one_draw_per_stream_and_step():
     sigma = np.array([params.position, params.position, params.angle, params.velocity, params.velocity,
                       params.angular_rate])
     pose, twist = np.array([1.0, 2.0, 0.1]), np.array([0.3, -0.2, 0.05])
-    sensor = BaseSensor(params, seed, model=PLANAR)
+    sensor = BaseSensor(params, seed, model=PLANAR, dt=1e-3)
     measured = np.array([np.concatenate(sensor.measure(pose, twist)) for _ in range(steps)])
     noise = expected * sigma
     np.testing.assert_array_equal(measured, np.column_stack([pose + noise[:, :3], twist + noise[:, 3:]]))
+
+
+def test_the_bias_walks_grow_as_their_random_walks_and_leave_the_white_noise_alone():
+    """A gyro bias random walk sigma_g: the angular rate's error less its white noise has variance
+    sigma_g^2 t at t; the velocity integrates an acceleration bias, variance sigma_a^2 t^3 / 3. The
+    white noise's own streams are those without biases, sample for sample."""
+    dt, steps, runs = 1e-2, 400, 300
+    walks = NoiseParams(gyro_bias_walk=0.02, accel_bias_walk=0.05)
+    biased = np.array([_record(BaseSensor(walks, seed, model=PLANAR, dt=dt), steps) for seed in range(runs)])
+    white = np.array([_record(BaseSensor(NoiseParams(), seed, model=PLANAR, dt=dt), steps) for seed in range(runs)])
+    np.testing.assert_array_equal(biased[:, :, :3], white[:, :, :3])   # x, z, pitch: no bias on the pose
+    drift = biased - white                                            # (runs, steps, 6)
+    t = np.arange(steps) * dt
+    gyro = drift[:, :, 5]                                             # pitch_rate
+    np.testing.assert_allclose(np.var(gyro[:, -1]), 0.02 ** 2 * t[-1], rtol=0.2)
+    velocity = drift[:, :, 4]                                         # vz (vx likewise)
+    np.testing.assert_allclose(np.var(velocity[:, -1]), 0.05 ** 2 * t[-1] ** 3 / 3, rtol=0.25)
+    assert np.all(drift[:, 0] == 0.0)                                 # no bias at the start

@@ -63,7 +63,7 @@ def test_the_sensor_turns_the_attitude_by_a_small_rotation_of_the_angle_sigma():
     noise.angle's sigma about each base axis; positions and rates get theirs."""
     model = SpatialModel(UamParams())
     params = NoiseParams()
-    sensor = BaseSensor(params, 3, model)
+    sensor = BaseSensor(params, 3, model, DT)
     pose = pitch_pose(0.1, -0.2, 0.3)
     samples = [sensor.measure(pose, np.zeros(6)) for _ in range(4000)]
     measured = np.array([s.base_pose for s in samples])

@@ -52,6 +52,9 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'noise.velocity': ('m/s', 'the standard deviation of the measured base velocity'),
     'noise.angle': ('rad', 'the standard deviation of the measured base pitch'),
     'noise.angular_rate': ('rad/s', 'the standard deviation of the measured base pitch rate'),
+    'noise.gyro_bias_walk': ('rad/s/sqrt(s)', 'the random walk of the measured angular rates\' bias (0: none)'),
+    'noise.accel_bias_walk': ('m/s^2/sqrt(s)', 'the random walk of the acceleration bias the measured velocity '
+                              'integrates (0: none)'),
     # model_error: uam_sim.params.ModelErrorParams (Table 5)
     'model_error.mode': ('name', "how the controller's model errs: max, sampled or none "
                          '(uam_sim.params.ModelErrorParams.MODES)'),

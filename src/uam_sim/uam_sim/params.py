@@ -284,18 +284,22 @@ class WindParams:
 
 @dataclasses.dataclass(frozen=True)
 class NoiseParams:
-    """Standard deviations of the base measurement noise (Table 4)."""
+    """Standard deviations of the base measurement noise (Table 4), and the random walks of two
+    biases (not in the paper; 0, none, by default): the angular rates' (a gyro's) and the one the
+    velocity integrates (an accelerometer's; uam_sim.sensors.noise)."""
 
     enabled: bool = True
     position: float = 0.005                            # [m]
     velocity: float = 0.005                            # [m/s]
     angle: float = 0.001                               # [rad]
     angular_rate: float = 0.005                        # [rad/s]
+    gyro_bias_walk: float = 0.0                        # [rad/s / sqrt(s)] the angular-rate bias's random walk
+    accel_bias_walk: float = 0.0                       # [m/s^2 / sqrt(s)] the acceleration bias's random walk
 
     def __post_init__(self) -> None:
         if not isinstance(self.enabled, bool):
             raise ParameterError(f'noise.enabled: expected true or false, got {quoted(self.enabled)}')
-        for key in ('position', 'velocity', 'angle', 'angular_rate'):
+        for key in ('position', 'velocity', 'angle', 'angular_rate', 'gyro_bias_walk', 'accel_bias_walk'):
             check_number(f'noise.{key}', getattr(self, key), 0.0, 10.0)
 
 

@@ -105,7 +105,7 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
         initial = initial_condition(scenario.plant, scenario.initial)
     simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
                                  (initial.base_pose, initial.q), initial.actuation, dt, scenario.steps)
-    sensor = BaseSensor(scenario.noise, seeds.noise, simulation.plant)
+    sensor = BaseSensor(scenario.noise, seeds.noise, simulation.plant, dt)
     trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start, simulation.plant.dimensions.task)
     pid = make_hover(simulation.plant, scenario.pid, initial)
     model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)

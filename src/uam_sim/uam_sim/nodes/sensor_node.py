@@ -31,14 +31,15 @@ class SensorNode(Node):
     def __init__(self) -> None:
         super().__init__(SENSOR.name)
         declare(self, 'noise_seed', 0, 'seed', 'the seed of the noise streams', *SEED_RANGE)
-        self.dt_ns = dt_nanoseconds(declare_dt(self, 'the simulation step'))
+        dt = declare_dt(self, 'the simulation step')
+        self.dt_ns = dt_nanoseconds(dt)
         self.states = StepInputs(self.get_name(), (contract.STATE,), self.dt_ns)
         self.run_end = RunEndWatch(self, self.states)
         declare_section(self, UamParams, 'plant')
         declare_section(self, NoiseParams, 'noise')
         model = make_model(read_section(self, UamParams, 'plant'))
         self.sensor = BaseSensor(read_section(self, NoiseParams, 'noise'), self.get_parameter('noise_seed').value,
-                                 model)
+                                 model, dt)
         self.publisher: Publisher[Any] = self.create_publisher(
             message_class(contract.MEASURED), contract.MEASURED.name, GRAPH_QOS)
         subscribe_when_matched(self, {contract.MEASURED: self.publisher},
