@@ -14,6 +14,7 @@ import pytest
 import uam_bringup
 from uam_bringup.analysis.bag_reader import read_recording
 from uam_bringup.api import frame
+from uam_sim.models.start import InitialParams
 from uam_sim.params import ParameterError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -71,3 +72,23 @@ def test_frame_expands_array_fields():
     data = frame({'step': np.arange(2), 'q': np.array([[1.0, 2.0], [3.0, 4.0]]), 'status': np.array(['a', 'b'])})
     assert list(data.columns) == ['step', 'q_0', 'q_1', 'status']
     assert data['q_1'].tolist() == [2.0, 4.0] and data['status'].tolist() == ['a', 'b']
+
+
+def test_a_caller_hands_in_its_own_reference():
+    """In process, a function of t in place of the scenario's trajectory: recorded as the run's reference
+    and tracked; a wrong shape is refused by name before any step; the graph refuses it."""
+    start = np.array(InitialParams().ee_start)
+
+    def still(t):
+        return start + np.array([0.0, 0.02 * min(t, 1.0)]), np.array([0.0, 0.02 if t < 1.0 else 0.0]), np.zeros(2)
+
+    result = uam_bringup.run('fig12_acc', overrides=['trajectory.t_path=1.0', 'trajectory.t_post=0.5'],
+                             reference=still)
+    recorded = result.topics['uam/ee_reference']
+    np.testing.assert_allclose(recorded['position_1'].iloc[-1], start[1] + 0.02)
+    assert result.score.phases['whole'].max < 0.004
+    with pytest.raises(ParameterError, match=r'reference: at t = 0 s expected three finite arrays of 2 values'):
+        uam_bringup.run('fig12_acc', overrides=['trajectory.t_path=0.1', 'trajectory.t_post=0.0'],
+                        reference=lambda t: (np.zeros(3), np.zeros(3), np.zeros(3)))
+    with pytest.raises(ParameterError, match='reference: a caller\'s own reference runs in process only'):
+        uam_bringup.run('fig12_acc', in_process=False, reference=still)

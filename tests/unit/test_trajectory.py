@@ -82,3 +82,33 @@ def test_a_path_in_space_is_the_planar_one_at_y_0():
         for flat, embedded in zip(planar(t), spatial(t), strict=True):
             np.testing.assert_array_equal(embedded[[0, 2]], flat)
             assert embedded[1] == 0.0
+
+
+def test_waypoints_are_visited_in_order_each_segment_rest_to_rest():
+    """Three waypoints: each reached at its share of T_path (by length), at rest there; the velocity is
+    the derivative of the position and the acceleration that of the velocity (finite differences)."""
+    params = TrajectoryParams(shape='waypoints', waypoints=(0.1, 0.0, 0.1, 0.1, 0.0, 0.1), t_path=4.0, t_post=0.5)
+    traj = Trajectory(params, START, PLANE)
+    start = np.array(START)
+    for t, corner in ((0.0, (0.0, 0.0)), (4.0 / 3, (0.1, 0.0)), (8.0 / 3, (0.1, 0.1)), (4.0, (0.0, 0.1)),
+                      (4.4, (0.0, 0.1))):
+        reference = traj(t)
+        np.testing.assert_allclose(reference.position, start + corner, atol=1e-12)
+        np.testing.assert_allclose(reference.velocity, 0.0, atol=1e-12)
+    h = 1e-6
+    for t in (0.3, 1.9, 3.1):
+        np.testing.assert_allclose((traj(t + h).position - traj(t - h).position) / (2 * h), traj(t).velocity,
+                                   atol=1e-8)
+        np.testing.assert_allclose((traj(t + h).velocity - traj(t - h).velocity) / (2 * h), traj(t).acceleration,
+                                   atol=1e-6)
+
+
+@pytest.mark.parametrize('waypoints, message', [
+    ((0.1,), r'trajectory.waypoints: expected pairs dx, dz \(2 to 2000 numbers\), got 1 numbers'),
+    ((0.1, 0.0, 0.1, 0.0), 'waypoint 2 repeats the one before it'),
+    ((20.0, 0.0), r'trajectory.waypoints\[0\]: 20 is outside the allowed range \[-10, 10\]'),
+    ((), 'the shape waypoints needs at least one'),
+])
+def test_bad_waypoints_are_refused_by_name(waypoints, message):
+    with pytest.raises(ParameterError, match=message):
+        TrajectoryParams(shape='waypoints', waypoints=waypoints)

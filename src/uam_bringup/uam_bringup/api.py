@@ -15,7 +15,7 @@ uam_bringup stays cheap.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -77,26 +77,32 @@ def load(scenario: str | Path, overrides: Iterable[str] = (), seed: int | None =
 
 
 def run(scenario: str | Path, overrides: Iterable[str] = (), seed: int | None = None, in_process: bool = True,
-        out: str | Path | None = None) -> Result:
+        out: str | Path | None = None, reference: Callable[[float], Any] | None = None) -> Result:
     """Run `scenario` (a name or a path) with `overrides` and `seed`, score it, and return its
     Result; raises ParameterError for a bad value (as `uam run` refuses it), RunFailed where the
     graph failed. A run the simulation ends early (diverged, singular) is a Result whose score
-    says `failed`."""
+    says `failed`. `reference`, in process only: the caller's own desired end-effector motion in
+    place of the scenario's trajectory, t [s] -> (position [m], velocity [m/s], acceleration
+    [m/s^2]) in the model's world axes (uam_bringup.running.runner.run_scenario)."""
     loaded = load(scenario, overrides, seed)
     bag = Path(out) if out is not None else None
+    if reference is not None and not in_process:
+        from uam_sim.params import ParameterError
+        raise ParameterError('reference: a caller\'s own reference runs in process only (in_process=True); '
+                             'the graph\'s CLIK node follows the scenario\'s trajectory')
     if in_process:
-        return _in_process(loaded, bag)
+        return _in_process(loaded, bag, reference)
     from uam_bringup.configuration.paths import default_bag
     return _through_graph(loaded, bag or default_bag(loaded))
 
 
-def _in_process(scenario: Scenario, bag: Path | None) -> Result:
+def _in_process(scenario: Scenario, bag: Path | None, reference: Callable[[float], Any] | None) -> Result:
     from uam_bringup.analysis.bag_reader import read_recording
     from uam_bringup.configuration.paths import repository_root
     from uam_bringup.configuration.run_info import RunInfo, git_revision
     from uam_bringup.export.bag import write_bag
     from uam_bringup.running.runner import run_scenario
-    record = run_scenario(scenario)
+    record = run_scenario(scenario, reference=reference)
     if bag is None:
         return _result(record.recording(), None)
     write_bag(bag, record.topics, RunInfo(scenario, git_revision(repository_root())))

@@ -1,9 +1,13 @@
-"""Desired end-effector trajectories (paper Sec 4): circle, horizontal line, hold.
+"""Desired end-effector trajectories (paper Sec 4): circle, horizontal line, hold, and (not in
+the paper) waypoints.
 
 A path is traversed by a rest-to-rest curvilinear abscissa s(t) in [0, 1] over
-T_path, then held at its end for T_post. The paper's s(t) (its Fig 4) is not
-given; the default is the quintic polynomial with zero speed and acceleration at
-both ends; trapezoidal (constant acceleration, cruise, constant deceleration) and
+T_path, then held at its end for T_post. Waypoints (`trajectory.waypoints`, offsets from the start
+[m] in the x-z plane, flat: dx_1, dz_1, dx_2, dz_2, ...) are visited in order, each segment of the
+polyline rest to rest by the same abscissa over a share of T_path proportional to its length, so
+the motion stops at every waypoint with zero velocity and acceleration (C2 in time for the
+quintic). The paper's s(t) (its Fig 4) is not given; the default is the quintic polynomial with
+zero speed and acceleration at both ends; trapezoidal (constant acceleration, cruise, constant deceleration) and
 cycloidal profiles are options. Every quantity is analytic. Units: m, s.
 
 Every path lies in the world's x-z plane (the paper's), through the end-effector's start; a model
@@ -20,11 +24,12 @@ from typing import NamedTuple
 import numpy as np
 
 from uam_sim.disturbances.base import world_indices
-from uam_sim.params import ParameterError, check_number
+from uam_sim.params import ParameterError, check_number, vector
 from uam_sim.vectors import Vector
 
 PROFILES = ('quintic', 'trapezoidal', 'cycloidal')
-SHAPES = ('circle', 'line', 'hold')
+SHAPES = ('circle', 'line', 'hold', 'waypoints')
+MAX_WAYPOINTS = 1000
 
 
 @dataclasses.dataclass(frozen=True)
@@ -84,6 +89,7 @@ class TrajectoryParams:
     clockwise: bool = False                           # circle: sense of travel
     length: float = 0.1                               # line [m]
     line_angle: float = 0.0                           # line: direction of travel [rad] (0: +x)
+    waypoints: tuple[float, ...] = ()                 # waypoints: (dx, dz) from the start, flat [m]
 
     def __post_init__(self) -> None:
         if self.shape not in SHAPES:
@@ -97,6 +103,23 @@ class TrajectoryParams:
         if not isinstance(self.clockwise, bool):
             raise ParameterError(f'trajectory.clockwise: expected true or false, got {self.clockwise!r}')
         Abscissa(self.t_path, self.profile)
+        object.__setattr__(self, 'waypoints', vector('trajectory.waypoints', self.waypoints))
+        self._check_waypoints()
+
+    def _check_waypoints(self) -> None:
+        points = self.waypoints
+        if len(points) % 2 or len(points) > 2 * MAX_WAYPOINTS:
+            raise ParameterError(f'trajectory.waypoints: expected pairs dx, dz (2 to {2 * MAX_WAYPOINTS} numbers), '
+                                 f'got {len(points)} numbers')
+        if self.shape == 'waypoints' and not points:
+            raise ParameterError('trajectory.waypoints: the shape waypoints needs at least one (dx, dz)')
+        for i, value in enumerate(points):
+            check_number(f'trajectory.waypoints[{i}]', value, -10.0, 10.0)
+        corners = np.vstack([np.zeros(2), np.reshape(points, (-1, 2))])
+        for i, length in enumerate(np.linalg.norm(np.diff(corners, axis=0), axis=1)):
+            if length == 0.0:
+                raise ParameterError(f'trajectory.waypoints: waypoint {i + 1} repeats the one before it '
+                                     '(a segment of length 0)')
 
     @property
     def duration(self) -> float:
@@ -119,6 +142,11 @@ class Trajectory:
         self.params = params
         self.abscissa = Abscissa(params.t_path, params.profile)
         self._start = np.array(start, dtype=float)
+        self._corners = self._start + np.vstack([np.zeros(2), np.reshape(params.waypoints, (-1, 2))])
+        lengths = np.linalg.norm(np.diff(self._corners, axis=0), axis=1)
+        self._ends = params.t_path * np.cumsum(lengths) / lengths.sum() if len(lengths) else np.zeros(0)
+        self._segments = [Abscissa(float(end - begin), params.profile)
+                          for begin, end in zip(np.concatenate([[0.0], self._ends])[:-1], self._ends, strict=True)]
         self._plane = [world_indices(axes).index(i) for i in world_indices(('x', 'z'))]   # where x, z go
         self._size = len(axes)
 
@@ -128,9 +156,9 @@ class Trajectory:
         if self._size == 2:
             return planar
         embedded = []
-        for vector in planar:
+        for flat in planar:
             out = np.zeros(self._size)
-            out[self._plane] = vector
+            out[self._plane] = flat
             embedded.append(out)
         return Reference(*embedded)
 
@@ -140,6 +168,8 @@ class Trajectory:
         x0, z0 = self._start
         if p.shape == 'hold':
             return Reference(np.array([x0, z0]), np.zeros(2), np.zeros(2))
+        if p.shape == 'waypoints':
+            return self._along_waypoints(t)
         if p.shape == 'line':
             ux, uz = math.cos(p.line_angle), math.sin(p.line_angle)
             return Reference(np.array([x0 + p.length * s * ux, z0 + p.length * s * uz]),
@@ -154,3 +184,10 @@ class Trajectory:
         return Reference(np.array([cx + radius * rx, cz + radius * rz]),
                          np.array([radius * dphi * -rz, radius * dphi * rx]),
                          np.array([radius * (ddphi * -rz - dphi ** 2 * rx), radius * (ddphi * rx - dphi ** 2 * rz)]))
+
+    def _along_waypoints(self, t: float) -> Reference:
+        """On the segment that holds t, rest to rest by the profile over its share of T_path."""
+        k = min(int(np.searchsorted(self._ends, t, side='right')), len(self._ends) - 1)
+        s, ds, dds = self._segments[k](t - (self._ends[k - 1] if k else 0.0))
+        a, b = self._corners[k], self._corners[k + 1]
+        return Reference(a + (b - a) * s, (b - a) * ds, (b - a) * dds)

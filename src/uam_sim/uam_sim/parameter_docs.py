@@ -102,6 +102,7 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'trajectory.clockwise': ('true/false', 'the sense of travel of a circle'),
     'trajectory.length': ('m', 'the length of a line'),
     'trajectory.line_angle': ('rad', 'the direction of travel of a line (0: +x)'),
+    'trajectory.waypoints': ('m', 'the waypoints (dx, dz) from the start, flat: dx_1, dz_1, dx_2, dz_2, ...'),
     # impulses: uam_sim.disturbances.impulse.Impulse, one entry per impulse (docs/model.md)
     'impulses.start': ('s', 'the time each impulse starts'),
     'impulses.duration': ('s', 'how long each impulse lasts, at least one step'),

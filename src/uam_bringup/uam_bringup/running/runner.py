@@ -27,12 +27,13 @@ from uam_bringup.configuration.scenario import Scenario
 from uam_bringup.record import Recording, Topics
 from uam_clik.algorithms import make_clik
 from uam_clik.controller import arm_threshold
-from uam_clik.trajectory import Trajectory
+from uam_clik.trajectory import Reference, Trajectory
 from uam_sim import topics as contract
 from uam_sim.control.registry import make_hover
 from uam_sim.models.planar.model_error import controller_model
 from uam_sim.models.registry import initial_condition
 from uam_sim.models.start import InitialCondition
+from uam_sim.params import ParameterError
 from uam_sim.sensors.noise import BaseSensor
 from uam_sim.simulation import PlantSimulation
 from uam_sim.termination import RunEnd
@@ -92,13 +93,32 @@ class _Recorder:
                 for topic, table in self.rows.items()}
 
 
+def _checked(reference: Callable[[float], Any], size: int) -> Callable[[float], Reference]:
+    """The caller's reference as Reference tuples of float arrays of the world's `size`; a ParameterError
+    naming `reference` for anything else (on its first call, before any step)."""
+    def checked(t: float) -> Reference:
+        try:
+            out = Reference(*(np.array(part, dtype=np.float64) for part in reference(t)))
+        except (TypeError, ValueError) as error:
+            raise ParameterError(f'reference: at t = {t:g} s expected (position, velocity, acceleration), '
+                                 f'got an error: {error}') from None
+        if any(part.shape != (size,) or not np.all(np.isfinite(part)) for part in out):
+            raise ParameterError(f'reference: at t = {t:g} s expected three finite arrays of {size} values '
+                                 f'(the model\'s world axes), got shapes {[part.shape for part in out]}')
+        return out
+    return checked
+
+
 def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
-                 on_step: Callable[[int], None] | None = None) -> RunRecord:
+                 on_step: Callable[[int], None] | None = None,
+                 reference: Callable[[float], Any] | None = None) -> RunRecord:
     """Run `scenario` until it ends (uam_sim.termination: its last step, or the state where it
     failed) and record every topic; every node answers the state that ends it, as in the graph.
 
     `initial` is the scenario's solved initial condition, when the caller has it already;
-    `on_step` is told each step reached (a progress display).
+    `on_step` is told each step reached (a progress display); `reference`, a caller's own desired
+    end-effector motion in place of the scenario's trajectory: t [s] -> (position, velocity,
+    acceleration), each in the model's world axes [m, m/s, m/s^2], recorded as the run's reference.
     """
     dt, seeds = scenario.dt, scenario.seeds
     if initial is None:
@@ -106,7 +126,9 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
     simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
                                  (initial.base_pose, initial.q), initial.actuation, dt, scenario.steps)
     sensor = BaseSensor(scenario.noise, seeds.noise, simulation.plant, dt)
-    trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start, simulation.plant.dimensions.task)
+    trajectory: Callable[[float], Reference] = (
+        Trajectory(scenario.trajectory, scenario.initial.ee_start, simulation.plant.dimensions.task)
+        if reference is None else _checked(reference, len(simulation.plant.dimensions.task)))
     pid = make_hover(simulation.plant, scenario.pid, initial)
     model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
     gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model
@@ -124,9 +146,9 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
         recorder.add(contract.MEASURED, k, measured)
         thrust = pid.update(state.base_pose, state.base_twist, dt)
         recorder.add(contract.THRUST, k, thrust)
-        reference = trajectory(k * dt)
-        recorder.add(contract.EE_REFERENCE, k, reference)
-        out = clik.step(measured, thrust.actuation, reference)
+        desired = trajectory(k * dt)
+        recorder.add(contract.EE_REFERENCE, k, desired)
+        out = clik.step(measured, thrust.actuation, desired)
         recorder.add(contract.JOINT_COMMAND, k, out)
         recorder.add(contract.CLIK_STATUS, k, out)
         if out.singular:
