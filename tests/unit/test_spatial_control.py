@@ -9,6 +9,8 @@ import math
 import numpy as np
 import pytest
 
+from uam_bringup.analysis.judgement import judge
+from uam_bringup.analysis.score import score_recording
 from uam_bringup.configuration.paths import scenario_dir
 from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.running.runner import run_scenario
@@ -112,3 +114,14 @@ def test_the_spatial_hover_scenario_tracks_in_space():
     error = np.linalg.norm(state['ee_position'] - reference['position'], axis=1)
     assert error.max() < record.scenario.claim.max_error
     assert np.abs(state['base_pose'][:, 1]).max() > 1e-5      # the gust has a y, and the base feels it
+
+
+def test_the_paper_circle_in_space_meets_its_claims():
+    """spatial_fig08_vel and spatial_fig12_acc, whole runs with every disturbance: each claim judged as
+    `uam reproduce` judges the paper's (the acceleration level smoother than the velocity level)."""
+    scores = {name: score_recording(run_scenario(load_scenario(scenario_dir() / f'{name}.yaml')).recording())
+              for name in ('spatial_fig08_vel', 'spatial_fig12_acc')}
+    for name, score in scores.items():
+        claim = load_scenario(scenario_dir() / f'{name}.yaml').claim
+        verdict, evidence = judge(claim, score, scores)
+        assert verdict == 'reproduced', (name, evidence)
