@@ -4,6 +4,7 @@ needs no ROS."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import re
@@ -27,6 +28,8 @@ from uam_bringup.cli.main import main
 from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.configuration.scenario import scenario_from_mapping
 from uam_bringup.export.bag import write_bag
+from uam_clik.trajectory import Trajectory
+from uam_sim.disturbances.impulse import Impulse, ee_force
 from uam_sim.models.servo import ACCELERATION, TORQUE, VELOCITY
 
 DT = 1e-3
@@ -41,10 +44,16 @@ def error_signal(t: np.ndarray) -> np.ndarray:
 
 
 def synthetic_topics(error: np.ndarray, singular_from: int | None = None):
+    """A run of len(error) steps as run_info() describes it (its trajectory's reference, its impulse's
+    force: uam_bringup.analysis.consistency), the end-effector `error` [m] along x off the reference."""
     n = len(error)
     steps = np.arange(n)
     zeros2, zeros3 = np.zeros((n, 2)), np.zeros((n, 3))
-    ee = np.column_stack([error, np.zeros(n)])            # reference at the origin: ||e|| = error
+    scenario = run_info(steps=n - 1).scenario
+    trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start, ('x', 'z'))
+    reference = [np.array(part) for part in zip(*(trajectory(k * DT) for k in steps), strict=True)]
+    push = np.array([ee_force(scenario.impulses, k * DT) for k in steps])
+    ee = reference[0] + np.column_stack([error, np.zeros(n)])     # ||x_e - x_e,des|| = error
     singular = np.zeros(n, dtype=bool)
     if singular_from is not None:
         singular[singular_from:] = True
@@ -60,12 +69,14 @@ def synthetic_topics(error: np.ndarray, singular_from: int | None = None):
                        'ddq': np.full((n, 2), -2.0), 'tau': np.full((n, 2), 0.25), 'ee_position': ee,
                        'ee_velocity': zeros2, 'cog_position': zeros2, 'momentum': zeros3,
                        'saturation': servo_bits},
-        'uam/disturbance': {'step': steps, 'wind_velocity': zeros2, 'wind_force': zeros2, 'ee_force': zeros2},
+        'uam/disturbance': {'step': steps, 'wind_velocity': zeros2, 'wind_force': zeros2, 'ee_force': push},
         'uam/measured': {'step': steps, 'base_pose': zeros3, 'base_twist': zeros3},
         'uam/thrust': {'step': steps, 'actuation': np.column_stack([np.full(n, 47.0), np.where(steps % 2, 1.0, -1.0)])},
         'uam/joint_command': {'step': steps, 'q': np.zeros((n, 2)), 'dq': np.zeros((n, 2)), 'ddq': np.zeros((n, 2))},
-        'uam/ee_reference': {'step': steps, 'position': zeros2, 'velocity': zeros2, 'acceleration': zeros2},
-        'uam/clik_status': {'step': steps, 'error': ee, 'error_norm': error, 'manipulability': np.ones(n),
+        'uam/ee_reference': {'step': steps, 'position': reference[0], 'velocity': reference[1],
+                             'acceleration': reference[2]},
+        'uam/clik_status': {'step': steps, 'error': ee - reference[0], 'error_norm': error,
+                             'manipulability': np.ones(n),
                              'arm_manipulability': np.full(n, 0.05), 'singular': singular,
                              'saturation': clik_bits},
     }
@@ -465,3 +476,32 @@ def test_reading_is_bounded(tmp_path, content):
     assert time.monotonic() - start < 30
     assert result.returncode == 1 and result.stderr.count('\n') == 1, result.stderr
     assert 'not a readable MCAP file' in result.stderr and 'MemoryError' not in result.stderr
+
+
+class _GarbledRunInfo(RunInfo):
+    def to_yaml(self) -> str:
+        return 'scenario: [not, a, mapping]\n'
+
+
+@pytest.mark.parametrize('info, damage', [
+    # Before: each scored "completed" against a run that was not the recorded one.
+    (lambda: run_info(steps=STEPS - 1, name='other_t_path'), None),     # the true one: no damage
+    (lambda: RunInfo(dataclasses.replace(run_info().scenario, trajectory=dataclasses.replace(
+        run_info().scenario.trajectory, t_path=0.8, t_post=2.199)), 'test'),
+     r"uam/ee_reference.position is not the run info's trajectory from t = 0.001 s"),
+    (lambda: RunInfo(dataclasses.replace(run_info().scenario, impulses=(
+        *run_info().scenario.impulses, Impulse(start=2.5, peak=12.0))), 'test'),
+     # the triangle is 0 at its start: the first step it pushes
+     r"uam/disturbance.ee_force is not what the run info's impulses give from t = 2.501 s "
+     r"\(recorded \[0.0, 0.0\], expected \[-0.12, 0.0\]\)"),
+    (lambda: _GarbledRunInfo(run_info().scenario, 'test'),
+     r'its run info cannot be read \(run info: no scenario mapping\)'),
+])
+def test_run_info_that_contradicts_the_recording_makes_it_corrupt(tmp_path, info, damage):
+    t = np.arange(STEPS) * DT
+    bag = write_bag(tmp_path / 'bag', synthetic_topics(error_signal(t)), info())
+    score = score_recording(read_recording(bag))
+    if damage is None:
+        assert score.status == 'completed', score.verdict
+        return
+    assert score.status == 'corrupt' and re.search(damage, score.verdict), score.verdict

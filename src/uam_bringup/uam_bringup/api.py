@@ -99,13 +99,14 @@ def run(scenario: str | Path, overrides: Iterable[str] = (), seed: int | None = 
 def _in_process(scenario: Scenario, bag: Path | None, reference: Callable[[float], Any] | None) -> Result:
     from uam_bringup.analysis.bag_reader import read_recording
     from uam_bringup.configuration.paths import repository_root
-    from uam_bringup.configuration.run_info import RunInfo, git_revision
+    from uam_bringup.configuration.run_info import REFERENCES, RunInfo, git_revision
     from uam_bringup.export.bag import write_bag
     from uam_bringup.running.runner import run_scenario
     record = run_scenario(scenario, reference=reference)
     if bag is None:
         return _result(record.recording(), None)
-    write_bag(bag, record.topics, RunInfo(scenario, git_revision(repository_root())))
+    write_bag(bag, record.topics, RunInfo(scenario, git_revision(repository_root()),
+                                          reference=REFERENCES[0] if reference is None else REFERENCES[1]))
     return _result(read_recording(bag), bag)
 
 

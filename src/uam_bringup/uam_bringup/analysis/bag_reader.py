@@ -31,6 +31,7 @@ from mcap.stream_reader import CRCValidationError, StreamReader, get_chunk_data_
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
+from uam_bringup.analysis.consistency import contradiction
 from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.record import Recording, Topics, run_end
 from uam_sim import topics as contract
@@ -89,7 +90,7 @@ def read_recording(path: str | Path) -> Recording:
     store = get_typestore(Stores.ROS2_KILTED)
     scan, problem = _scan(path, store)
     channels, raw = scan.channels, scan.raw
-    run_info = _run_info(scan.run_info_text)
+    run_info, unreadable = _run_info(scan.run_info_text)
     dt = run_info.scenario.dt if run_info else DT
     missing = [topic.bag_name for topic in REQUIRED if not raw[topic]]
     if missing:
@@ -102,8 +103,11 @@ def read_recording(path: str | Path) -> Recording:
     problem = problem or _missing_steps(topics, run_info, dt)
     if problem is not None:
         problem = f'{problem}; scored up to t = {topics[contract.STATE.name]["step"][-1] * dt:.3f} s'
-    corrupt = '; '.join(filter(None, (scan.corrupt, _sequence_damage(topics)))) or None
-    return Recording(path, topics, run_info, problem, corrupt)
+    recording = Recording(path, topics, run_info, problem)
+    contradicted = contradiction(topics, run_info, recording.impulses) if run_info else None
+    recording.corrupt = '; '.join(filter(None, (scan.corrupt, _sequence_damage(topics), unreadable,
+                                                contradicted))) or None
+    return recording
 
 
 def read_intact(path: str | Path) -> Recording:
@@ -176,12 +180,13 @@ def _scan(path: Path, store: Typestore) -> tuple[_Scan, str | None]:
     return scan, problem
 
 
-def _run_info(text: str) -> RunInfo | None:
-    """The run info of its message's text; None for none, or one that cannot be read."""
+def _run_info(text: str) -> tuple[RunInfo | None, str | None]:
+    """(the run info of its message's text, None for none or one that cannot be read; what makes it
+    unreadable, None for a readable or absent one)."""
     try:
-        return RunInfo.from_yaml(text) if text else None
-    except ValueError:
-        return None
+        return (RunInfo.from_yaml(text) if text else None), None
+    except ValueError as error:
+        return None, f'its run info cannot be read ({shortened(str(error))})'
 
 
 def _missing_steps(topics: Topics, run_info: RunInfo | None, dt: float) -> str | None:

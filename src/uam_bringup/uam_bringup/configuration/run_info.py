@@ -25,6 +25,7 @@ from uam_sim.models.registry import make_model
 from uam_sim.params import ParameterError, to_mapping
 
 METADATA_KEY = 'run_info'   # the key under metadata.yaml's custom_data
+REFERENCES = ('trajectory', 'caller')   # where the run's reference came from: its scenario's, or a caller's own
 
 
 @dataclasses.dataclass(frozen=True)
@@ -32,11 +33,13 @@ class RunInfo:
     scenario: Scenario
     git_revision: str = 'unknown'
     node_parameters: Mapping[str, Mapping[str, Any]] = dataclasses.field(default_factory=dict)
+    reference: str = REFERENCES[0]   # the scenario's trajectory, or a caller's own (uam_bringup.api.run)
 
     def to_yaml(self) -> str:
         return yaml.safe_dump({'scenario': to_mapping(self.scenario), 'git_revision': self.git_revision,
                                'node_parameters': {name: dict(p) for name, p in self.node_parameters.items()},
-                               'model': model_description(self.scenario)}, sort_keys=False)
+                               'model': model_description(self.scenario), 'reference': self.reference},
+                              sort_keys=False)
 
     @classmethod
     def from_yaml(cls, text: str) -> RunInfo:
@@ -48,8 +51,11 @@ class RunInfo:
         if not isinstance(data, dict) or not isinstance(data.get('scenario'), dict):
             raise ParameterError('run info: no scenario mapping')
         nodes = data.get('node_parameters') or {}
+        reference = data.get('reference', REFERENCES[0])
+        if reference not in REFERENCES:
+            raise ParameterError(f"run info: reference {reference!r} is not one of {', '.join(REFERENCES)}")
         return cls(scenario_from_mapping(data['scenario']), str(data.get('git_revision', 'unknown')),
-                   nodes if isinstance(nodes, dict) else {})
+                   nodes if isinstance(nodes, dict) else {}, reference)
 
 
 def model_description(scenario: Scenario) -> dict[str, Any]:
