@@ -36,8 +36,9 @@ from numba.extending import overload
 from uam_sim.control.base import BaseCommand
 from uam_sim.control.pid_hover import PidGains
 from uam_sim.models import compiled
-from uam_sim.models.base import Dimensions, Observation, PlantInputs, PlantState
+from uam_sim.models.base import Dimensions, FrameTrack, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
+from uam_sim.models.planar.frames import plane_quaternion
 from uam_sim.models.start import InitialCondition, InitialParams
 from uam_sim.params import ParameterError, UamParams, WindParams
 from uam_sim.vectors import Vector
@@ -201,7 +202,46 @@ class PointMassModel:
             ElementTree.SubElement(joint, 'axis', xyz=axis)
             ElementTree.SubElement(joint, 'limit', effort='1000', velocity='100', lower='-1000', upper='1000')
             parent = child
+        ElementTree.SubElement(robot, 'link', name='end_effector')    # the last mass, at the end of the last link
+        joint = ElementTree.SubElement(robot, 'joint', name='end_effector_joint', type='fixed')
+        ElementTree.SubElement(joint, 'parent', link=parent)
+        ElementTree.SubElement(joint, 'child', link='end_effector')
+        ElementTree.SubElement(joint, 'origin', xyz=f'{self.params.arm.lengths[-1]} 0 0', rpy='0 0 0')
         return ElementTree.tostring(robot, encoding='unicode')
+
+    def frames(self, base_pose: np.ndarray, q: np.ndarray) -> list[FrameTrack]:
+        """The URDF's transforms: world -> base_x_link (x) -> base_z_link (z) -> joint_1_link (at the joint
+        offset, turned by q_1 about -y) -> .. -> joint_n_link -> end_effector (l_n along the last link)."""
+        base_pose, q = np.asarray(base_pose, float), np.asarray(q, float)
+        steps, n = q.shape
+        zero, none = np.zeros(steps), plane_quaternion(np.zeros(steps))
+
+        def at(x, z):
+            return np.column_stack([np.broadcast_to(x, (steps,)), zero, np.broadcast_to(z, (steps,))])
+        tracks = [FrameTrack('world', 'base_x_link', at(base_pose[:, 0], 0.0), none),
+                  FrameTrack('base_x_link', 'base_z_link', at(0.0, base_pose[:, 1]), none)]
+        parent, origin = 'base_z_link', self.params.uav.joint_offset
+        for i in range(n):
+            tracks.append(FrameTrack(parent, f'joint_{i + 1}_link', at(*origin), plane_quaternion(q[:, i])))
+            parent, origin = f'joint_{i + 1}_link', (self.params.arm.lengths[i], 0.0)
+        tracks.append(FrameTrack(parent, 'end_effector', at(*origin), none))
+        return tracks
+
+    def joint_names(self) -> tuple[str, ...]:
+        return ('base_x', 'base_z', *(f'joint_{i + 1}' for i in range(self.n)))
+
+    def joint_state(self, state: PlantState) -> tuple[np.ndarray, np.ndarray]:
+        return np.concatenate([state.base_pose, state.q]), np.concatenate([state.base_twist, state.dq])
+
+    def base_effort(self, base_pose: Vector, actuation: Vector, wind_force: Vector) -> np.ndarray:
+        """The actuation and the wind force on the point (x, z) [N]."""
+        return np.asarray(actuation, float) + np.asarray(wind_force, float)
+
+    def ee_orientation(self, base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
+        return plane_quaternion(np.asarray(q, float).sum(axis=1))
+
+    def arm_frames(self) -> tuple[str, ...]:
+        return ('base_z_link', *(f'joint_{i + 1}_link' for i in range(self.n)), 'end_effector')
 
     def at_rest(self, base_pose: Vector, q: Vector) -> PlantState:
         joints = np.asarray(q, float)

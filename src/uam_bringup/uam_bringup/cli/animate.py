@@ -13,11 +13,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--out', help='FILE.gif or FILE.mp4 (default: BAG.gif beside it)')
     parser.add_argument('--fps', type=float, default=20.0, help='frames per second (default 20)')
     parser.add_argument('--speed', type=float, default=1.0, help='simulated seconds per second (default 1)')
+    parser.add_argument('--view', default='xz',
+                        help='the world plane drawn: xz the side view (default), xy the top view, yz the front '
+                             'view (a spatial run; the planar model has xz only)')
 
 
 def command(args: argparse.Namespace) -> int:
-    """The run in the x-z plane as a GIF or MP4: base, arm, desired path, end-effector trace,
-    the impulse's force."""
+    """The run projected on a world plane (--view) as a GIF or MP4: base, arm, desired path,
+    end-effector trace, the impulse's force."""
     from uam_bringup.analysis.bag_reader import BagError, read_intact
     from uam_bringup.export.animation import animate as write_animation
     from uam_bringup.running.progress_bar import FrameCallback
@@ -29,7 +32,7 @@ def command(args: argparse.Namespace) -> int:
         raise ParameterError(str(error)) from None
     progress = FrameCallback('uam animate', 'frame')
     try:
-        write_animation(recording, out, args.fps, args.speed, progress)
+        write_animation(recording, out, args.fps, args.speed, progress, args.view)
     finally:
         progress.close()
     print(f'wrote {out}')

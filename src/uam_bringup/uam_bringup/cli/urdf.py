@@ -16,9 +16,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def command(args: argparse.Namespace) -> int:
-    """Print the URDF of a scenario's plant (uam_sim.models.planar.urdf), as the plant publishes it."""
+    """Print the URDF of a scenario's plant (its model's `description`), as the plant publishes it."""
     from uam_bringup.configuration.scenario import load_scenario
-    from uam_sim.models.planar.urdf import urdf
+    from uam_sim.models.registry import make_model
     scenario = load_scenario(scenario_path(args.scenario), args.set)
-    sys.stdout.write(urdf(scenario.plant, scenario.wind))
+    sys.stdout.write(make_model(scenario.plant).description(scenario.wind))
     return 0

@@ -2,8 +2,8 @@
 STANDARD; docs/viewing.md), so that evo, Foxglove and RViz read it.
 
 The new bag holds every message of the recording as it was and, on the same simulated stamps,
-`robot_description` (the URDF, at t = 0), per step `joint_states`, `uam/ee_pose`,
-`uam/ee_pose_reference` and `uam/ee_wrench`, `/tf` at `tf_rate` and `uam/markers` at a tenth of
+`robot_description` (the plant model's URDF, at t = 0), per step `joint_states`, `uam/ee_pose`,
+`uam/ee_pose_reference`, `uam/ee_error` and `uam/ee_wrench`, `/tf` at `tf_rate` and `uam/markers` at a tenth of
 it: the messages of uam_sim.recording.standard, which says what each holds.
 """
 
@@ -21,7 +21,6 @@ from uam_bringup.configuration.run_info import METADATA_KEY
 from uam_bringup.record import Recording
 from uam_bringup.running.progress_bar import ProgressBar
 from uam_sim import topics as contract
-from uam_sim.models.planar.urdf import urdf
 from uam_sim.params import ParameterError, shortened
 from uam_sim.recording.bag import BagWriter, message_dir, project_typestore
 from uam_sim.recording.standard import INPUTS, StandardMessages, StepValues
@@ -58,7 +57,7 @@ def standard_messages(recording: Recording, store: Typestore, tf_rate: float = T
     stamps = (steps.astype(np.int64) * int(round(scenario.dt * 1e9))).tolist()
     state, reference = tables[contract.STATE.name], tables[contract.EE_REFERENCE.name]
     thrust, disturbance = tables[contract.THRUST.name], tables[contract.DISTURBANCE.name]
-    yield 0, contract.ROBOT_DESCRIPTION.bag_name, build.description(urdf(scenario.plant, scenario.wind))
+    yield 0, contract.ROBOT_DESCRIPTION.bag_name, build.description(build.model.description(scenario.wind))
     for i, stamp in enumerate(stamps):
         values = StepValues(state['base_pose'][i], state['base_twist'][i], state['q'][i], state['dq'][i],
                             state['tau'][i], state['ee_position'][i], reference['position'][i],

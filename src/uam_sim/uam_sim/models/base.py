@@ -52,6 +52,35 @@ class Observation:
     momentum: np.ndarray            # (m,) about the base CoG
 
 
+WORLD = 'world'     # the fixed frame at the root of every model's URDF tree (z up)
+
+
+@dataclasses.dataclass(frozen=True)
+class FrameTrack:
+    """One transform of a model's URDF tree over the steps of a run: the child frame in its parent's, as
+    TF carries it (what robot_state_publisher computes from the joint positions; PlantModel.frames)."""
+
+    parent: str
+    child: str
+    translation: np.ndarray     # (N, 3) the child's origin in the parent frame [m]
+    rotation: np.ndarray        # (N, 4) the child's axes in the parent's, unit quaternion (x, y, z, w) (ROS order)
+
+
+def world_placements(tracks: list[FrameTrack], root: str = WORLD) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Each frame's (origin (N, 3) [m], rotation matrix (N, 3, 3), its axes in world axes) in the frame
+    `root`, composed along the tree of `tracks` (each track's parent before it, as PlantModel.frames gives them)."""
+    steps = len(tracks[0].translation)
+    placed = {root: (np.zeros((steps, 3)), np.tile(np.eye(3), (steps, 1, 1)))}
+    for track in tracks:
+        position, rotation = placed[track.parent]
+        x, y, z, w = np.asarray(track.rotation, dtype=float).T
+        local = np.stack([np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+                          np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+                          np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], -2)
+        placed[track.child] = (position + np.einsum('nij,nj->ni', rotation, track.translation), rotation @ local)
+    return placed
+
+
 class Dimensions(NamedTuple):
     """The names of a model's coordinates, which size every array of its messages and records."""
 
@@ -60,7 +89,8 @@ class Dimensions(NamedTuple):
     pose_tangent: tuple[str, ...]  # a small displacement of the pose (PlantModel.displaced): the pose's
                                    # own coordinates where they are a vector space, e.g. ('x', 'z', 'pitch');
                                    # position and rotation vector where an attitude lives on SO(3)
-    task: tuple[str, ...]          # the end-effector's coordinates, e.g. ('x', 'z')
+    task: tuple[str, ...]          # the end-effector's coordinates, e.g. ('x', 'z'): the model's world axes, names
+                                   # of ('x', 'y', 'z'), in which the wind and end-effector forces are given too
     momentum: tuple[str, ...]      # e.g. ('px', 'pz', 'K')
     joints: int
     actuation: tuple[str, ...]     # what the base controller commands, e.g. ('u1', 'u2'): thrust [N], torque [N m]
@@ -111,3 +141,30 @@ class PlantModel(Protocol):
 
     def base_position(self, state: PlantState) -> np.ndarray:
         """The base CoG's position [m] (what the divergence check measures)."""
+
+    # What the viewers ask (uam_sim.recording.standard: /tf, joint_states, the end-effector's pose; uam animate):
+    # VIEWING names these methods.
+
+    def frames(self, base_pose: np.ndarray, q: np.ndarray) -> list[FrameTrack]:
+        """Every transform of its URDF tree (`description`) from `world`, parent to child, each parent's
+        track before its children's, for the states (base_pose (N, len(base_pose)), q (N, n))."""
+
+    def joint_names(self) -> tuple[str, ...]:
+        """The URDF's movable joints, in the order of joint_state's arrays (sensor_msgs/JointState)."""
+
+    def joint_state(self, state: PlantState) -> tuple[np.ndarray, np.ndarray]:
+        """(positions, velocities) of the URDF's movable joints (joint_names) in `state` [m or rad, m/s or rad/s]."""
+
+    def base_effort(self, base_pose: Vector, actuation: Vector, wind_force: Vector) -> np.ndarray:
+        """The generalized forces [N or N m] that the actuation and the wind force apply to the URDF's base joints
+        (the first of joint_names that are not the arm's) at `base_pose`; empty where the base is no joint."""
+
+    def ee_orientation(self, base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """(N, 4) the end-effector frame's axes in world axes, unit quaternions (x, y, z, w), for the states
+        (base_pose (N, len(base_pose)), q (N, n))."""
+
+    def arm_frames(self) -> tuple[str, ...]:
+        """The frames of `frames` the drawn arm joins, from the base to the end-effector (uam animate)."""
+
+
+VIEWING = ('frames', 'joint_names', 'joint_state', 'base_effort', 'ee_orientation', 'arm_frames')

@@ -6,7 +6,7 @@ Every `every`-th step of the forwarded topics goes out as it is (CDR, schema `ro
 message definitions of the bag), so Foxglove decodes them as it decodes the bag; `uam/ee_pose`,
 `uam/ee_pose_reference` and `uam/ee_error` (the true end-effector error) are built from that
 step's state and reference as `uam export` builds them (uam_sim.recording.standard); `/tf` carries
-the URDF's frames of that step's state (uam_sim.models.planar.frames) as foxglove FrameTransforms,
+the URDF's frames of that step's state (the plant model's `frames`) as foxglove FrameTransforms,
 `uam/markers` the desired path and the end-effector's trace so far (every tenth such step), and
 `/robot_description` the URDF (the plant's, relayed), sent again to each client that subscribes.
 The server broadcasts the simulated time. A client may publish impulse requests on `/uam/impulse` (JSON with
@@ -29,7 +29,7 @@ from foxglove.messages import FrameTransform, FrameTransforms, Quaternion, Times
 from rosbags.typesys.store import Typestore
 
 from uam_sim import topics as contract
-from uam_sim.models.planar.frames import FrameTrack, frame_tracks
+from uam_sim.models.base import FrameTrack
 from uam_sim.params import ParameterError, UamParams, check_number, quoted
 from uam_sim.recording.standard import StandardMessages
 
@@ -148,7 +148,7 @@ class LiveView:
         self.channels[topic].log(bytes(data), log_time=stamp_ns)
 
     def reference(self, stamp_ns: int, position: np.ndarray) -> None:
-        """The reference position (x, z) [m] of a shown step: the desired path so far, and with the
+        """The reference position [m] (the model's world axes) of a shown step: the desired path so far, and with the
         step's state the end-effector's messages."""
         position = np.asarray(position, dtype=float)
         self._path.append(position)
@@ -173,10 +173,10 @@ class LiveView:
         else:
             self._track(stamp_ns, np.asarray(base_pose), np.asarray(q), self._trace[-1], reference)
         if len(self._trace) % MARKER_EVERY == 1:
-            path, trace = np.array(self._path).reshape(-1, 2), np.array(self._trace)
+            path, trace = np.array(self._path).reshape(-1, len(self._build.axes)), np.array(self._trace)
             self.markers.log(self._build.markers(stamp_ns, path, trace), log_time=stamp_ns)
         stamp = _timestamp(stamp_ns)
-        tracks = frame_tracks(self.params, np.asarray(base_pose)[None], np.asarray(q)[None])
+        tracks = self._build.model.frames(np.asarray(base_pose, dtype=float)[None], np.asarray(q, dtype=float)[None])
         transforms = [_frame_transform(stamp, track) for track in tracks]
         self.tf.log(FrameTransforms(transforms=transforms), log_time=stamp_ns)
         self.server.broadcast_time(stamp_ns)

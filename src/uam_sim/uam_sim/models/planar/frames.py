@@ -7,22 +7,14 @@ rotation by a about -y, the quaternion (x, y, z, w) = (0, -sin(a/2), 0, cos(a/2)
 
 from __future__ import annotations
 
-import dataclasses
+import math
 
 import numpy as np
 
+from uam_sim.models.base import FrameTrack
 from uam_sim.models.planar.urdf import BASE_LINK, END_EFFECTOR, WORLD, link_names
 from uam_sim.params import UamParams
-
-
-@dataclasses.dataclass(frozen=True)
-class FrameTrack:
-    """One transform over the steps: the child frame in its parent's."""
-
-    parent: str
-    child: str
-    translation: np.ndarray     # (N, 3) [m]
-    rotation: np.ndarray        # (N, 4) quaternion (x, y, z, w)
+from uam_sim.vectors import Vector
 
 
 def plane_quaternion(angle: np.ndarray) -> np.ndarray:
@@ -57,3 +49,12 @@ def frame_tracks(params: UamParams, base_pose: np.ndarray, q: np.ndarray) -> lis
 def end_effector_angle(base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
     """(N,) the last link's angle in the plane, pitch + q_1 + ... + q_n [rad]."""
     return np.asarray(base_pose, dtype=float)[:, 2] + np.asarray(q, dtype=float).sum(axis=1)
+
+
+def base_effort(base_pose: Vector, actuation: Vector, wind_force: Vector) -> np.ndarray:
+    """On the URDF's base joints (base_x, base_z, base_pitch): the force [N] and moment [N m] applied to the
+    base in world axes, (-U1 sin pitch + F_wx, U1 cos pitch + F_wz, U2), thrust U1 along the body z axis at
+    the pitch of `base_pose` (x, z, pitch), the torque U2 and the wind force (F_wx, F_wz)."""
+    u1, u2 = (float(value) for value in actuation[:2])
+    pitch, wind = float(base_pose[2]), np.asarray(wind_force, dtype=float)
+    return np.array([-u1 * math.sin(pitch) + wind[0], u1 * math.cos(pitch) + wind[1], u2])

@@ -21,13 +21,13 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from uam_sim.models.base import Dimensions, Observation, PlantInputs, PlantState
+from uam_sim.models.base import Dimensions, FrameTrack, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
-from uam_sim.models.planar import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
+from uam_sim.models.planar import compiled as _compiled, frames, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.planar.initial_condition import initial_condition
 from uam_sim.models.planar.newton_euler import chain
 from uam_sim.models.planar.snapshot import snapshot
-from uam_sim.models.planar.urdf import urdf
+from uam_sim.models.planar.urdf import END_EFFECTOR, joint_names, link_names, urdf
 from uam_sim.models.start import InitialCondition, InitialParams
 from uam_sim.params import UamParams, WindParams
 from uam_sim.vectors import Vector
@@ -104,3 +104,27 @@ class PlanarModel:
     def base_position(self, state: PlantState) -> np.ndarray:
         """(x, z) of the base CoG [m]."""
         return state.base_pose[:2]
+
+    def frames(self, base_pose: np.ndarray, q: np.ndarray) -> list[FrameTrack]:
+        """The URDF's transforms, world -> base_x_link -> base_z_link -> base_link -> link_1 .. -> end_effector
+        (frames.frame_tracks), for base poses (N, 3) = (x, z, pitch) and joint angles (N, n)."""
+        return frames.frame_tracks(self.params, base_pose, q)
+
+    def joint_names(self) -> tuple[str, ...]:
+        """base_x, base_z, base_pitch, joint_1 .. joint_n: the base pose's coordinates, then the arm's."""
+        return joint_names(self.n)
+
+    def joint_state(self, state: PlantState) -> tuple[np.ndarray, np.ndarray]:
+        """(x, z, pitch, q) and (vx, vz, pitch_rate, q_dot): the URDF's joint positions are the coordinates."""
+        return np.concatenate([state.base_pose, state.q]), np.concatenate([state.base_twist, state.dq])
+
+    def base_effort(self, base_pose: Vector, actuation: Vector, wind_force: Vector) -> np.ndarray:
+        """The force [N] and moment [N m] on the base in world axes (frames.base_effort)."""
+        return frames.base_effort(base_pose, actuation, wind_force)
+
+    def ee_orientation(self, base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """The last link's axes: a rotation by pitch + q_1 + .. + q_n about -y (frames.plane_quaternion)."""
+        return frames.plane_quaternion(frames.end_effector_angle(base_pose, q))
+
+    def arm_frames(self) -> tuple[str, ...]:
+        return (*link_names(self.n), END_EFFECTOR)

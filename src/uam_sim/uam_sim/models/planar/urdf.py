@@ -16,10 +16,10 @@ from __future__ import annotations
 import math
 import xml.etree.ElementTree as ElementTree
 
+from uam_sim.models.base import WORLD
 from uam_sim.params import UamParams, WindParams
 
 AXIS = '0 -1 0'       # revolute axes: positive from +x toward +z
-WORLD = 'world'
 BASE_LINK = 'base_link'
 END_EFFECTOR = 'end_effector'
 BASE_JOINTS = ('base_x', 'base_z', 'base_pitch')

@@ -21,9 +21,9 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from uam_sim.models.base import Dimensions, Observation, PlantInputs, PlantState
+from uam_sim.models.base import Dimensions, FrameTrack, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
-from uam_sim.models.spatial import compiled as _compiled, kernels  # noqa: F401 (_compiled: its compiled interface)
+from uam_sim.models.spatial import compiled as _compiled, frames, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.spatial.chain import build
 from uam_sim.models.spatial.params import SpatialParams
 from uam_sim.models.spatial.rotations import quaternion_rpy
@@ -181,3 +181,27 @@ class SpatialModel:
     def base_position(self, state: PlantState) -> np.ndarray:
         """(x, y, z) of the base CoG [m]."""
         return state.base_pose[:3]
+
+    def frames(self, base_pose: np.ndarray, q: np.ndarray) -> list[FrameTrack]:
+        """Its URDF's transforms (frames.frame_tracks): world -> base_link by the pose, the rotors and the arm
+        mount fixed, the arm's joints, the end-effector; base poses (N, 7), joint positions (N, n)."""
+        return frames.frame_tracks(self.vehicle, base_pose, q)
+
+    def joint_names(self) -> tuple[str, ...]:
+        """The arm's joints only: the URDF has no joint for the base (pinocchio's free flyer; /tf places it)."""
+        return tuple(joint.name for joint in self.vehicle.arm.joints)
+
+    def joint_state(self, state: PlantState) -> tuple[np.ndarray, np.ndarray]:
+        """(q, q_dot) [rad or m, rad/s or m/s]."""
+        return np.asarray(state.q), np.asarray(state.dq)
+
+    def base_effort(self, base_pose: Vector, actuation: Vector, wind_force: Vector) -> np.ndarray:
+        """None: the base is no joint of the URDF (its wrench is in uam/thrust and uam/disturbance)."""
+        return np.zeros(0)
+
+    def ee_orientation(self, base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """The end-effector frame's axes in world axes (frames.end_effector_orientation)."""
+        return frames.end_effector_orientation(self.vehicle, base_pose, q)
+
+    def arm_frames(self) -> tuple[str, ...]:
+        return frames.arm_path(self.vehicle)
