@@ -7,6 +7,7 @@ names only topics the live view serves; `uam run --live` prints the viewer's add
 
 from __future__ import annotations
 
+import hashlib
 import json
 import re
 import socket
@@ -28,11 +29,12 @@ from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.export.animation import animate
 from uam_bringup.export.bag import write_bag
-from uam_bringup.export.foxglove_layout import ESTIMATED_ERROR, TRUE_ERROR, layout_json
+from uam_bringup.export.foxglove_layout import ESTIMATED_ERROR, FILES, TRUE_ERROR, layout_json
 from uam_bringup.export.standard import export
 from uam_bringup.running.runner import run_scenario
 from uam_sim import topics as contract
-from uam_sim.models.planar.frames import FrameTrack, frame_tracks
+from uam_sim.models.base import FrameTrack
+from uam_sim.models.planar.frames import frame_tracks
 from uam_sim.models.planar.newton_euler import positions
 from uam_sim.models.planar.urdf import WORLD, joint_names, link_names, urdf
 from uam_sim.params import ParameterError
@@ -139,6 +141,20 @@ def test_the_export_holds_the_run_and_its_standard_topics(exported):
     assert tf.transforms[0].header.stamp.nanosec == 30_000_000
 
 
+# The sha256 of every exported message (topic, stamp, CDR, in the bag's order) of the `exported` run, as
+# uam export wrote it before the standard topics asked the plant model (PlantModel.frames and the rest):
+# the planar bags keep their bytes.
+PLANAR_EXPORT_SHA256 = 'cad1af149e15da88c62a92e2441eba336590105be9bada6506fdd737c6e79c4a'
+
+
+def test_the_planar_export_keeps_its_bytes(exported):
+    digest = hashlib.sha256()
+    with Reader(exported[2]) as reader:
+        for connection, stamp, data in reader.messages():
+            digest.update(f'{connection.topic} {stamp} '.encode() + bytes(data))
+    assert digest.hexdigest() == PLANAR_EXPORT_SHA256
+
+
 def test_evo_reads_the_poses_and_agrees_with_uam_score(exported, tmp_path):
     record, _, out = exported
     results = tmp_path / 'ape.zip'
@@ -164,9 +180,10 @@ def test_an_animation_of_the_run(exported, tmp_path):
         animate(read_recording(bag), tmp_path / 'run.gif', fps=0.0)
 
 
-def test_the_shipped_foxglove_layout_is_the_generated_one():
-    shipped = (ROOT / 'config/foxglove/uam.json').read_text()
-    assert shipped == layout_json(), 'regenerate: uam layout > config/foxglove/uam.json'
+@pytest.mark.parametrize('model', sorted(FILES))
+def test_the_shipped_foxglove_layout_is_the_generated_one(model):
+    shipped = (ROOT / 'config/foxglove' / FILES[model]).read_text()
+    assert shipped == layout_json(model), f'regenerate: uam layout --model {model} > config/foxglove/{FILES[model]}'
     known = {topic.bag_name for topic in (*contract.RECORDED, *contract.STANDARD)}
     found = layout_topics(shipped)
     assert found and found <= known, found - known
