@@ -1,7 +1,7 @@
 """Live views of a graph run. `uam run --live`: a WebSocket client speaking Foxglove's protocol
 gets the channels, the frame transforms, the URDF and the run's messages while the run goes on,
 and an impulse it publishes on /uam/impulse reaches the plant and the bag. `uam run --standard`:
-the standard topics are recorded, and equal those of an export."""
+the standard topics are recorded, and equal those of an export, for the planar and the spatial model."""
 
 from __future__ import annotations
 
@@ -113,6 +113,28 @@ def test_the_standard_topics_live_are_those_of_an_export(tmp_path):
     for topic in STANDARD_STEPPED:
         assert len(recorded[topic.bag_name]) == 501, topic.name
         assert recorded[topic.bag_name] == derived[topic.bag_name], topic.name
+
+
+def test_the_spatial_standard_topics_live_are_those_of_an_export(tmp_path):
+    """`uam run spatial_hover --standard` (the spatial model, 0.5 s): the standard_topics node draws it, and
+    its recorded messages are byte for byte those of an export."""
+    bag = tmp_path / 'bag'
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'run', 'spatial_hover', '--standard',
+                             '--set', 'trajectory.t_path=0.3', '--set', 'trajectory.t_post=0.2', '--out', str(bag)],
+                            env=env, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+    recorded: dict[str, list[tuple[int, bytes]]] = {}
+    with Reader(bag) as reader:
+        for connection, stamp, data in reader.messages():
+            recorded.setdefault(connection.topic, []).append((stamp, bytes(data)))
+    derived: dict[str, list[tuple[int, bytes]]] = {}
+    for stamp, name, data in standard_messages(read_recording(bag), project_typestore(message_dir())):
+        derived.setdefault(name, []).append((stamp, data))
+    for topic in STANDARD_STEPPED:
+        assert len(recorded[topic.bag_name]) == 501, topic.name
+        assert recorded[topic.bag_name] == derived[topic.bag_name], topic.name
+    assert b'rotor_1' in derived['/tf'][0][1]
 
 
 def test_a_taken_live_port_is_named_before_anything_starts(tmp_path):

@@ -2,7 +2,8 @@
 pinocchio's forward kinematics of its URDF; `uam export` of a short spatial_hover run is read by rosbags,
 its /tf reaches every URDF link from `world`, its joint_states name the URDF's movable joints and its
 poses, error and force are the recorded ones in 3D; `uam animate` draws a chosen projection and refuses
-one the model cannot show; a model without the viewing methods is refused by name."""
+one the model cannot show; the live view serves its frames and poses; a model without the viewing
+methods is refused by name."""
 
 from __future__ import annotations
 
@@ -28,7 +29,8 @@ from uam_sim.models.base import WORLD, FrameTrack, world_placements
 from uam_sim.models.spatial.model import SpatialModel
 from uam_sim.models.spatial.params import ArmJoint, SpatialArm, SpatialParams, octocopter_rotors
 from uam_sim.params import ParameterError, UamParams, WindParams
-from uam_sim.recording import standard
+from uam_sim.recording import live, standard
+from uam_sim.recording.bag import message_dir, project_typestore
 
 ROOT = Path(__file__).resolve().parents[2]
 SHORT = ('trajectory.t_path=0.3', 'trajectory.t_post=0.2')     # 0.5 s: 501 states
@@ -184,3 +186,41 @@ def test_a_model_without_the_viewing_methods_is_refused(monkeypatch):
     with pytest.raises(ParameterError, match=r"plant.model: 'planar' lacks what the standard topics.*"
                                              r'\(joint_names, joint_state, base_effort, ee_orientation, arm_frames'):
         standard.check_drawn(UamParams())
+
+
+class _Log:
+    def __init__(self) -> None:
+        self.logged: list[tuple[object, int]] = []
+
+    def log(self, data: object, log_time: int) -> None:
+        self.logged.append((data, log_time))
+
+
+def test_the_live_view_serves_the_spatial_frames_and_poses(monkeypatch):
+    # foxglove's messages have no accessors: the tracks the view turns into FrameTransforms are kept instead.
+    monkeypatch.setattr(live, '_frame_transform', lambda stamp, track: track)
+    monkeypatch.setattr(live, 'FrameTransforms', lambda transforms: transforms)
+    params = UamParams(model='spatial')
+    store = project_typestore(message_dir())
+    view = live.LiveView(0, store, {topic: topic.bag_name for topic in live.FORWARDED}, params, 1, lambda fields: None)
+    try:
+        view.tracking = {topic: _Log() for topic in contract.EE_TRACKING}
+        view.tf, view.markers = _Log(), _Log()      # type: ignore[assignment]
+        rng = np.random.default_rng(24)
+        (pose,), (q,) = random_states(rng, 2, 1)
+        model = SpatialModel(params)
+        ee, reference, stamp = model.terms(pose, q).ee, np.array([0.1, 0.02, -0.5]), 7_000_000
+        view.reference(stamp, reference)
+        view.state(stamp, pose, q, ee)
+        expected = standard.StandardMessages(store, params).tracking(stamp, pose, q, ee, reference)
+        assert [(topic, view.tracking[topic].logged) for topic, _ in expected] == [
+            (topic, [(data, stamp)]) for topic, data in expected]
+        (tracks, _), = view.tf.logged
+        links, _ = urdf_links_and_joints(model.description(WindParams()))
+        assert_tree_complete([(t.parent, t.child) for t in tracks], links)
+        np.testing.assert_allclose(world_placements(tracks)['end_effector'][0][0], ee, rtol=0, atol=1e-12)
+        (markers, _), = view.markers.logged
+        path, _ = store.deserialize_cdr(markers, contract.MARKERS.msgtype).markers
+        assert [(p.x, p.y, p.z) for p in path.points] == [tuple(reference)]
+    finally:
+        view.close()
