@@ -23,7 +23,7 @@ from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter  # no
 from matplotlib.artist import Artist  # noqa: E402
 
 from uam_bringup.record import Recording  # noqa: E402
-from uam_sim.disturbances.base import SPACE, world_indices  # noqa: E402
+from uam_sim.disturbances.base import SPACE, in_space, world_indices  # noqa: E402
 from uam_sim.models.base import world_placements  # noqa: E402
 from uam_sim.params import ParameterError, quoted  # noqa: E402
 from uam_sim.recording.standard import drawn_model  # noqa: E402
@@ -33,14 +33,6 @@ FORCE_SCALE = 0.01     # [m/N] of the drawn force arrow: 12 N is 12 cm
 WRITERS = {'.gif': PillowWriter, '.mp4': FFMpegWriter}
 VIEWS = {'xz': (0, 2), 'xy': (0, 1), 'yz': (1, 2)}     # the world axes (horizontal, vertical) of each view
 VIEW_NAMES = {'xz': 'x-z side view', 'xy': 'x-y top view', 'yz': 'y-z front view'}
-
-
-def in_space(values: np.ndarray, axes: tuple[int, ...]) -> np.ndarray:
-    """(K, 3): points or forces (K, len(axes)) in a model's world axes as world (x, y, z), 0 where it has none."""
-    values = np.asarray(values, dtype=float).reshape(len(values), len(axes))
-    space = np.zeros((len(values), 3))
-    space[:, list(axes)] = values
-    return space
 
 
 def _frames(recording: Recording, fps: float, speed: float) -> np.ndarray:

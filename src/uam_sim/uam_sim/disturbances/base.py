@@ -25,6 +25,15 @@ def world_indices(axes: tuple[str, ...]) -> tuple[int, ...]:
     return tuple(SPACE.index(axis) for axis in axes)
 
 
+def in_space(values: np.ndarray, axes: tuple[int, ...]) -> np.ndarray:
+    """Points or vectors (..., len(axes)) along a model's world `axes` (world_indices) as (x, y, z) (..., 3),
+    0 on an axis the model lacks (the planar model's y)."""
+    values = np.asarray(values, dtype=float)
+    space = np.zeros((*values.shape[:-1], 3))
+    space[..., list(axes)] = values
+    return space
+
+
 class Wind(Protocol):
     """One realization of a wind model: the air's velocity at the base over time, and the force
     that velocity exerts on the base CoG, in the model's world axes (planar: x, z).

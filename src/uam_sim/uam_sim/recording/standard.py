@@ -35,7 +35,7 @@ import numpy as np
 from rosbags.typesys.store import Typestore
 
 from uam_sim import topics as contract
-from uam_sim.disturbances.base import world_indices
+from uam_sim.disturbances.base import in_space, world_indices
 from uam_sim.models.base import VIEWING, WORLD, FrameTrack, PlantModel, PlantState
 from uam_sim.models.registry import make_model
 from uam_sim.params import ParameterError, UamParams, quoted
@@ -97,11 +97,9 @@ class StandardMessages:
         self._before: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None   # base pose, actuation, wind
 
     def in_space(self, values: Vector) -> tuple[float, float, float]:
-        """A point or force in the model's world axes as (x, y, z), 0 on an axis the model lacks."""
-        space = [0.0, 0.0, 0.0]
-        for axis, value in zip(self.axes, values, strict=True):
-            space[axis] = float(value)
-        return space[0], space[1], space[2]
+        """A point or force in the model's world axes as (x, y, z), 0 on an axis the model lacks (in_space)."""
+        x, y, z = in_space(np.asarray(values, dtype=float), self.axes).tolist()
+        return x, y, z
 
     def serialize(self, message: Any, topic: contract.Topic) -> bytes:
         data = bytes(self.store.serialize_cdr(message, topic.msgtype))
