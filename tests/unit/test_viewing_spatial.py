@@ -163,13 +163,13 @@ def test_the_spatial_export_holds_the_run_in_3d(exported):
     np.testing.assert_array_equal([(p.x, p.y, p.z) for p in trace.points], state['ee_position'][::10])
 
 
-@pytest.mark.parametrize('view', ['xz', 'xy', 'yz'])
+@pytest.mark.parametrize('view', ['xz', 'xy', 'yz', '3d'])
 def test_a_spatial_animation_in_a_chosen_view(exported, tmp_path, view):
     image = pytest.importorskip('PIL.Image')
     out = animate(read_recording(exported[1]), tmp_path / 'run.gif', fps=4.0, view=view)
     with image.open(out) as gif:
         assert gif.n_frames == 3 and gif.size[0] > 200      # 0.5 s at 4 frames a second
-    with pytest.raises(ParameterError, match=r"--view: 'side' is not one of xz, xy, yz"):
+    with pytest.raises(ParameterError, match=r"--view: 'side' is not one of xz, xy, yz, 3d"):
         animate(read_recording(exported[1]), tmp_path / 'run.gif', view='side')
 
 

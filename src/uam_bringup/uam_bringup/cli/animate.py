@@ -14,8 +14,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--fps', type=float, default=20.0, help='frames per second (default 20)')
     parser.add_argument('--speed', type=float, default=1.0, help='simulated seconds per second (default 1)')
     parser.add_argument('--view', default='xz',
-                        help='the world plane drawn: xz the side view (default), xy the top view, yz the front '
-                             'view (a spatial run; the planar model has xz only)')
+                        help='the view drawn: xz the side view (default), xy the top view, yz the front view, 3d '
+                             'a 3D view (xy, yz and 3d: a spatial run; the planar model has xz only)')
 
 
 def command(args: argparse.Namespace) -> int:
