@@ -1,7 +1,7 @@
 """The test double of the plant-model interface (tests/doubles/point_mass.py) is a real model: its
 momentum is conserved when nothing acts, its energy changes by the work of its actuation and joint
-torques, and the registry finds it by its import path (the graph test runs it end to end:
-tests/graph/test_model_double.py)."""
+torques, the registry finds it by its import path, and its frames are its URDF and its kinematics
+(the graph test runs it end to end: tests/graph/test_model_double.py)."""
 
 from __future__ import annotations
 
@@ -77,3 +77,31 @@ def test_the_energy_changes_by_the_work_of_the_actuation_and_the_joint_torques()
     work = 0.5 * dt * (power(state) + power(new))
     assert abs(work) > 1e-4
     assert _energy(model, new) - _energy(model, state) == pytest.approx(work, rel=1e-6)
+
+
+def test_its_frames_are_its_urdf_and_its_kinematics():
+    """The viewing methods (uam_sim.models.base.VIEWING): /tf's tree is its URDF's, the end-effector frame
+    sits at its end-effector, joint_states names the URDF's movable joints."""
+    import xml.etree.ElementTree as ElementTree
+
+    from uam_sim.models.base import WORLD, world_placements
+    from uam_sim.params import WindParams
+    from uam_sim.recording.standard import check_drawn
+    params = UamParams(model=DOUBLE)
+    model = PointMassModel(params)
+    check_drawn(params)
+    rng = np.random.default_rng(5)
+    poses, qs = rng.uniform(-1.0, 1.0, (10, 2)), rng.uniform(-np.pi, np.pi, (10, model.n))
+    tracks = model.frames(poses, qs)
+    robot = ElementTree.fromstring(model.description(WindParams()))
+    assert {WORLD, *(t.child for t in tracks)} == {link.get('name') for link in robot.findall('link')}
+    assert list(model.joint_names()) == [j.get('name') for j in robot.findall('joint') if j.get('type') != 'fixed']
+    placed = world_placements(tracks)
+    for k in range(10):
+        ee = model.terms(poses[k], qs[k]).ee
+        np.testing.assert_allclose(placed['end_effector'][0][k], [ee[0], 0.0, ee[1]], rtol=0, atol=1e-12)
+    angle = qs.sum(axis=1)
+    np.testing.assert_allclose(placed['end_effector'][1][:, :, 0], np.column_stack([np.cos(angle), 0 * angle,
+                                                                                     np.sin(angle)]), atol=1e-12)
+    np.testing.assert_allclose(model.ee_orientation(poses, qs)[:, [1, 3]],
+                               np.column_stack([-np.sin(angle / 2), np.cos(angle / 2)]), atol=1e-15)
