@@ -57,44 +57,46 @@ def rotate(quaternion: np.ndarray, vector: np.ndarray) -> np.ndarray:
     return vector + w * t + np.cross(u, t)
 
 
-def _fixed(parent: str, child: str, xyz: Triple, rotation: np.ndarray, steps: int) -> FrameTrack:
-    return FrameTrack(parent, child, np.tile(np.asarray(xyz, dtype=float), (steps, 1)), np.tile(rotation, (steps, 1)))
+class VehicleFrames:
+    """The vehicle's URDF tree (the module docstring) with its fixed rotations computed once."""
 
+    def __init__(self, vehicle: SpatialParams) -> None:
+        arm = vehicle.arm
+        self.links = link_names(arm.n)
+        # (parent, child, translation (3,), rotation (4,)) of the fixed joints: the rotors, the mount.
+        self.fixed = [(BASE_LINK, f'rotor_{i + 1}', np.asarray(rotor.position, dtype=float),
+                       rpy_quaternion(axis_rpy(rotor.axis))) for i, rotor in enumerate(vehicle.rotors)]
+        self.fixed.append((BASE_LINK, MOUNT, np.asarray(arm.mount_xyz, dtype=float), rpy_quaternion(arm.mount_rpy)))
+        self.joints = [(joint.kind == PRISMATIC_KIND, np.asarray(joint.xyz, dtype=float), rpy_quaternion(joint.rpy),
+                        joint.axis) for joint in arm.joints]
+        self.ee = np.asarray(arm.ee, dtype=float)
 
-def frame_tracks(vehicle: SpatialParams, base_pose: np.ndarray, q: np.ndarray) -> list[FrameTrack]:
-    """Every transform of the vehicle's URDF tree (the module docstring) for base poses (N, 7) = (x, y, z, qw,
-    qx, qy, qz) [m] and joint positions q (N, n) [rad or m]: world -> base_link, the rotors, the mount, the arm
-    in order, the end-effector last."""
-    base_pose, q = np.asarray(base_pose, dtype=float), np.asarray(q, dtype=float)
-    steps = len(base_pose)
-    tracks = [FrameTrack(WORLD, BASE_LINK, base_pose[:, :3].copy(), base_pose[:, [4, 5, 6, 3]])]
-    for i, rotor in enumerate(vehicle.rotors):
-        tracks.append(_fixed(BASE_LINK, f'rotor_{i + 1}', rotor.position, rpy_quaternion(axis_rpy(rotor.axis)), steps))
-    arm = vehicle.arm
-    tracks.append(_fixed(BASE_LINK, MOUNT, arm.mount_xyz, rpy_quaternion(arm.mount_rpy), steps))
-    parent = MOUNT
-    for i, (joint, child) in enumerate(zip(arm.joints, link_names(arm.n), strict=True)):
-        placement = rpy_quaternion(joint.rpy)
-        origin = np.tile(np.asarray(joint.xyz, dtype=float), (steps, 1))
-        if joint.kind == PRISMATIC_KIND:
-            along = rotate(placement, np.asarray(joint.axis, dtype=float))
-            tracks.append(FrameTrack(parent, child, origin + q[:, i:i + 1] * along, np.tile(placement, (steps, 1))))
-        else:
-            tracks.append(FrameTrack(parent, child, origin, product(placement, axis_quaternion(joint.axis, q[:, i]))))
-        parent = child
-    tracks.append(_fixed(parent, END_EFFECTOR, arm.ee, np.array([0.0, 0.0, 0.0, 1.0]), steps))
-    return tracks
+    def _joint(self, i: int, angle: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Link i+1's frame in its parent's for the joint positions `angle` (N,): translation (N, 3) and
+        rotation (N, 4)."""
+        prismatic, xyz, placement, axis = self.joints[i]
+        steps = len(angle)
+        if prismatic:
+            along = rotate(placement, np.asarray(axis, dtype=float))
+            return xyz + angle[:, None] * along, np.tile(placement, (steps, 1))
+        return np.tile(xyz, (steps, 1)), product(placement, axis_quaternion(axis, angle))
 
+    def tracks(self, base_pose: np.ndarray, q: np.ndarray) -> list[FrameTrack]:
+        """Every transform for base poses (N, 7) = (x, y, z, qw, qx, qy, qz) [m] and joint positions q (N, n)
+        [rad or m]: world -> base_link, the rotors, the mount, the arm in order, the end-effector last."""
+        base_pose, q = np.asarray(base_pose, dtype=float), np.asarray(q, dtype=float)
+        steps = len(base_pose)
+        tracks = [FrameTrack(WORLD, BASE_LINK, base_pose[:, :3].copy(), base_pose[:, [4, 5, 6, 3]])]
+        tracks += [FrameTrack(parent, child, np.tile(xyz, (steps, 1)), np.tile(rotation, (steps, 1)))
+                   for parent, child, xyz, rotation in self.fixed]
+        parent = MOUNT
+        for i, child in enumerate(self.links):
+            tracks.append(FrameTrack(parent, child, *self._joint(i, q[:, i])))
+            parent = child
+        tracks.append(FrameTrack(parent, END_EFFECTOR, np.tile(self.ee, (steps, 1)),
+                                 np.tile([0.0, 0.0, 0.0, 1.0], (steps, 1))))
+        return tracks
 
-def arm_path(vehicle: SpatialParams) -> tuple[str, ...]:
-    """The frames from the base to the end-effector: base_link, arm_mount, link_1 .. link_n, end_effector."""
-    return (BASE_LINK, MOUNT, *link_names(vehicle.arm.n), END_EFFECTOR)
-
-
-def end_effector_orientation(vehicle: SpatialParams, base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """(N, 4): the end-effector frame's axes in world axes, (x, y, z, w), composed along arm_path."""
-    by_child = {track.child: track for track in frame_tracks(vehicle, base_pose, q)}
-    rotation = by_child[BASE_LINK].rotation
-    for name in arm_path(vehicle)[1:]:
-        rotation = product(rotation, by_child[name].rotation)
-    return rotation
+    def arm_path(self) -> tuple[str, ...]:
+        """The frames from the base to the end-effector: base_link, arm_mount, link_1 .. link_n, end_effector."""
+        return (BASE_LINK, MOUNT, *self.links, END_EFFECTOR)

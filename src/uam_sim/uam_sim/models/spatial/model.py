@@ -26,7 +26,7 @@ from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.spatial import compiled as _compiled, frames, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.spatial.chain import build
 from uam_sim.models.spatial.params import SpatialParams
-from uam_sim.models.spatial.rotations import quaternion_rpy
+from uam_sim.models.spatial.rotations import matrix_quaternion, quaternion_rpy
 from uam_sim.models.spatial.rotors import Allocation, allocate, applied_wrench, clipped
 from uam_sim.models.spatial.urdf import urdf
 from uam_sim.models.start import InitialCondition, InitialParams
@@ -59,6 +59,8 @@ class SpatialModel:
                                      'is not modelled yet; 0 (ideal) is the only value this model takes')
         self.n = self.vehicle.arm.n
         self.chain, self.rotors = build(self.vehicle)
+        self.urdf_frames = frames.VehicleFrames(self.vehicle)
+        self._positions = kernels.workspace(self.n)[:4]     # rot, inertia, vec, tmp of kernels.positions
         rotors = len(self.vehicle.rotors)
         actuation = WRENCH if self.vehicle.actuation == 'wrench' else tuple(f'f_{i + 1}' for i in range(rotors))
         self.dimensions = Dimensions(
@@ -183,9 +185,9 @@ class SpatialModel:
         return state.base_pose[:3]
 
     def frames(self, base_pose: np.ndarray, q: np.ndarray) -> list[FrameTrack]:
-        """Its URDF's transforms (frames.frame_tracks): world -> base_link by the pose, the rotors and the arm
+        """Its URDF's transforms (frames.VehicleFrames): world -> base_link by the pose, the rotors and the arm
         mount fixed, the arm's joints, the end-effector; base poses (N, 7), joint positions (N, n)."""
-        return frames.frame_tracks(self.vehicle, base_pose, q)
+        return self.urdf_frames.tracks(base_pose, q)
 
     def joint_names(self) -> tuple[str, ...]:
         """The arm's joints only: the URDF has no joint for the base (pinocchio's free flyer; /tf places it)."""
@@ -200,8 +202,16 @@ class SpatialModel:
         return np.zeros(0)
 
     def ee_orientation(self, base_pose: np.ndarray, q: np.ndarray) -> np.ndarray:
-        """The end-effector frame's axes in world axes (frames.end_effector_orientation)."""
-        return frames.end_effector_orientation(self.vehicle, base_pose, q)
+        """The end-effector frame's axes in world axes: the last link's rotation (kernels.positions; the
+        end-effector is fixed to it), as quaternions (x, y, z, w), for base poses (N, 7) and joint positions (N, n)."""
+        poses, joints = np.asarray(base_pose, dtype=np.float64), np.asarray(q, dtype=np.float64)
+        rot, inertia, vec, tmp = self._positions
+        out = np.empty((len(poses), 4))
+        for k, (pose, angles) in enumerate(zip(poses, joints, strict=True)):
+            kernels.positions(self.chain, np.ascontiguousarray(pose[:3]), np.ascontiguousarray(pose[3:7]),
+                              np.ascontiguousarray(angles), rot, inertia, vec, tmp)
+            out[k] = matrix_quaternion(rot[self.n])
+        return out
 
     def arm_frames(self) -> tuple[str, ...]:
-        return frames.arm_path(self.vehicle)
+        return self.urdf_frames.arm_path()

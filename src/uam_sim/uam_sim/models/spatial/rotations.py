@@ -34,3 +34,24 @@ def quaternion_rpy(quaternions: np.ndarray) -> np.ndarray:
     pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
     yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
     return np.stack([roll, pitch, yaw], axis=-1)
+
+
+def matrix_quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
+    """The unit quaternion (x, y, z, w) (ROS's order), w >= 0, of a rotation matrix (Shepperd's method: from
+    its largest diagonal term, exact to rounding for any rotation)."""
+    (a, b, c), (d, e, f), (g, h, i) = rotation.tolist()
+    trace = a + e + i
+    if trace >= max(a, e, i):
+        w = 0.5 * math.sqrt(1.0 + trace)
+        x, y, z = (h - f) / (4.0 * w), (c - g) / (4.0 * w), (d - b) / (4.0 * w)
+    elif a >= e and a >= i:
+        x = 0.5 * math.sqrt(1.0 + a - e - i)
+        w, y, z = (h - f) / (4.0 * x), (b + d) / (4.0 * x), (c + g) / (4.0 * x)
+    elif e >= i:
+        y = 0.5 * math.sqrt(1.0 - a + e - i)
+        w, x, z = (c - g) / (4.0 * y), (b + d) / (4.0 * y), (f + h) / (4.0 * y)
+    else:
+        z = 0.5 * math.sqrt(1.0 - a - e + i)
+        w, x, y = (d - b) / (4.0 * z), (c + g) / (4.0 * z), (f + h) / (4.0 * z)
+    sign = -1.0 if w < 0.0 else 1.0
+    return sign * x, sign * y, sign * z, sign * w
