@@ -36,7 +36,7 @@ from numba.extending import overload
 from uam_sim.control.base import BaseCommand
 from uam_sim.control.pid_hover import PidGains
 from uam_sim.models import compiled
-from uam_sim.models.base import Dimensions, FrameTrack, Observation, PlantInputs, PlantState
+from uam_sim.models.base import WORLD, Dimensions, FrameTrack, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.planar.frames import plane_quaternion
 from uam_sim.models.start import InitialCondition, InitialParams
@@ -218,7 +218,7 @@ class PointMassModel:
 
         def at(x, z):
             return np.column_stack([np.broadcast_to(x, (steps,)), zero, np.broadcast_to(z, (steps,))])
-        tracks = [FrameTrack('world', 'base_x_link', at(base_pose[:, 0], 0.0), none),
+        tracks = [FrameTrack(WORLD, 'base_x_link', at(base_pose[:, 0], 0.0), none),
                   FrameTrack('base_x_link', 'base_z_link', at(0.0, base_pose[:, 1]), none)]
         parent, origin = 'base_z_link', self.params.uav.joint_offset
         for i in range(n):
