@@ -141,17 +141,18 @@ def test_the_export_holds_the_run_and_its_standard_topics(exported):
     assert tf.transforms[0].header.stamp.nanosec == 30_000_000
 
 
-# The sha256 of every exported message (topic, stamp, CDR, in the bag's order) of the `exported` run, as
-# uam export wrote it before the standard topics asked the plant model (PlantModel.frames and the rest):
-# the planar bags keep their bytes.
-PLANAR_EXPORT_SHA256 = 'cad1af149e15da88c62a92e2441eba336590105be9bada6506fdd737c6e79c4a'
+# The sha256 of every exported message (topic, stamp, CDR, in the bag's order) of the `exported` run but its
+# run info (which grows as the scenario gains keys), as uam export wrote it before the standard topics
+# asked the plant model (PlantModel.frames and the rest): the planar bags keep their bytes.
+PLANAR_EXPORT_SHA256 = '546b4128593664933a1b51241be7a51757f31884305966ff233c0d4e23cd6842'
 
 
 def test_the_planar_export_keeps_its_bytes(exported):
     digest = hashlib.sha256()
     with Reader(exported[2]) as reader:
         for connection, stamp, data in reader.messages():
-            digest.update(f'{connection.topic} {stamp} '.encode() + bytes(data))
+            if connection.topic != contract.RUN_INFO.bag_name:
+                digest.update(f'{connection.topic} {stamp} '.encode() + bytes(data))
     assert digest.hexdigest() == PLANAR_EXPORT_SHA256
 
 
