@@ -27,7 +27,10 @@ def test_uam_lists_and_finds_the_installed_scenarios_from_another_directory(tmp_
     installed = Path(get_package_share_directory('uam_bringup')) / 'config' / 'scenarios'
     listed = uam_elsewhere(tmp_path, 'run', '--list')
     assert listed.returncode == 0, listed.stderr
-    assert [line.split()[0] for line in listed.stdout.splitlines()] == sorted(PAPER_SCENARIOS)
+    # every scenario file of the checkout, installed: the paper's and the rest
+    assert [line.split()[0] for line in listed.stdout.splitlines()] == sorted(
+        path.stem for path in (ROOT / 'config' / 'scenarios').glob('*.yaml'))
+    assert set(PAPER_SCENARIOS) <= {line.split()[0] for line in listed.stdout.splitlines()}
     unknown = uam_elsewhere(tmp_path, 'run', 'nope')
     assert unknown.returncode == 2 and f"no scenario 'nope' in {installed}; known: fig07_vel_open" in unknown.stderr
     # A scenario by name (the URDF of its plant needs no ROS graph), and by a file's path.
