@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from foxglove.websocket import StatusLevel
 from rosbags.rosbag2 import Reader
 from rosbags.typesys import Stores, get_typestore
 
@@ -40,7 +41,7 @@ from uam_sim.models.planar.urdf import WORLD, joint_names, link_names, urdf
 from uam_sim.params import ParameterError
 from uam_sim.recording import live
 from uam_sim.recording.bag import message_dir, project_typestore
-from uam_sim.recording.live import impulse_request
+from uam_sim.recording.live import _Listener, impulse_request
 from uam_sim.recording.standard import StandardMessages
 
 from model_states import params_for, random_state
@@ -293,3 +294,24 @@ def test_a_live_run_prints_the_viewer_address_on_stderr(capsys, tmp_path, monkey
         main(['run', 'fig12_acc', '--live', str(port), '--out', str(tmp_path / 'bag')])
     lines = [line for line in capsys.readouterr().err.splitlines() if live.address(port) in line]
     assert len(lines) == 1 and lines[0].startswith('uam run: live view for Foxglove on ws://127.0.0.1:')
+
+
+def test_a_refused_request_is_told_to_the_foxglove_clients():
+    """Before: a malformed request was refused in the recorder's log only; now every client gets an
+    error status naming the field (Foxglove shows it in its Problems panel)."""
+    statuses, taken = [], []
+
+    class Server:
+        def publish_status(self, message, level, id=None):
+            statuses.append((message, level, id))
+
+    view = types.SimpleNamespace(server=Server(), on_impulse=taken.append)
+    listener = _Listener(view)
+    client, channel = types.SimpleNamespace(id=7), types.SimpleNamespace(id=1, topic=contract.IMPULSE.bag_name)
+    listener.on_client_advertise(client, channel)
+    listener.on_message_data(client, 1, b'{"peak": true}')
+    assert not taken and len(statuses) == 1
+    message, level, _ = statuses[0]
+    assert message.startswith('/uam/impulse refused: impulse.peak: expected a number') and level == StatusLevel.Error
+    listener.on_message_data(client, 1, b'{"start": 1.0, "peak": 12}')
+    assert taken == [{'start': 1.0, 'peak': 12.0}] and len(statuses) == 1

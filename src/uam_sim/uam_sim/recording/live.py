@@ -26,6 +26,7 @@ import numpy as np
 from foxglove import Capability, Channel, Schema
 from foxglove.channels import FrameTransformsChannel
 from foxglove.messages import FrameTransform, FrameTransforms, Quaternion, Timestamp, Vector3
+from foxglove.websocket import StatusLevel
 from rosbags.typesys.store import Typestore
 
 from uam_sim import topics as contract
@@ -38,6 +39,7 @@ HOST = '127.0.0.1'        # this host only, as the graph's DDS traffic
 FORWARDED = (contract.STATE, contract.EE_REFERENCE, contract.CLIK_STATUS, contract.THRUST, contract.DISTURBANCE)
 IMPULSE_FIELDS = contract.IMPULSE_APPLIED.fields   # what a client's request may hold
 MARKER_EVERY = 10         # shown states between two updates of the path and trace
+REFUSED_STATUS = 'uam-impulse-refused'   # the id of the status a refused request gets (a new one replaces it)
 # Every topic the server offers (SERVED) and takes from clients (TAKEN): what a layout may name.
 SERVED = (*FORWARDED, *contract.EE_TRACKING, contract.TF, contract.MARKERS, contract.ROBOT_DESCRIPTION)
 TAKEN = (contract.IMPULSE,)
@@ -103,6 +105,9 @@ class _Listener(foxglove.ServerListener):
         except ParameterError as error:
             logging.getLogger(__name__).warning('impulse request from Foxglove refused: %s', error)
             print(f'recorder: impulse request from Foxglove refused: {error}', file=sys.stderr, flush=True)
+            # and to the clients, whose Problems panel shows it: the request was theirs
+            self.view.server.publish_status(f'{contract.IMPULSE.bag_name} refused: {error}', StatusLevel.Error,
+                                            REFUSED_STATUS)
             return
         self.view.on_impulse(fields)
 
