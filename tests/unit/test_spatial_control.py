@@ -117,11 +117,22 @@ def test_the_spatial_hover_scenario_tracks_in_space():
 
 
 def test_the_paper_circle_in_space_meets_its_claims():
-    """spatial_fig08_vel and spatial_fig12_acc, whole runs with every disturbance: each claim judged as
-    `uam reproduce` judges the paper's (the acceleration level smoother than the velocity level)."""
+    """spatial_fig08_vel, spatial_fig12_acc and spatial_fig13_acc_3dof (the redundant arm tracking its
+    plane, clik.task_axes), whole runs with every disturbance: each claim judged as `uam reproduce`
+    judges the paper's (the acceleration level smoother than the velocity level)."""
     scores = {name: score_recording(run_scenario(load_scenario(scenario_dir() / f'{name}.yaml')).recording())
-              for name in ('spatial_fig08_vel', 'spatial_fig12_acc')}
+              for name in ('spatial_fig08_vel', 'spatial_fig12_acc', 'spatial_fig13_acc_3dof')}
     for name, score in scores.items():
         claim = load_scenario(scenario_dir() / f'{name}.yaml').claim
         verdict, evidence = judge(claim, score, scores)
         assert verdict == 'reproduced', (name, evidence)
+
+
+def test_task_axes_name_the_model_s_axes():
+    from uam_clik.params import ClikParams
+    assert ClikParams(task_axes=('x', 'z')).task_rows(('x', 'y', 'z')).tolist() == [0, 2]
+    assert ClikParams().task_rows(('x', 'z')).tolist() == [0, 1]
+    with pytest.raises(ParameterError, match=r"clik.task_axes: \['y'\] not among the model's axes x, z"):
+        ClikParams(task_axes=('y',)).task_rows(('x', 'z'))
+    with pytest.raises(ParameterError, match='clik.task_axes: each axis once'):
+        ClikParams(task_axes=('x', 'x'))

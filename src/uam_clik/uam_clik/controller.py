@@ -78,7 +78,10 @@ class ClikController(abc.ABC):
         self.memory = tuple(Memory(np.zeros(momentum), np.zeros(momentum), np.zeros(twist), False))
         self._gains = tuple(Gains(params.kp, params.kd, params.momentum_gain, arm_threshold(params, model),
                                   params.damping, params.null_space_gain))
-        self._options = tuple(Options(params.base_velocity == 'momentum', NULL_SPACE.index(params.null_space)))
+        rows = params.task_rows(believed.dimensions.task)
+        self._options = tuple(Options(params.base_velocity == 'momentum', NULL_SPACE.index(params.null_space), rows))
+        # The reference's rows the CLIK tracks (clik.task_axes); None: all of them, as they come.
+        self._rows = rows if len(rows) < len(believed.dimensions.task) else None
         limited = params.respect_limits and model.joint_limits.any
         self._limits = servo.limits_array(model.joint_limits, len(self.q)) if limited else None
         self._unlimited = np.zeros(len(self.q), np.uint8)
@@ -92,6 +95,11 @@ class ClikController(abc.ABC):
     def h(self, value: np.ndarray) -> None:
         self.memory = tuple(Memory._make(self.memory)._replace(h=_floats(value)))
 
+    def _tracked(self, reference: Reference) -> tuple[np.ndarray, ...]:
+        """The reference's arrays as float64, the tracked rows only."""
+        arrays = tuple(map(_floats, reference))
+        return arrays if self._rows is None else tuple(np.ascontiguousarray(a[self._rows]) for a in arrays)
+
     def step(self, measured: BaseState, actuation: np.ndarray, reference: Reference) -> ClikOutput:
         """The joint command of this step from the measured base state, the step's base command
         (the model's actuation: the planar U1, U2) and the desired end-effector position, velocity
@@ -99,7 +107,7 @@ class ClikController(abc.ABC):
         # Plain tuples of float64 arrays and floats, whatever the caller's: one compiled signature.
         out = Step._make(self.kernel(
             self._model, self._gravity, tuple(map(_floats, measured)), _floats(actuation),
-            tuple(map(_floats, reference)), self.q, self.dq, self.memory, self._gains, self._options, self.dt))
+            self._tracked(reference), self.q, self.dq, self.memory, self._gains, self._options, self.dt))
         q, dq, ddq = out.q, out.dq, out.ddq
         saturation = self._unlimited
         if self._limits is not None:

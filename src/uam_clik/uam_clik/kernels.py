@@ -24,6 +24,7 @@ import numpy as np
 from uam_clik.trajectory import Reference
 from uam_sim.compiled_tuples import plain
 from uam_sim.models import compiled as model_terms, registry  # noqa: F401 (registry: every model's implementations)
+from uam_sim.models.compiled import ModelTerms
 from uam_sim.sensors.noise import BaseState
 
 jit = numba.njit(cache=True)
@@ -49,6 +50,8 @@ class Options(NamedTuple):
 
     base_velocity_from_momentum: bool   # acceleration level: Eq 26 instead of the measurement
     null_space: int                     # the secondary task's code (NULL_SPACE)
+    task_rows: np.ndarray               # (t,) int64: the model's task rows tracked (ClikParams.task_rows);
+                                        # the reference arrives with these rows only
 
 
 class Memory(NamedTuple):
@@ -174,12 +177,12 @@ def _pinv(a, damped, damping):
 
 
 @jit
-def _arm_manipulability(model, pose, q):
-    return _manipulability(_gram(model_terms.terms(model, pose, q).jm))
+def _arm_manipulability(model, pose, q, rows):
+    return _manipulability(_gram(_tracked(model_terms.terms(model, pose, q), rows).jm))
 
 
 @jit
-def preferred_rate(model, pose, q, task, gain):
+def preferred_rate(model, pose, q, task, gain, rows):
     """The secondary task's joint rate q_dot_0 = gain * (+grad w_arm | -grad 1/2 d^2) [rad/s], the
     gradient by central differences (1e-6 rad): toward postures away from a singularity, or with
     the arm's CoG under the base (d its horizontal offset from the base CoG, the lever of the arm's
@@ -192,7 +195,7 @@ def preferred_rate(model, pose, q, task, gain):
         up[j] += step
         down[j] -= step
         if task == MANIPULABILITY:
-            rise = _arm_manipulability(model, pose, up) - _arm_manipulability(model, pose, down)
+            rise = _arm_manipulability(model, pose, up, rows) - _arm_manipulability(model, pose, down, rows)
         else:
             rise = (model_terms.arm_offset_cost(model, pose, model_terms.terms(model, pose, down).cogs)
                     - model_terms.arm_offset_cost(model, pose, model_terms.terms(model, pose, up).cogs))
@@ -213,11 +216,20 @@ def _result(q, dq, ddq, error, w, w_arm, singular, h, wrench, twist):
 
 
 @jit
-def _terms_and_momentum(model, measured, q, dq, memory, gain, dt):
-    """Eq 14 with the previous step's known wrench and twist, the model terms at q, and the
-    optional pull of h toward Eq 6 with the measured base twist: (h, terms)."""
+def _tracked(terms, rows):
+    """The terms with the end-effector rows the CLIK tracks (the momentum rows and the CoGs whole)."""
+    if rows.shape[0] == terms.ee.shape[0]:
+        return terms
+    return ModelTerms(terms.ee[rows], np.ascontiguousarray(terms.jb[rows]), np.ascontiguousarray(terms.jm[rows]),
+                      terms.hb, terms.hbm, terms.cogs)
+
+
+@jit
+def _terms_and_momentum(model, measured, q, dq, memory, gain, dt, rows):
+    """Eq 14 with the previous step's known wrench and twist, the model terms at q (the tracked task
+    rows), and the optional pull of h toward Eq 6 with the measured base twist: (h, terms)."""
     h = advance_momentum(model, memory, dt) if memory.valid else memory.h
-    terms = model_terms.terms(model, measured.base_pose, q)
+    terms = _tracked(model_terms.terms(model, measured.base_pose, q), rows)
     if gain > 0.0:
         xi_dot = np.concatenate((measured.base_twist, dq))
         h = correct_momentum(h, np.hstack((terms.hb, terms.hbm)) @ xi_dot, gain, dt)
@@ -232,7 +244,7 @@ def velocity_step(model, gravity, measured, actuation, reference, q, dq, memory,
     measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
     n = q.shape[0]
     pose, twist = measured.base_pose, measured.base_twist
-    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
+    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt, options.task_rows)
     columns = np.empty((t.hb.shape[0], n + 1))
     columns[:, :n] = t.hbm
     columns[:, n] = h
@@ -246,7 +258,8 @@ def velocity_step(model, gravity, measured, actuation, reference, q, dq, memory,
         # The secondary task in the null space of J_gen, which leaves the end-effector's motion as it
         # is: q_dot += N q_dot_0, N = I - J_gen^+ J_gen (docs/controllers.md, "Null-space task").
         projector = np.eye(n) - _pinv(j_gen, singular, gains.damping) @ j_gen
-        dq_new = dq_new + projector @ preferred_rate(model, pose, q, options.null_space, gains.null_space_gain)
+        dq_new = dq_new + projector @ preferred_rate(model, pose, q, options.null_space, gains.null_space_gain,
+                                                     options.task_rows)
     ddq = (dq_new - dq) / dt
     wrench = model_terms.known_wrench(gravity, pose, t.cogs, actuation)
     q_new = q + 0.5 * dt * (dq + dq_new)
@@ -262,7 +275,7 @@ def acceleration_step(model, gravity, measured, actuation, reference, q, dq, mem
     measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
     n = q.shape[0]
     pose = measured.base_pose
-    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
+    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt, options.task_rows)
     if options.base_velocity_from_momentum:
         twist = _solve(t.hb, h - t.hbm @ dq)
     else:
@@ -271,6 +284,8 @@ def acceleration_step(model, gravity, measured, actuation, reference, q, dq, mem
     wrench = model_terms.known_wrench(gravity, pose, t.cogs, actuation)
     h_dot = model_terms.momentum_rate(model, wrench, twist, p)
     ee_acc0, h_dot0 = model_terms.zero_acceleration_terms(model, pose, twist, q, dq)
+    if options.task_rows.shape[0] != ee_acc0.shape[0]:
+        ee_acc0 = ee_acc0[options.task_rows]
     error = reference.position - t.ee
     error_rate = reference.velocity - t.jb @ twist - t.jm @ dq
     z2 = reference.acceleration - ee_acc0 + gains.kp * error + gains.kd * error_rate
@@ -297,7 +312,8 @@ def acceleration_step(model, gravity, measured, actuation, reference, q, dq, mem
         # equations both kept): the joint rate pulled toward q_dot_0 at the rate K_D.
         projector = np.eye(b + n) - _pinv(stacked, singular, gains.damping) @ stacked
         preferred = np.zeros(b + n)
-        preferred[b:] = gains.kd * (preferred_rate(model, pose, q, options.null_space, gains.null_space_gain) - dq)
+        preferred[b:] = gains.kd * (preferred_rate(model, pose, q, options.null_space, gains.null_space_gain,
+                                                   options.task_rows) - dq)
         solution = solution + projector @ preferred
     ddq = solution[b:].copy()
     q_new = q + dt * dq + 0.5 * dt ** 2 * ddq
@@ -310,7 +326,7 @@ def fixed_base_step(model, gravity, measured, actuation, reference, q, dq, memor
     J the arm's own Jacobian. It sees where the base is (x_e from the measured pose) but not that it
     moves, nor that the arm moves it: no J_b, no H_b, no momentum. Integrated as the velocity level."""
     measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
-    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
+    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt, options.task_rows)
     error = reference.position - t.ee
     w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
     dq_new, w = robust_solve(t.jm, reference.velocity + gains.kp * error, singular, gains.damping)
@@ -325,7 +341,7 @@ def frozen_step(model, gravity, measured, actuation, reference, q, dq, memory, g
     """Baseline, not in the paper: the arm held at its start posture (q_dot = 0); only the hover
     controller acts. The error and the arm's manipulability are reported as for the others."""
     measured, reference, memory, gains, options = _named(measured, reference, memory, gains, options)
-    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt)
+    h, t = _terms_and_momentum(model, measured, q, dq, memory, gains.momentum_gain, dt, options.task_rows)
     error = reference.position - t.ee
     w_arm, singular = arm_singular(t.jm, gains.singular_threshold)
     wrench = model_terms.known_wrench(gravity, measured.base_pose, t.cogs, actuation)

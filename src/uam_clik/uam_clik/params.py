@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import dataclasses
 
+import numpy as np
+
 from uam_clik.kernels import NULL_SPACE
-from uam_sim.params import ParameterError, check_number
+from uam_sim.params import ParameterError, check_number, quoted
 
 # The values of clik.algorithm: each names a controller of the registry (uam_clik.algorithms.CONTROLLERS,
 # which a test holds to these), so that the parameters need not import the controllers that take them.
@@ -37,6 +39,8 @@ class ClikParams:
     null_space_gain: float = 100.0       # k of the task's joint rate q_dot_0 = k grad [rad/s per m^2/rad]
     respect_limits: bool = True          # keep the commands inside plant.joint_limits (position, velocity,
                                          # acceleration; uam_sim.models.servo); false leaves it to the servo
+    task_axes: tuple[str, ...] = ()      # the end-effector coordinates it tracks, of the model's world
+                                         # axes (e.g. x, z for a planar arm in space); empty: all of them
 
     def __post_init__(self) -> None:
         _one_of('clik.algorithm', self.algorithm, ALGORITHMS)
@@ -54,3 +58,18 @@ class ClikParams:
         check_number('clik.null_space_gain', self.null_space_gain, 0.0, 1e4)
         if not isinstance(self.respect_limits, bool):
             raise ParameterError(f'clik.respect_limits: expected true or false, got {self.respect_limits!r}')
+        axes = self.task_axes
+        if isinstance(axes, str) or not isinstance(axes, (list, tuple)) or not all(isinstance(a, str) for a in axes):
+            raise ParameterError(f'clik.task_axes: expected a list of axis names, got {quoted(axes)}')
+        if len(set(axes)) != len(axes):
+            raise ParameterError(f'clik.task_axes: each axis once, got {quoted(list(axes))}')
+        object.__setattr__(self, 'task_axes', tuple(axes))
+
+    def task_rows(self, world: tuple[str, ...]) -> np.ndarray:
+        """The rows of the model's task (its world axes `world`) the CLIK tracks, in the world's order; a
+        ParameterError naming clik.task_axes for an axis the model does not have."""
+        unknown = [axis for axis in self.task_axes if axis not in world]
+        if unknown:
+            raise ParameterError(f"clik.task_axes: {quoted(unknown)} not among the model's axes {', '.join(world)}")
+        return np.array([i for i, axis in enumerate(world) if not self.task_axes or axis in self.task_axes],
+                        dtype=np.int64)

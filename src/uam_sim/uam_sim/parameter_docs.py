@@ -92,6 +92,7 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'clik.null_space': ('name', 'the secondary task of a redundant arm, a name of uam_clik.kernels.NULL_SPACE'),
     'clik.null_space_gain': ('rad/s per m^2/rad', 'k of the secondary task q_dot_0 = k grad'),
     'clik.respect_limits': ('true/false', 'whether the commands are kept inside plant.joint_limits'),
+    'clik.task_axes': ('names', "the end-effector coordinates tracked, of the model's world axes (empty: all)"),
     # trajectory: uam_clik.trajectory.TrajectoryParams (docs/controllers.md)
     'trajectory.shape': ('name', 'the path, a name of uam_clik.trajectory.SHAPES'),
     'trajectory.t_path': ('s', 'the time the path takes'),

@@ -385,7 +385,8 @@ def _flattened(values: tuple[Any, ...]) -> list[Any]:
 
 def flat_parameters(instance: Any, prefix: str) -> dict[str, Any]:
     """{'prefix.field.leaf': value} for every leaf of the dataclass `instance`: the ROS 2
-    parameters of a section (tuples as lists of floats, the type a parameter file declares)."""
+    parameters of a section (tuples as lists of floats, the type a parameter file declares; a tuple of
+    str as a list of str)."""
     values: dict[str, Any] = {}
     sections = nested_sections(type(instance))
     hints = typing.get_type_hints(type(instance))
@@ -393,6 +394,8 @@ def flat_parameters(instance: Any, prefix: str) -> dict[str, Any]:
         name, value = f'{prefix}.{field.name}', getattr(instance, field.name)
         if field.name in sections:
             values.update(flat_parameters(value, name))
+        elif hints[field.name] == tuple[str, ...]:
+            values[name] = list(value)
         elif isinstance(value, tuple):
             values[name] = [float(v) for v in _flattened(value)]
         elif hints[field.name] is float and not isinstance(value, bool):

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import array
 import math
+import typing
 from typing import Any, TypeVar
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
@@ -69,15 +70,25 @@ def declare(node: Node, name: str, default: Any, unit: str, meaning: str,
 
 def declare_section(node: Node, cls: type, prefix: str) -> None:
     """Declare every field of `cls` under `prefix`, described by uam_sim.parameter_docs and ranged
-    by the dataclass's checks. Tuple fields are double arrays; an empty default is declared by type alone."""
+    by the dataclass's checks. Tuple fields are double arrays, string arrays where the field is a tuple of
+    str; an empty default is declared by type alone."""
     for name, default in flat_parameters(cls(), prefix).items():
         unit, meaning = SECTION_DOCS[name]
-        allowed = allowed_range(cls, prefix, name, default)
+        text = _of_text(cls, name[len(prefix) + 1:])
+        allowed = None if text else allowed_range(cls, prefix, name, default)
         if default == []:
-            declare_array(node, name, Parameter.Type.DOUBLE_ARRAY, meaning, unit, allowed)
+            declare_array(node, name, Parameter.Type.STRING_ARRAY if text else Parameter.Type.DOUBLE_ARRAY, meaning,
+                          unit, allowed)
             continue
         kind = ParameterType.PARAMETER_DOUBLE_ARRAY if isinstance(default, list) else _TYPES[type(default)]
         node.declare_parameter(name, default, descriptor(meaning, unit, kind, allowed))
+
+
+def _of_text(cls: type, path: str) -> bool:
+    """Whether the field at the dotted `path` of the dataclass `cls` is a tuple of str."""
+    head, _, rest = path.partition('.')
+    hint = typing.get_type_hints(cls)[head]
+    return _of_text(hint, rest) if rest else hint == tuple[str, ...]
 
 
 def read_section(node: Node, cls: type[T], prefix: str) -> T:
