@@ -92,6 +92,13 @@ class ClikController(abc.ABC):
     def h(self, value: np.ndarray) -> None:
         self.memory = tuple(Memory._make(self.memory)._replace(h=_floats(value)))
 
+    def compiled_arguments(self) -> tuple[Any, Any, tuple[Any, ...], tuple[Any, ...], np.ndarray | None]:
+        """What its kernel takes besides a step's signals, as `step` hands it over: (the believed model's
+        chain, the gravity model's chain, Gains and Options as plain tuples, the joint limits it keeps its
+        commands in (servo.limits_array) or None); a compiled loop (uam_bringup.batch) calls the kernel
+        with them and `memory`."""
+        return self._model, self._gravity, self._gains, self._options, self._limits
+
     def step(self, measured: BaseState, actuation: np.ndarray, reference: Reference) -> ClikOutput:
         """The joint command of this step from the measured base state, the step's base command
         (the model's actuation: the planar U1, U2) and the desired end-effector position, velocity
@@ -107,7 +114,7 @@ class ClikController(abc.ABC):
             if saturation.any():
                 # The joints then move as the servo will move them, so q stays the plant's.
                 ddq = limited
-                q, dq = self.q + self.dt * self.dq + 0.5 * self.dt ** 2 * ddq, self.dq + self.dt * ddq
+                q, dq = servo.held_motion(self.q, self.dq, ddq, self.dt)
         self.q, self.dq, self.memory = q, dq, out.memory
         return ClikOutput(q, dq, ddq, out.error, out.error_norm, float(out.manipulability),
                           float(out.arm_manipulability), bool(out.singular), saturation)

@@ -23,6 +23,7 @@ from uam_bringup.analysis.metrics import (
 )
 from uam_bringup.record import Recording
 from uam_sim.models.servo import LIMIT_BITS, saturation_steps
+from uam_sim.termination import RunEnd
 from uam_sim.topics import CLIK_STATUS, STATE, THRUST
 
 SCHEMA_VERSION = 3
@@ -151,15 +152,21 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
                                                                        else '')
     elif recording.partial:
         status, verdict = 'partial', f'partial: {recording.partial}'
-    elif end is not None and end.status.failed:
-        status, verdict = 'failed', f'failed: {end.line()}'
-    elif events:
-        status, verdict = 'failed', f'failed: arm singular from t = {events[0]["time"]:.3f} s'
-    elif not np.all(np.isfinite(state['base_pose'])):
-        status, verdict = 'failed', 'failed: the state became non-finite'
     else:
-        status, verdict = 'completed', 'completed'
+        status, verdict = run_status(end, events, bool(np.all(np.isfinite(state['base_pose']))))
     return Score(str(recording.path), scenario.name if scenario else recording.path.name,
                  scenario.clik.algorithm if scenario else 'unknown', scenario.seed if scenario else None,
                  status, verdict, float(t[-1]), t_path, threshold, band, phases, impulses,
                  base_excursion(topics, model), effort, events, limits, units)
+
+
+def run_status(end: RunEnd | None, events: list[dict[str, Any]], finite: bool) -> tuple[str, str]:
+    """(status, verdict) of a whole record that ended with `end`, its singular stretches `events`
+    (singular_events), its base pose finite throughout or not (`finite`)."""
+    if end is not None and end.status.failed:
+        return 'failed', f'failed: {end.line()}'
+    if events:
+        return 'failed', f'failed: arm singular from t = {events[0]["time"]:.3f} s'
+    if not finite:
+        return 'failed', 'failed: the state became non-finite'
+    return 'completed', 'completed'

@@ -140,6 +140,12 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
             on_step(simulation.step)
     end = simulation.end
     recorder.add(contract.RUN_END, end.step, end)
+    return RunRecord(scenario, initial, recorder.arrays(), verdict_of(scenario, first_singular, singular_steps, end))
+
+
+def verdict_of(scenario: Scenario, first_singular: float | None, singular_steps: int, end: RunEnd) -> Verdict:
+    """The verdict on a run of `scenario` that ended with `end`, its arm first singular at `first_singular`
+    [s] (None: never) for `singular_steps` steps in all (the per-node runner's and the batched engine's)."""
     reasons = []
     if first_singular is not None:
         threshold = arm_threshold(scenario.clik, scenario.plant)
@@ -147,5 +153,4 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
                        f'manipulability below {threshold:.3g} m^2; damped least squares used)')
     if end.status.failed:
         reasons.append(f'{end.reason} at t = {end.time:.3f} s')
-    verdict = Verdict(not reasons, '; '.join(reasons) or 'completed', first_singular, singular_steps, end)
-    return RunRecord(scenario, initial, recorder.arrays(), verdict)
+    return Verdict(not reasons, '; '.join(reasons) or 'completed', first_singular, singular_steps, end)

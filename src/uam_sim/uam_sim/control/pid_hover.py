@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 
+import numba
 import numpy as np
 
 from uam_sim.control.base import BaseCommand
@@ -92,15 +93,41 @@ class PidHover:
 
     def update(self, base_pose: Vector, base_twist: Vector, dt: float) -> BaseCommand:
         """(U1 [N], U2 [N m]) for the base pose (x, z, pitch) and twist (vx, vz, pitch_rate)."""
-        g = self.gains
-        ez = float(base_pose[1]) - self.z_ref
-        ep = float(base_pose[2]) - self.pitch_ref
-        if g.control_x:
-            tilt = g.kp_x * (float(base_pose[0]) - self.x_ref) + g.kd_x * float(base_twist[0])
-            ep -= min(max(tilt, -g.max_tilt), g.max_tilt)
-        self.integral_z += ez * dt
-        self.integral_pitch += ep * dt
-        vz, pitch_rate = float(base_twist[1]), float(base_twist[2])
-        u1 = self.u1_feedforward - g.kp_z * ez - g.kd_z * vz - g.ki_z * self.integral_z
-        u2 = self.u2_feedforward - g.kp_pitch * ep - g.kd_pitch * pitch_rate - g.ki_pitch * self.integral_pitch
+        u1, u2, self.integral_z, self.integral_pitch = pid_command(
+            self.constants(), self.integral_z, self.integral_pitch, float(base_pose[0]), float(base_pose[1]),
+            float(base_pose[2]), float(base_twist[0]), float(base_twist[1]), float(base_twist[2]), dt)
         return BaseCommand(np.array([u1, u2]))
+
+    def constants(self) -> tuple[float, ...]:
+        """What `pid_command` takes of this controller, in PID_CONSTANTS' order."""
+        g = self.gains
+        return tuple(float(value) for value in (
+            g.kp_z, g.kd_z, g.ki_z, g.kp_pitch, g.kd_pitch, g.ki_pitch, g.control_x, g.kp_x, g.kd_x, g.max_tilt,
+            self.u1_feedforward, self.u2_feedforward, self.z_ref, self.pitch_ref, self.x_ref))
+
+
+# The constants of `pid_command`, by name (PidHover.constants gives them in this order).
+PID_CONSTANTS = ('kp_z', 'kd_z', 'ki_z', 'kp_pitch', 'kd_pitch', 'ki_pitch', 'control_x', 'kp_x', 'kd_x', 'max_tilt',
+                 'u1_feedforward', 'u2_feedforward', 'z_ref', 'pitch_ref', 'x_ref')
+
+
+@numba.njit(cache=True)
+def pid_command(constants, integral_z, integral_pitch, x, z, pitch, vx, vz, pitch_rate, dt):
+    """Eq 2 (and the base position loop when control_x): (U1 [N], U2 [N m], the z integral [m s], the pitch
+    integral [rad s]) after one step of dt [s] from the integrals before it, for the true base pose (x, z, pitch)
+    and its rates; `constants` in PID_CONSTANTS' order. Compiled, so that the per-node PID and the batched
+    engine (uam_bringup.batch) run the same arithmetic; clipping as Python's min(max(tilt, -m), m) does."""
+    (kp_z, kd_z, ki_z, kp_pitch, kd_pitch, ki_pitch, control_x, kp_x, kd_x, max_tilt, u1_feedforward,
+     u2_feedforward, z_ref, pitch_ref, x_ref) = constants
+    ez = z - z_ref
+    ep = pitch - pitch_ref
+    if control_x != 0.0:
+        tilt = kp_x * (x - x_ref) + kd_x * vx
+        low = -max_tilt
+        clipped = low if low > tilt else tilt        # max(tilt, -max_tilt), NaN kept as Python keeps it
+        ep -= max_tilt if max_tilt < clipped else clipped   # min(clipped, max_tilt)
+    integral_z += ez * dt
+    integral_pitch += ep * dt
+    u1 = u1_feedforward - kp_z * ez - kd_z * vz - ki_z * integral_z
+    u2 = u2_feedforward - kp_pitch * ep - kd_pitch * pitch_rate - ki_pitch * integral_pitch
+    return u1, u2, integral_z, integral_pitch

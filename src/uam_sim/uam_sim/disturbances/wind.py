@@ -31,6 +31,7 @@ from __future__ import annotations
 import dataclasses
 import math
 
+import numba
 import numpy as np
 
 from uam_sim.disturbances.base import world_indices
@@ -131,14 +132,20 @@ def wind_force(params: WindParams, velocity: np.ndarray) -> np.ndarray:
     direction psi_w, or (x, y, z) as the module docstring gives it."""
     if len(velocity) == 3:
         return _spatial_force(params, velocity)
-    wx, wz = float(velocity[0]), float(velocity[1])
+    s_ex, s_ez = effective_areas(params)
+    return np.array(plane_force(s_ex, s_ez, params.air_factor, float(velocity[0]), float(velocity[1])))
+
+
+@numba.njit(cache=True)
+def plane_force(s_ex, s_ez, air_factor, wx, wz):
+    """Eq 35 in the x-z plane: (F_x, F_z) [N] of the wind (wx, wz) [m/s] along its direction psi_w, with the
+    effective areas (S_ex, S_ez) [m^2] of Eq 36 and the air factor A [kg/m^3]; (0, 0) in still air. Compiled,
+    so that the plant and the batched engine (uam_bringup.batch) run the same arithmetic."""
     speed_sq = wx * wx + wz * wz
     if speed_sq == 0.0:
-        return np.zeros(2)
+        return 0.0, 0.0
     psi = math.atan2(wz, wx)
-    s_ex, s_ez = effective_areas(params)
-    return np.array([s_ex * params.air_factor * speed_sq * math.cos(psi),
-                     s_ez * params.air_factor * speed_sq * math.sin(psi)])
+    return s_ex * air_factor * speed_sq * math.cos(psi), s_ez * air_factor * speed_sq * math.sin(psi)
 
 
 def _spatial_force(params: WindParams, velocity: np.ndarray) -> np.ndarray:

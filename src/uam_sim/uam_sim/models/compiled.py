@@ -46,3 +46,6 @@ known_wrench = _compiled_only('known_wrench')
 momentum_rate = _compiled_only('momentum_rate')
 # arm_offset_cost(model, pose, cogs) -> 1/2 d^2 [m^2], d the arm CoG's horizontal offset from the base CoG
 arm_offset_cost = _compiled_only('arm_offset_cost')
+# displaced(model, pose, delta) -> the pose moved by the small displacement `delta` (PlantModel.displaced):
+# what the sensor's noise does to a pose
+displaced = _compiled_only('displaced')

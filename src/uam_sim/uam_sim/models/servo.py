@@ -81,6 +81,13 @@ def apply(plant: PlantModel, limits: np.ndarray, state: PlantState, inputs: Plan
     return dataclasses.replace(inputs, ddq=ddq), bits
 
 
+@jit
+def held_motion(q, dq, ddq, dt):
+    """(q, q_dot) at the end of a step of dt [s] with q_ddot held over it, integrated exactly:
+    q + dt q_dot + dt^2 q_ddot / 2 [rad], q_dot + dt q_ddot [rad/s] (what a limited command moves the joints to)."""
+    return q + dt * dq + 0.5 * dt ** 2 * ddq, dq + dt * ddq
+
+
 def saturation_steps(bits: np.ndarray, limit: str) -> np.ndarray:
     """Per step, whether any joint had the rule of `limit` act (bits: steps x joints)."""
     if not len(bits):

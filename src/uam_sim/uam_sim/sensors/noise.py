@@ -57,7 +57,25 @@ class BaseSensor:
         """One standard normal sample per stream. Drawn BLOCK at a time: a Generator yields the
         same sequence in blocks as one value at a time (tests/unit/test_noise_and_model_error.py)."""
         if self._next == len(self._block):
-            self._block = np.column_stack([stream.standard_normal(BLOCK) for stream in self._streams])
-            self._next = 0
+            self._refill()
         self._next += 1
         return self._block[self._next - 1]
+
+    def presample(self, count: int) -> np.ndarray:
+        """The standard normal samples of the next `count` calls of `measure` (count, streams), drawn as those
+        calls would draw them (BLOCK at a time), and the sensor advanced past them: what a compiled loop
+        (uam_bringup.batch) multiplies by `sigma` and hands to the model's `displaced`, call by call."""
+        rows = []
+        needed = count
+        while needed > 0:
+            if self._next == len(self._block):
+                self._refill()
+            take = min(len(self._block) - self._next, needed)
+            rows.append(self._block[self._next:self._next + take])
+            self._next += take
+            needed -= take
+        return np.concatenate(rows) if rows else np.empty((0, len(self.sigma)))
+
+    def _refill(self) -> None:
+        self._block = np.column_stack([stream.standard_normal(BLOCK) for stream in self._streams])
+        self._next = 0

@@ -71,3 +71,11 @@ def _arm_offset_cost(model, pose, cogs):
             return 0.5 * d * d
         return arm_offset_cost
     return None
+
+
+@overload(compiled.displaced)
+def _displaced(model, pose, delta):
+    """pose + delta: (x, z, pitch) is a vector space (PlanarModel.displaced)."""
+    if _planar(model):
+        return lambda model, pose, delta: pose + delta
+    return None
