@@ -112,7 +112,8 @@ PID_CONSTANTS = ('kp_z', 'kd_z', 'ki_z', 'kp_pitch', 'kd_pitch', 'ki_pitch', 'co
 
 
 @numba.njit(cache=True)
-def pid_command(constants, integral_z, integral_pitch, x, z, pitch, vx, vz, pitch_rate, dt):
+def pid_command(constants: tuple[float, ...], integral_z: float, integral_pitch: float, x: float, z: float,
+                pitch: float, vx: float, vz: float, pitch_rate: float, dt: float) -> tuple[float, float, float, float]:
     """Eq 2 (and the base position loop when control_x): (U1 [N], U2 [N m], the z integral [m s], the pitch
     integral [rad s]) after one step of dt [s] from the integrals before it, for the true base pose (x, z, pitch)
     and its rates; `constants` in PID_CONSTANTS' order. Compiled, so that the per-node PID and the batched

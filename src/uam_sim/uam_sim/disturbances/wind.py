@@ -137,7 +137,7 @@ def wind_force(params: WindParams, velocity: np.ndarray) -> np.ndarray:
 
 
 @numba.njit(cache=True)
-def plane_force(s_ex, s_ez, air_factor, wx, wz):
+def plane_force(s_ex: float, s_ez: float, air_factor: float, wx: float, wz: float) -> tuple[float, float]:
     """Eq 35 in the x-z plane: (F_x, F_z) [N] of the wind (wx, wz) [m/s] along its direction psi_w, with the
     effective areas (S_ex, S_ez) [m^2] of Eq 36 and the air factor A [kg/m^3]; (0, 0) in still air. Compiled,
     so that the plant and the batched engine (uam_bringup.batch) run the same arithmetic."""
