@@ -23,6 +23,8 @@ SCRIPT = textwrap.dedent('''
     from uam_clik import kernels as clik
     from uam_sim.models import servo
     from uam_sim.models.planar import kernels as plant
+    from uam_sim.control.pid_hover import pid_command
+    from uam_sim.disturbances.wind import plane_force
     scenarios = Path(sys.argv[1])
     for algorithm in sys.argv[2:]:
         overrides = ['trajectory.t_path=0.05', 'trajectory.t_post=0.0', f'clik.algorithm={algorithm}',
@@ -32,6 +34,7 @@ SCRIPT = textwrap.dedent('''
         run_scenario(load_scenario(scenarios / 'fig12_acc.yaml', overrides))
     hot = {'plant.rk4_step': plant.rk4_step, 'plant.observe': plant.observe, 'plant.torque_map': plant.torque_map,
            'servo._kinematic': servo._kinematic, 'servo._torque': servo._torque,
+           'servo.held_motion': servo.held_motion, 'pid_command': pid_command, 'plane_force': plane_force,
            **{f'clik.{name}': getattr(clik, name) for name in
               ('velocity_step', 'acceleration_step', 'fixed_base_step', 'frozen_step')}}
     print(json.dumps({name: len(kernel.signatures) for name, kernel in hot.items()}))
