@@ -17,6 +17,8 @@ from uam_bringup.analysis.report import PAPER_SCENARIOS
 from uam_bringup.analysis.score import Score, score_recording
 from uam_bringup.batch import inputs
 from uam_bringup.batch.engine import BatchRun, run_batch
+from uam_bringup.campaign.spec import plan, spec_from_mapping
+from uam_bringup.campaign.task import run_many, run_one
 from uam_bringup.configuration.scenario import Scenario, load_scenario
 from uam_bringup.running.runner import RunRecord, run_scenario
 from uam_sim.disturbances.registry import make_wind
@@ -133,3 +135,22 @@ def test_the_gusts_steps_at_once_are_its_step_by_step_values():
 def test_the_spatial_model_is_refused_naming_plant_model():
     with pytest.raises(ParameterError, match='plant.model'):
         run_batch([load_scenario(SCENARIOS / 'spatial_hover.yaml', SHORT)])
+
+
+def test_a_campaign_task_of_realizations_gives_the_per_run_rows():
+    """run_many (a Dask task of the batched engine) against run_one per run: the same columns, the same numbers
+    (the score's figures to 1e-12, medians included), the same error trace; a bisection runs alone."""
+    spec = spec_from_mapping({'name': 'batch', 'scenarios': ['fig08_vel', 'fig12_acc'], 'seed': 5, 'realizations': 2,
+                              'points': [{'trajectory.t_path': 0.3, 'trajectory.t_post': 0.2}]})
+    runs = plan(spec, {name: SCENARIOS / f'{name}.yaml' for name in spec.scenarios})
+    for batched, alone in zip(run_many(runs), [run_one(run) for run in runs], strict=True):
+        assert batched.keys() == alone.keys()
+        for key, value in alone.items():
+            if key in ('wall_time', 'worker'):
+                continue
+            other = batched[key]
+            if isinstance(value, float) and not isinstance(other, bool):
+                same = (math.isnan(value) and math.isnan(other)) or abs(value - other) <= 1e-12 * max(1.0, abs(value))
+                assert same, key
+            else:
+                assert other == value, key

@@ -51,9 +51,11 @@ class BatchRun:
 
 
 def run_batch(scenarios: Sequence[Scenario], traces: bool = False, threads: int | None = None,
-              trace_every: float = 0.01, chunk: int = CHUNK) -> list[BatchRun]:
+              trace_every: float = 0.01, chunk: int = CHUNK, medians: bool = False) -> list[BatchRun]:
     """Every scenario of `scenarios` run to its end in the compiled engine, in their order; `trace_every`
-    [s] the period of the decimated error trace; `threads` numba's threads for the batch."""
+    [s] the period of the decimated error trace; `threads` numba's threads for the batch. `medians` keeps
+    every step's error e (8 bytes a step, not the trace rows) for the phases' medians, which are NaN
+    otherwise unless `traces`."""
     if threads is not None:
         numba.set_num_threads(threads)
     results: list[BatchRun | None] = [None] * len(scenarios)
@@ -63,7 +65,7 @@ def run_batch(scenarios: Sequence[Scenario], traces: bool = False, threads: int 
     for indices in groups.values():
         for first in range(0, len(indices), chunk):
             part = indices[first:first + chunk]
-            runs = _run_chunk([prepare(scenarios[i]) for i in part], traces, trace_every)
+            runs = _run_chunk([prepare(scenarios[i]) for i in part], traces, trace_every, medians)
             for i, run in zip(part, runs, strict=True):
                 results[i] = run
     return [run for run in results if run is not None]
@@ -78,12 +80,13 @@ def _shared(arrays: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     return stacked, np.array([distinct[id(array)] for array in arrays], dtype=np.int64)
 
 
-def _run_chunk(chunk: list[Realization], traces: bool, trace_every: float) -> list[BatchRun]:
+def _run_chunk(chunk: list[Realization], traces: bool, trace_every: float, medians: bool = False) -> list[BatchRun]:
     first = chunk[0].scenario
     n, steps, count = first.plant.arm.n, first.steps, len(chunk)
     impulses = max(len(r.impulse_starts) for r in chunk)
     no_limits = np.full((n, 5), np.inf)
     every = np.array([max(1, round(trace_every / r.scenario.dt)) for r in chunk], dtype=np.int64)
+    kept = np.ones(count, dtype=np.int64) if medians else every    # the kernel's error_trace: every e, or decimated
     ee_forces, ee_index = _shared([r.ee_forces for r in chunk])
     references, reference_index = _shared([r.reference for r in chunk])
     starts = np.zeros((count, max(impulses, 1)))
@@ -99,7 +102,7 @@ def _run_chunk(chunk: list[Realization], traces: bool, trace_every: float) -> li
     events = np.zeros((count, slot.MAX_EVENTS, 2), dtype=np.int64)
     final = np.zeros((count, 8 + 3 * n))
     trace = np.zeros((count, steps + 1 if traces else 1, slot.trace_width(n)))
-    error_trace = np.full((count, steps // int(every.min()) + 1), np.nan)
+    error_trace = np.full((count, steps // int(kept.min()) + 1), np.nan)
 
     def stack(name: str, index: int | None = None) -> np.ndarray:
         values = [getattr(r, name) if index is None else getattr(r, name)[index] for r in chunk]
@@ -119,7 +122,7 @@ def _run_chunk(chunk: list[Realization], traces: bool, trace_every: float) -> li
         ee_forces, ee_index, references, reference_index, np.array([r.scenario.steps for r in chunk], dtype=np.int64),
         np.array([r.scenario.dt for r in chunk]), np.array([r.scenario.trajectory.t_path for r in chunk]),
         np.full(count, scores.THRESHOLD), np.full(count, scores.SETTLING_BAND), starts,
-        np.array([len(r.impulse_starts) for r in chunk], dtype=np.int64), every, phases, responses, base, effort,
+        np.array([len(r.impulse_starts) for r in chunk], dtype=np.int64), kept, phases, responses, base, effort,
         counts, limits, events, final, trace, error_trace, traces)
     out = []
     for i, r in enumerate(chunk):
@@ -132,10 +135,11 @@ def _run_chunk(chunk: list[Realization], traces: bool, trace_every: float) -> li
             run_trace = Trace(rows[:, :3].copy(), rows[:, 3:3 + n].copy(), rows[:, 3 + n:3 + 2 * n].copy(),
                               rows[:, 3 + 2 * n:5 + 2 * n].copy(), rows[:, 5 + 2 * n].copy())
         finite = bool(np.all(np.isfinite(final[i, :3])))
+        errors = error_trace[i, :last + 1] if medians else run_trace.error if run_trace is not None else None
         score = scores.score(scenario, make_model(scenario.plant).dimensions, end, phases[i], responses[i], base[i],
-                             effort[i], counts[i], limits[i], events[i], finite,
-                             run_trace.error if run_trace is not None else None)
-        decimated = error_trace[i, :last // int(every[i]) + 1].copy()
+                             effort[i], counts[i], limits[i], events[i], finite, errors)
+        decimated = (error_trace[i, :last + 1:int(every[i])] if medians
+                     else error_trace[i, :last // int(every[i]) + 1]).copy()
         out.append(BatchRun(scenario, end, scores.verdict(scenario, counts[i], end), score,
                             float(every[i] * scenario.dt), decimated, run_trace))
     return out

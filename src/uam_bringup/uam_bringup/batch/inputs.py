@@ -162,7 +162,7 @@ def prepare(scenario: Scenario, initial: InitialCondition | None = None) -> Real
     return Realization(
         scenario, initial,
         (plant.chain.base, plant.chain.links, believed.base, believed.links, gravity.base, gravity.links),
-        np.array(hover.constants()), code, np.array(gains, dtype=float), np.array(options, dtype=np.int64),
+        hover.constants(), code, np.array(gains, dtype=float), np.array(options, dtype=np.int64),
         clik_limits, servo.limits_array(limits, n) if limits.any else None, bool(scenario.noise.enabled),
         sensor.sigma.copy(), sensor.presample(steps + 1) if scenario.noise.enabled else np.zeros((steps + 1, 6)),
         wind_velocities(scenario, axes), np.array([s_ex, s_ez, scenario.wind.air_factor]),

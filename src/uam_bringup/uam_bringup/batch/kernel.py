@@ -259,8 +259,6 @@ def simulate(true_base, true_links, model_base, model_links, gravity_base, gravi
     plant = PlanarChain(true_base, true_links)
     model = PlanarChain(model_base, model_links)
     gravity = PlanarChain(gravity_base, gravity_links)
-    pid_constants = (pid[0], pid[1], pid[2], pid[3], pid[4], pid[5], pid[6], pid[7], pid[8], pid[9], pid[10],
-                     pid[11], pid[12], pid[13], pid[14])
     gains = (gains_row[0], gains_row[1], gains_row[2], gains_row[3], gains_row[4], gains_row[5])
     options = (options_row[0] != 0, options_row[1])
     s_ex, s_ez, air_factor = areas[0], areas[1], areas[2]
@@ -285,7 +283,7 @@ def simulate(true_base, true_links, model_base, model_links, gravity_base, gravi
         # sensor
         measured = _measure(plant, noise_on, sigma, draws[k], pose, twist)
         # PID, from the true state
-        u1, u2, integral_z, integral_pitch = pid_command(pid_constants, integral_z, integral_pitch, pose[0], pose[1],
+        u1, u2, integral_z, integral_pitch = pid_command(pid, integral_z, integral_pitch, pose[0], pose[1],
                                                          pose[2], twist[0], twist[1], twist[2], dt)
         actuation = np.array([u1, u2])
         # CLIK

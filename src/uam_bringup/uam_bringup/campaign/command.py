@@ -20,19 +20,24 @@ from uam_bringup.configuration.paths import logs_of, repository_root, scenario_p
 from uam_bringup.configuration.scenario import load_scenario
 from uam_sim.params import ParameterError
 
+BATCH = 16   # realizations per task of the batched engine (uam_bringup.batch)
+
 
 def run_campaign(spec_path: Path, out: Path | None, workers: int | None, scheduler: str | None,
-                 graph_sample: int) -> int:
+                 graph_sample: int, per_run: bool = False, batch: int | None = None) -> int:
     spec = load_spec(spec_path)
     runs = plan(spec, {name: scenario_path(name) for name in spec.scenarios})
     if not 0 <= graph_sample <= len(runs):
         raise ParameterError(f'--graph-sample: expected 0 to {len(runs)} runs (the campaign has {len(runs)}), '
                              f'got {graph_sample}')
     folder = out or campaign_folder(spec)
+    batch = BATCH if batch is None else batch
+    if not 1 <= batch <= 4096:
+        raise ParameterError(f'--batch: expected 1 to 4096 runs per task, got {batch}')
     check_folder(folder, spec, runs)   # before the cluster starts: refused at once
     client = connect(workers, scheduler)
     try:
-        rows = run_spec(spec, runs, folder, client)
+        rows = run_spec(spec, runs, folder, client, 1 if per_run else batch)
     finally:
         disconnect(client)
     if rows is None:
@@ -47,10 +52,11 @@ def campaign_folder(spec: CampaignSpec) -> Path:
     return repository_root() / 'bags' / 'campaigns' / spec.name
 
 
-def run_spec(spec: CampaignSpec, runs: list[PlannedRun], folder: Path, client: Client) -> list[Row] | None:
+def run_spec(spec: CampaignSpec, runs: list[PlannedRun], folder: Path, client: Client,
+             batch: int = 1) -> list[Row] | None:
     """The planned runs of `spec` on the client's workers, journaled in `folder` (resuming what is
-    there): every row, or None when the cluster was lost or a row could not be written (the
-    finished rows are kept)."""
+    there), `batch` runs per task in the batched engine (1: each run alone, the per-run path): every
+    row, or None when the cluster was lost or a row could not be written (the finished rows are kept)."""
     start = time.monotonic()
     journal = Journal(folder, spec, runs)
     print(f'uam campaign: {spec.name}, {len(runs)} runs ({len(journal.done)} done already) into {folder}', flush=True)
@@ -58,7 +64,7 @@ def run_spec(spec: CampaignSpec, runs: list[PlannedRun], folder: Path, client: C
     try:
         info = client.scheduler_info()
         print(f'uam campaign: {len(info["workers"])} workers at {info["address"]}', flush=True)
-        ran = execute(runs, journal, client)
+        ran = execute(runs, journal, client, batch=batch)
     except (ClusterLost, JournalError) as error:
         stopped = f'uam campaign: stopped, {error}; {len(journal.done)} of {len(runs)} runs done, kept in {folder}; '
         stopped += 'the same command resumes' + (' once there is space' if isinstance(error, JournalError) else '')

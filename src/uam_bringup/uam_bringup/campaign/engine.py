@@ -2,9 +2,10 @@
 process per core, or the workers of an existing scheduler (`dask scheduler`,
 `dask worker ADDRESS` on this or other machines).
 
-Each run is one task (`task.run_one` on a `PlannedRun`, which carries the whole scenario
-mapping, so a worker reads no file), submitted RUNS_PER_WORKER per worker at a time and more as
-they finish. Rows go to the journal as runs finish. A run that
+Each task is a batch of runs in the compiled batched engine (`task.run_many`, uam_bringup.batch), or one
+run (`task.run_one`) with `uam campaign --per-run`; a `PlannedRun` carries the whole scenario
+mapping, so a worker reads no file. Tasks are submitted RUNS_PER_WORKER per worker at a time and
+more as they finish. Rows go to the journal as runs finish. A run that
 raises is retried once (`RETRIES`); a worker that dies under a run makes the scheduler run it
 again on another worker, up to `ALLOWED_FAILURES` deaths, after which the run is recorded as
 an error with the reason. Ctrl-C, or the loss of the scheduler (`ClusterLost`), stops the
@@ -26,7 +27,7 @@ from distributed import Client, Future, LocalCluster, as_completed
 
 from uam_bringup.campaign.results import Journal
 from uam_bringup.campaign.spec import PlannedRun
-from uam_bringup.campaign.task import Row, error_row, run_one
+from uam_bringup.campaign.task import Row, error_row, run_many, run_one
 from uam_bringup.running.progress_bar import ProgressBar
 from uam_sim.params import ParameterError
 
@@ -111,32 +112,57 @@ class Window:
 
 
 def execute(runs: Sequence[PlannedRun], journal: Journal, client: Client,
-            task: Callable[[PlannedRun], Row] = run_one) -> int:
-    """Run every run of `runs` not in the journal yet, a bounded window of them submitted at a
-    time and refilled as each finishes; returns how many ran now."""
+            task: Callable[[PlannedRun], Row] = run_one, batch: int = 1,
+            batch_task: Callable[[Sequence[PlannedRun]], list[Row]] = run_many) -> int:
+    """Run every run of `runs` not in the journal yet, a bounded window of tasks submitted at a time and
+    refilled as each finishes; returns how many ran now. A task is one run (`task`) or, with `batch` > 1, up to
+    `batch` runs in the compiled batched engine (`batch_task`), fewer where the campaign would not fill the
+    workers' windows otherwise; rows go to the journal run by run either way."""
     todo = [run for run in runs if run.run_id not in journal.done]
     progress = Progress(len(runs), len(runs) - len(todo))
-    futures: dict[Future, PlannedRun] = {}
-    waiting, window, finished = iter(todo), Window(client), as_completed()
+    futures: dict[Future, list[PlannedRun]] = {}
+    window, finished = Window(client), as_completed()
+    # At most `batch` runs a task, and no more than keep every worker's window full: rows keep coming.
+    size = max(1, min(batch, math.ceil(len(todo) / window.size)))
+    groups = (todo[i:i + size] for i in range(0, len(todo), size))
 
     def refill() -> None:
-        for run in itertools.islice(waiting, max(0, window.size - len(futures))):
-            future = client.submit(task, run, key=f'uam-run-{run.run_id}', pure=False, retries=RETRIES)
-            futures[future] = run
+        for group in itertools.islice(groups, max(0, window.size - len(futures))):
+            future: Future
+            if batch > 1:
+                future = client.submit(batch_task, group, key=f'uam-batch-{group[0].run_id}+{len(group)}',
+                                       pure=False, retries=RETRIES)
+            else:
+                future = client.submit(task, group[0], key=f'uam-run-{group[0].run_id}', pure=False, retries=RETRIES)
+            futures[future] = group
             finished.add(future)
     try:
         refill()
         for future in finished:
-            run = futures.pop(future)
-            row = _row(future, run)
-            journal.append(row)
-            progress.update(row)
+            group = futures.pop(future)
+            for row in _rows(future, group):
+                journal.append(row)
+                progress.update(row)
             refill()
     finally:
         progress.close()
         for future in futures:
             future.cancel()
     return len(todo)
+
+
+def _rows(future: Future, group: list[PlannedRun]) -> list[Row]:
+    """The rows of a task's runs: its result, or each run's error row when it raised (_row)."""
+    if not isinstance(future.key, str) or not future.key.startswith('uam-batch-'):
+        return [_row(future, group[0])]
+    try:
+        result: list[Row] = future.result()
+        return result
+    except Exception as error:
+        if future.status == 'error':
+            return [error_row(run, f'{type(error).__name__}: {error}') for run in group]
+        raise ClusterLost(f'the results of {group[0].run_id} and {len(group) - 1} more are lost '
+                          f'({type(error).__name__}): the scheduler is gone') from None
 
 
 def _row(future: Future, run: PlannedRun) -> Row:

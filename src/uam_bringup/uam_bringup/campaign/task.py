@@ -7,6 +7,7 @@ import functools
 import os
 import socket
 import time
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -14,6 +15,7 @@ import numpy as np
 from uam_bringup.analysis.judgement import holds, judge, worst_error
 from uam_bringup.analysis.metrics import ee_error
 from uam_bringup.analysis.score import Score, score_recording
+from uam_bringup.batch.engine import BatchRun, run_batch
 from uam_bringup.campaign.spec import Bisection, PlannedRun, override
 from uam_bringup.configuration.claim import Claim
 from uam_bringup.configuration.scenario import Scenario
@@ -67,6 +69,45 @@ def run_one(run: PlannedRun) -> Row:
             'first_singular_time': record.verdict.first_singular_time, 'singular_steps': record.verdict.singular_steps,
             'wall_time': time.perf_counter() - start, 'worker': _where(),
             'trace_dt': every * record.scenario.dt, 'trace': np.asarray(e[::every], dtype=float).tolist()}
+
+
+def batched_row(run: PlannedRun, result: BatchRun, wall_time: float) -> Row:
+    """run_one's row of `run` from the batched engine's result (the same columns and figures: the score's to
+    1e-12, uam_bringup.batch.scores); `wall_time` [s] its share of the batch's."""
+    return {**identity(run), **judged(result.scenario.claim, result.score), 'error': '',
+            'first_singular_time': result.verdict.first_singular_time, 'singular_steps': result.verdict.singular_steps,
+            'wall_time': wall_time, 'worker': _where(), 'trace_dt': result.trace_dt,
+            'trace': np.asarray(result.error_trace, dtype=float).tolist()}
+
+
+def run_many(runs: Sequence[PlannedRun]) -> list[Row]:
+    """Rows of `runs`, in their order: the realizations in the compiled batched engine (uam_bringup.batch), on one
+    numba thread (a campaign's parallelism is its workers); a bisection, and every run of a batch the engine
+    refused or failed on, by run_one alone (an exception there is that run's error row)."""
+    start = time.perf_counter()
+    batched = [run for run in runs if not run.bisection]
+    by_trace: dict[float, list[PlannedRun]] = {}
+    for run in batched:
+        by_trace.setdefault(run.trace_every, []).append(run)
+    done: list[tuple[PlannedRun, BatchRun]] = []
+    try:
+        for trace_every, group in by_trace.items():
+            outcome = run_batch([run.build() for run in group], threads=1, trace_every=trace_every, medians=True)
+            done.extend(zip(group, outcome, strict=True))
+    except Exception:   # each run again alone: its own row, or its own error
+        done = []
+    share = (time.perf_counter() - start) / max(1, len(done))
+    results = {run.run_id: batched_row(run, result, share) for run, result in done}
+    rows = []
+    for run in runs:
+        row = results.get(run.run_id)
+        if row is None:
+            try:
+                row = run_one(run)
+            except Exception as error:   # the run's error row, as the engine records a raising task
+                row = error_row(run, f'{type(error).__name__}: {error}')
+        rows.append(row)
+    return rows
 
 
 def search_one(run: PlannedRun, bisection: Bisection) -> Row:

@@ -18,6 +18,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument('--scheduler', metavar='ADDRESS', help='an existing Dask scheduler, tcp://HOST:PORT')
     parser.add_argument('--graph-sample', type=int, default=0, metavar='K',
                         help='also run K of the runs through the node graph and check their scores')
+    parser.add_argument('--per-run', action='store_true',
+                        help='run each realization alone through the per-node runner (default: the compiled '
+                        'batched engine, a batch of realizations per task)')
+    parser.add_argument('--batch', type=int, metavar='N',
+                        help='realizations per task of the batched engine (default 16: campaign.command.BATCH)')
     parser.add_argument('--markdown', metavar='FILE', help='with report: write the report there')
     parser.add_argument('--figures', metavar='DIR', help='with report: figures folder (default DIR/figures)')
 
@@ -34,4 +39,4 @@ def command(args: argparse.Namespace) -> int:
     if args.folder:
         raise ParameterError(f'uam campaign {args.target}: one spec, then options (--out DIR for the results)')
     return run_campaign(Path(args.target), Path(args.out) if args.out else None, args.workers, args.scheduler,
-                        args.graph_sample)
+                        args.graph_sample, args.per_run, args.batch)

@@ -82,6 +82,7 @@ class PidHover:
         self.x_ref = x_ref
         self.integral_z = 0.0
         self.integral_pitch = 0.0
+        self._constants: np.ndarray | None = None   # read on the first update: gains and references are set by then
 
     @classmethod
     def holding(cls, model: PlantModel, gains: PidGains, initial: InitialCondition) -> PidHover:
@@ -93,17 +94,20 @@ class PidHover:
 
     def update(self, base_pose: Vector, base_twist: Vector, dt: float) -> BaseCommand:
         """(U1 [N], U2 [N m]) for the base pose (x, z, pitch) and twist (vx, vz, pitch_rate)."""
+        if self._constants is None:
+            self._constants = self.constants()
         u1, u2, self.integral_z, self.integral_pitch = pid_command(
-            self.constants(), self.integral_z, self.integral_pitch, float(base_pose[0]), float(base_pose[1]),
+            self._constants, self.integral_z, self.integral_pitch, float(base_pose[0]), float(base_pose[1]),
             float(base_pose[2]), float(base_twist[0]), float(base_twist[1]), float(base_twist[2]), dt)
         return BaseCommand(np.array([u1, u2]))
 
-    def constants(self) -> tuple[float, ...]:
-        """What `pid_command` takes of this controller, in PID_CONSTANTS' order."""
+    def constants(self) -> np.ndarray:
+        """What `pid_command` takes of this controller, in PID_CONSTANTS' order (an array: numba types it in C,
+        where a tuple of 15 floats costs it about 15 µs a call)."""
         g = self.gains
-        return tuple(float(value) for value in (
-            g.kp_z, g.kd_z, g.ki_z, g.kp_pitch, g.kd_pitch, g.ki_pitch, g.control_x, g.kp_x, g.kd_x, g.max_tilt,
-            self.u1_feedforward, self.u2_feedforward, self.z_ref, self.pitch_ref, self.x_ref))
+        return np.array([g.kp_z, g.kd_z, g.ki_z, g.kp_pitch, g.kd_pitch, g.ki_pitch, g.control_x, g.kp_x, g.kd_x,
+                         g.max_tilt, self.u1_feedforward, self.u2_feedforward, self.z_ref, self.pitch_ref, self.x_ref],
+                        dtype=np.float64)
 
 
 # The constants of `pid_command`, by name (PidHover.constants gives them in this order).
@@ -112,14 +116,17 @@ PID_CONSTANTS = ('kp_z', 'kd_z', 'ki_z', 'kp_pitch', 'kd_pitch', 'ki_pitch', 'co
 
 
 @numba.njit(cache=True)
-def pid_command(constants: tuple[float, ...], integral_z: float, integral_pitch: float, x: float, z: float,
+def pid_command(constants: np.ndarray, integral_z: float, integral_pitch: float, x: float, z: float,
                 pitch: float, vx: float, vz: float, pitch_rate: float, dt: float) -> tuple[float, float, float, float]:
     """Eq 2 (and the base position loop when control_x): (U1 [N], U2 [N m], the z integral [m s], the pitch
     integral [rad s]) after one step of dt [s] from the integrals before it, for the true base pose (x, z, pitch)
-    and its rates; `constants` in PID_CONSTANTS' order. Compiled, so that the per-node PID and the batched
+    and its rates; `constants` (15,) in PID_CONSTANTS' order. Compiled, so that the per-node PID and the batched
     engine (uam_bringup.batch) run the same arithmetic; clipping as Python's min(max(tilt, -m), m) does."""
-    (kp_z, kd_z, ki_z, kp_pitch, kd_pitch, ki_pitch, control_x, kp_x, kd_x, max_tilt, u1_feedforward,
-     u2_feedforward, z_ref, pitch_ref, x_ref) = constants
+    kp_z, kd_z, ki_z, kp_pitch, kd_pitch, ki_pitch = (constants[0], constants[1], constants[2], constants[3],
+                                                      constants[4], constants[5])
+    control_x, kp_x, kd_x, max_tilt = constants[6], constants[7], constants[8], constants[9]
+    u1_feedforward, u2_feedforward, z_ref, pitch_ref, x_ref = (constants[10], constants[11], constants[12],
+                                                               constants[13], constants[14])
     ez = z - z_ref
     ep = pitch - pitch_ref
     if control_x != 0.0:
