@@ -7,8 +7,9 @@ On the same realizations of the paper's fig12_acc (8 s simulated, all disturbanc
 
 - old, in one process: run_scenario and score_recording per realization (what a campaign worker
   does per run), serially;
-- old, on Dask: a fresh LocalCluster per worker count running the campaign engine into a temporary
-  results folder, the time from the first submission to the last row (cluster start-up apart);
+- old and new on Dask: a fresh LocalCluster per worker count running the campaign engine into a temporary
+  results folder, a task per run (`uam campaign --per-run`) and a batch per task (the default), the time
+  from the first submission to the last row (cluster start-up apart);
 - new: uam_bringup.batch.run_batch over the same scenarios, per numba thread count and batch size
   (realizations per kernel call), preparation (the Python before the loop) included; `profile`
   gives the kernel alone and the preparation alone.
@@ -33,6 +34,7 @@ from uam_bringup.analysis.score import score_recording
 from uam_bringup.batch import engine as batch_engine
 from uam_bringup.batch.engine import run_batch
 from uam_bringup.batch.inputs import prepare
+from uam_bringup.campaign.command import BATCH
 from uam_bringup.campaign.engine import connect, execute
 from uam_bringup.campaign.results import Journal
 from uam_bringup.campaign.spec import plan, spec_from_mapping
@@ -80,7 +82,9 @@ def main() -> None:
     scenarios = [run.build() for run in runs]
     steps = scenarios[0].steps + 1
     count = len(scenarios)
-    run_batch(scenarios[:1])    # numba's first call (a cache load, or the compile) apart
+    # numba's first calls (a cache load, or the compile) apart, of both paths
+    run_batch(scenarios[:1])
+    run_scenario(runs[0].build('trajectory.t_path=0.01', 'trajectory.t_post=0.0'))
     print(f'{count} realizations of fig12_acc ({steps - 1} steps each), one invocation, old and new side by side')
     print(f'{"path":44s} {"wall [s]":>8s} {"runs/min":>9s} {"µs/r-step":>10s}')
     start = time.perf_counter()
@@ -89,16 +93,17 @@ def main() -> None:
     line('old: run_scenario + score, one process', count, steps, time.perf_counter() - start)
     if not args.no_dask:
         for workers in args.workers:
-            with tempfile.TemporaryDirectory() as folder:
-                client = connect(workers, None)
-                journal = Journal(Path(folder) / 'results', spec, runs)
-                start = time.perf_counter()
-                execute(runs, journal, client)
-                wall = time.perf_counter() - start
-                journal.close()
-                client.close()
-                client.cluster.close()
-            line(f'old: campaign engine, {workers} Dask worker(s)', count, steps, wall)
+            for batch, what in ((1, 'old: campaign engine, per run'), (BATCH, f'new: campaign engine, batch {BATCH}')):
+                with tempfile.TemporaryDirectory() as folder:
+                    client = connect(workers, None)
+                    journal = Journal(Path(folder) / 'results', spec, runs)
+                    start = time.perf_counter()
+                    execute(runs, journal, client, batch=batch)
+                    wall = time.perf_counter() - start
+                    journal.close()
+                    client.close()
+                    client.cluster.close()
+                line(f'{what}, {workers} Dask worker(s)', count, steps, wall)
     for threads in args.threads:
         for size in args.batch:
             start = time.perf_counter()

@@ -15,7 +15,6 @@ import dataclasses
 from collections.abc import Sequence
 from typing import NamedTuple
 
-import numba
 import numpy as np
 
 from uam_bringup.analysis.score import Score
@@ -57,7 +56,7 @@ def run_batch(scenarios: Sequence[Scenario], traces: bool = False, threads: int 
     every step's error e (8 bytes a step, not the trace rows) for the phases' medians, which are NaN
     otherwise unless `traces`."""
     if threads is not None:
-        numba.set_num_threads(threads)
+        kernel.set_threads(threads)
     results: list[BatchRun | None] = [None] * len(scenarios)
     groups: dict[tuple[int, int], list[int]] = {}
     for i, scenario in enumerate(scenarios):

@@ -54,6 +54,7 @@ from uam_sim.sensors.noise import BaseSensor
 # The controller classes the kernel runs, by its codes (kernel.VELOCITY, ...).
 ALGORITHMS = {VelocityClik: kernel.VELOCITY, AccelerationClik: kernel.ACCELERATION, FixedBaseClik: kernel.FIXED_BASE,
               FrozenArm: kernel.FROZEN}
+BATCHED_MODEL = PlanarModel.name   # the plant.model the engine runs (others: ParameterError naming plant.model)
 WIND_CHUNK = 2048   # steps of the gust evaluated at once (memory: chunk x axes x sines floats)
 
 # The start posture depends on the plant and the initial section only (as the campaign's task caches it).

@@ -46,6 +46,12 @@ from uam_sim.termination import DIVERGENCE_LIMIT
 
 jit = numba.njit(cache=True)
 
+def set_threads(threads: int) -> None:
+    """numba's threads for `run_batch` from now on (at most numba.config.NUMBA_NUM_THREADS). Here, so that the
+    modules around the kernel need not import numba (tools/env.sh keys numba's cache on the files that do)."""
+    numba.set_num_threads(threads)
+
+
 # clik.algorithm's kernels by code (uam_bringup.batch.inputs.ALGORITHMS gives the code of a controller class).
 VELOCITY, ACCELERATION, FIXED_BASE, FROZEN = range(4)
 

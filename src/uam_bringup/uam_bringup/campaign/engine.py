@@ -106,7 +106,11 @@ class Window:
     @property
     def size(self) -> int:
         if time.monotonic() - self._counted > 1.0:
-            self._size = RUNS_PER_WORKER * max(1, len(self.client.nthreads()))
+            try:
+                workers = len(self.client.nthreads())
+            except (OSError, TimeoutError) as error:   # a refill after the scheduler died, before a future says so
+                raise ClusterLost(f'cannot count the workers ({type(error).__name__}): the scheduler is gone') from None
+            self._size = RUNS_PER_WORKER * max(1, workers)
             self._counted = time.monotonic()
         return self._size
 

@@ -16,6 +16,7 @@ from uam_bringup.analysis.judgement import holds, judge, worst_error
 from uam_bringup.analysis.metrics import ee_error
 from uam_bringup.analysis.score import Score, score_recording
 from uam_bringup.batch.engine import BatchRun, run_batch
+from uam_bringup.batch.inputs import BATCHED_MODEL
 from uam_bringup.campaign.spec import Bisection, PlannedRun, override
 from uam_bringup.configuration.claim import Claim
 from uam_bringup.configuration.scenario import Scenario
@@ -85,15 +86,16 @@ def run_many(runs: Sequence[PlannedRun]) -> list[Row]:
     numba thread (a campaign's parallelism is its workers); a bisection, and every run of a batch the engine
     refused or failed on, by run_one alone (an exception there is that run's error row)."""
     start = time.perf_counter()
-    batched = [run for run in runs if not run.bisection]
-    by_trace: dict[float, list[PlannedRun]] = {}
-    for run in batched:
-        by_trace.setdefault(run.trace_every, []).append(run)
+    by_trace: dict[float, list[tuple[PlannedRun, Scenario]]] = {}
     done: list[tuple[PlannedRun, BatchRun]] = []
     try:
+        for run in runs:
+            scenario = None if run.bisection else run.build()
+            if scenario is not None and scenario.plant.model == BATCHED_MODEL:
+                by_trace.setdefault(run.trace_every, []).append((run, scenario))
         for trace_every, group in by_trace.items():
-            outcome = run_batch([run.build() for run in group], threads=1, trace_every=trace_every, medians=True)
-            done.extend(zip(group, outcome, strict=True))
+            outcome = run_batch([scenario for _, scenario in group], threads=1, trace_every=trace_every, medians=True)
+            done.extend(zip([run for run, _ in group], outcome, strict=True))
     except Exception:   # each run again alone: its own row, or its own error
         done = []
     share = (time.perf_counter() - start) / max(1, len(done))
