@@ -45,7 +45,7 @@ SCENARIOS = Path(__file__).resolve().parents[1] / 'config' / 'scenarios'
 
 
 def line(what: str, runs: int, steps: int, wall: float) -> None:
-    print(f'{what:44s} {wall:8.2f} {60 * runs / wall:9.0f} {1e6 * wall / (runs * steps):10.1f}')
+    print(f'{what:52s} {wall:8.2f} {60 * runs / wall:9.0f} {1e6 * wall / (runs * steps):10.1f}')
 
 
 def check() -> None:
@@ -86,7 +86,7 @@ def main() -> None:
     run_batch(scenarios[:1])
     run_scenario(runs[0].build('trajectory.t_path=0.01', 'trajectory.t_post=0.0'))
     print(f'{count} realizations of fig12_acc ({steps - 1} steps each), one invocation, old and new side by side')
-    print(f'{"path":44s} {"wall [s]":>8s} {"runs/min":>9s} {"µs/r-step":>10s}')
+    print(f'{"path":52s} {"wall [s]":>8s} {"runs/min":>9s} {"µs/r-step":>10s}')
     start = time.perf_counter()
     for scenario in scenarios:
         score_recording(run_scenario(scenario).recording())
