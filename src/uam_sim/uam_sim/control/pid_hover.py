@@ -50,6 +50,11 @@ class PidGains:
     kp_yaw: float = 80.0
     kd_yaw: float = 6.0
     ki_yaw: float = 70.0
+    controller: str = ''      # the base controller (uam_sim.control.registry); empty: the model's own
+    se3_position: float = 10.0  # k_x of the geometric controller [N/m] (uam_sim.control.geometric)
+    se3_velocity: float = 14.0  # k_v [N s/m]: with k_x about 1.5 rad/s and critical damping for the 4.8 kg octocopter
+    se3_attitude: float = 40.0  # k_R [N m/rad] on roll and pitch, twice on yaw (the PID's k_P on pitch)
+    se3_rate: float = 3.0       # k_Omega [N m s/rad] likewise (the PID's k_D on pitch)
     control_x: bool = False   # the base position loop (not in the paper)
     kp_x: float = 0.2         # [rad/m]
     kd_x: float = 0.3         # [rad/(m/s)]
@@ -58,8 +63,10 @@ class PidGains:
     def __post_init__(self) -> None:
         if not isinstance(self.control_x, bool):
             raise ParameterError(f'pid.control_x: expected true or false, got {self.control_x!r}')
+        if not isinstance(self.controller, str):   # which names exist, the registry checks (make_hover)
+            raise ParameterError(f'pid.controller: expected a name, got {self.controller!r}')
         for field in dataclasses.fields(self):
-            if field.name != 'control_x':
+            if field.name not in ('control_x', 'controller'):
                 check_number(f'pid.{field.name}', getattr(self, field.name), 0.0,
                              MAX_TILT if field.name == 'max_tilt' else 1e6)
 

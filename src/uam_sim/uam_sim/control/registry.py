@@ -8,6 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from uam_sim.control.base import HoverController
+from uam_sim.control.geometric import GeometricHover
 from uam_sim.control.pid_hover import PidGains, PidHover
 from uam_sim.control.spatial_pid import SpatialPid
 from uam_sim.models.base import PlantModel
@@ -15,9 +16,13 @@ from uam_sim.models.start import InitialCondition
 from uam_sim.plugins import resolve
 
 HoverFactory = Callable[[PlantModel, PidGains, InitialCondition], HoverController]
-CONTROLLERS: dict[str, HoverFactory] = {'pid': PidHover.holding, 'spatial_pid': SpatialPid.holding}
+CONTROLLERS: dict[str, HoverFactory] = {'pid': PidHover.holding, 'spatial_pid': SpatialPid.holding,
+                                        'se3': GeometricHover.holding}
 
 
 def make_hover(model: PlantModel, gains: PidGains, initial: InitialCondition) -> HoverController:
-    """The base controller of `model`, holding it at the start `initial` with `gains`."""
+    """The base controller `pid.controller` names, else the model's own (PlantModel.hover), holding `model`
+    at the start `initial` with `gains`."""
+    if gains.controller:
+        return resolve('pid.controller', CONTROLLERS, gains.controller)(model, gains, initial)
     return resolve(f'{model.name} model: hover controller', CONTROLLERS, model.hover)(model, gains, initial)
