@@ -43,8 +43,8 @@ def test_the_attitude_error_is_so3s():
 
 
 def test_a_tilted_base_comes_back_level_and_home():
-    """The octocopter with its arm still, started 0.2 rad off level about x and y: under the controller
-    it levels (roll, pitch within 1e-3 rad after 3 s) and stays near its start (within 5 cm)."""
+    """The octocopter with its arm still, started 16 degrees off level (about x and y at once): under the
+    controller it levels (within 1e-3 rad after 5 s), never strays 10 cm and comes back within 1 cm."""
     model = SpatialModel(UamParams())
     start = model.initial_condition(InitialParams())
     pid = make_hover(model, SE3, start)
@@ -54,12 +54,14 @@ def test_a_tilted_base_comes_back_level_and_home():
     w1, v1 = tilt[0], tilt[1:]
     quaternion = np.array([w0 * w1 - v0 @ v1, *(w0 * v1 + w1 * v0 + np.cross(v0, v1))])
     state = model.at_rest(np.concatenate([start.base_pose[:3], quaternion]), start.q, start.actuation)
-    for _ in range(3000):
+    farthest = 0.0
+    for _ in range(5000):
         command = pid.update(state.base_pose, state.base_twist, DT).actuation
         state = model.step(state, PlantInputs(command, np.zeros(model.n), np.zeros(3), np.zeros(3)), DT)
+        farthest = max(farthest, float(np.linalg.norm(state.base_pose[:3] - start.base_pose[:3])))
     level = rotation(state.base_pose[3:7])[:, 2]
     assert math.acos(min(1.0, level[2])) < 1e-3
-    assert np.linalg.norm(state.base_pose[:3] - start.base_pose[:3]) < 0.05
+    assert farthest < 0.1 and np.linalg.norm(state.base_pose[:3] - start.base_pose[:3]) < 0.01
 
 
 def test_the_spatial_hover_flies_under_it():

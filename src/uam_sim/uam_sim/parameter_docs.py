@@ -78,7 +78,8 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'pid.controller': ('name', "the base controller, a name of uam_sim.control.registry (empty: the model's own)"),
     'pid.se3_position': ('N/m', 'k_x, the position gain of the geometric controller (se3)'),
     'pid.se3_velocity': ('N s/m', 'k_v, the velocity gain of the geometric controller (se3)'),
-    'pid.se3_attitude': ('N m/rad', 'k_R, the attitude gain of the geometric controller on roll and pitch (twice on yaw)'),
+    'pid.se3_attitude': ('N m/rad', 'k_R, the attitude gain of the geometric controller on roll and pitch '
+                         '(twice on yaw)'),
     'pid.se3_rate': ('N m s/rad', 'k_Omega, the body-rate gain of the geometric controller (twice on yaw)'),
     'pid.control_x': ('true/false', 'whether an outer loop holds the base x (and y in space) through the tilt '
                       '(not in the paper)'),
