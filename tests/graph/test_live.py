@@ -93,15 +93,18 @@ def test_the_live_view_serves_the_run_and_takes_an_impulse(tmp_path):
     assert len(applied['step']) == 1 and applied['peak'][0] == 5.0
 
 
-def test_the_standard_topics_live_are_those_of_an_export(tmp_path):
-    """`uam run --standard`: the standard_topics node's messages are recorded, one per step, and
-    are byte for byte those `uam export` derives from the same bag."""
+@pytest.mark.parametrize('scenario, extra, drawn', [
+    ('fig10_vel_impulse', ['--set', 'impulses=[{start: 0.35, duration: 0.1, peak: 12.0}]'], b'link_2'),
+    ('spatial_hover', [], b'rotor_1'),     # the spatial model: its frames from its own URDF
+])
+def test_the_standard_topics_live_are_those_of_an_export(tmp_path, scenario, extra, drawn):
+    """`uam run --standard` (0.5 s, the planar and the spatial model): the standard_topics node's messages
+    are recorded, one per step, and are byte for byte those `uam export` derives from the same bag."""
     bag = tmp_path / 'bag'
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
-    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig10_vel_impulse', '--standard',
-                             '--set', 'trajectory.t_path=0.3', '--set', 'trajectory.t_post=0.2',
-                             '--set', 'impulses=[{start: 0.35, duration: 0.1, peak: 12.0}]', '--out', str(bag)],
-                            env=env, capture_output=True, text=True, timeout=300)
+    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'run', scenario, '--standard',
+                             '--set', 'trajectory.t_path=0.3', '--set', 'trajectory.t_post=0.2', *extra,
+                             '--out', str(bag)], env=env, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stdout + result.stderr
     recorded: dict[str, list[tuple[int, bytes]]] = {}
     with Reader(bag) as reader:
@@ -113,28 +116,7 @@ def test_the_standard_topics_live_are_those_of_an_export(tmp_path):
     for topic in STANDARD_STEPPED:
         assert len(recorded[topic.bag_name]) == 501, topic.name
         assert recorded[topic.bag_name] == derived[topic.bag_name], topic.name
-
-
-def test_the_spatial_standard_topics_live_are_those_of_an_export(tmp_path):
-    """`uam run spatial_hover --standard` (the spatial model, 0.5 s): the standard_topics node draws it, and
-    its recorded messages are byte for byte those of an export."""
-    bag = tmp_path / 'bag'
-    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
-    result = subprocess.run([sys.executable, '-m', 'uam_bringup.cli', 'run', 'spatial_hover', '--standard',
-                             '--set', 'trajectory.t_path=0.3', '--set', 'trajectory.t_post=0.2', '--out', str(bag)],
-                            env=env, capture_output=True, text=True, timeout=300)
-    assert result.returncode == 0, result.stdout + result.stderr
-    recorded: dict[str, list[tuple[int, bytes]]] = {}
-    with Reader(bag) as reader:
-        for connection, stamp, data in reader.messages():
-            recorded.setdefault(connection.topic, []).append((stamp, bytes(data)))
-    derived: dict[str, list[tuple[int, bytes]]] = {}
-    for stamp, name, data in standard_messages(read_recording(bag), project_typestore(message_dir())):
-        derived.setdefault(name, []).append((stamp, data))
-    for topic in STANDARD_STEPPED:
-        assert len(recorded[topic.bag_name]) == 501, topic.name
-        assert recorded[topic.bag_name] == derived[topic.bag_name], topic.name
-    assert b'rotor_1' in derived['/tf'][0][1]
+    assert drawn in derived['/tf'][0][1]
 
 
 def test_a_taken_live_port_is_named_before_anything_starts(tmp_path):
