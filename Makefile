@@ -15,13 +15,13 @@ GRAPH_TYPED = $(wildcard src/uam_sim/uam_sim/nodes/*.py src/uam_clik/uam_clik/no
 # Lint, mypy on the ROS-free modules, the unit tests (no ROS importable; spread over the cores a
 # file per worker, so a file's module fixtures run once), then mypy on the nodes, the launcher, the
 # container and the command line, and the graph tests (one at a time: each runs a graph of
-# processes that takes the cores, and several check timing).
+# processes that takes the cores, and several check timing); each lists its slowest tests (the budget).
 test: setup
 	@tools/in-env ruff check src tests bench
 	@tools/in-env mypy
-	@tools/in-env python -m pytest tests/unit -n auto --dist loadfile
+	@tools/in-env python -m pytest tests/unit -n auto --dist loadfile --durations=20
 	@tools/in-env mypy $(GRAPH_TYPED)
-	@tools/in-env python -m pytest tests/graph
+	@tools/in-env python -m pytest tests/graph --durations=20
 
 clean:
 	rm -rf build install log .venv

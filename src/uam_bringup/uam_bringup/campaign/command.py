@@ -88,7 +88,8 @@ def sample(runs: list[PlannedRun], count: int) -> list[PlannedRun]:
 
 def check_graph_sample(runs: list[PlannedRun], rows: list[Row], count: int, folder: Path) -> int:
     """Run `count` of the runs through the node graph with recording; their scores must equal
-    the in-process rows figure for figure."""
+    the in-process rows figure for figure (to SAME_FIGURE: a batched row's means and rms are sums
+    the kernel accumulates step by step, which round otherwise than numpy's over the recording)."""
     from uam_bringup.analysis.bag_reader import read_recording
     from uam_bringup.analysis.score import score_recording
     from uam_bringup.campaign.task import judged
@@ -113,9 +114,14 @@ def check_graph_sample(runs: list[PlannedRun], rows: list[Row], count: int, fold
     return 1 if failed else 0
 
 
+SAME_FIGURE = 1e-12   # relative: the rounding of a sum over a run's steps
+
+
 def _same(a: object, b: object) -> bool:
-    if isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
-        return True
+    if isinstance(a, float) and isinstance(b, float):
+        if math.isnan(a) and math.isnan(b):
+            return True
+        return math.isclose(a, b, rel_tol=SAME_FIGURE, abs_tol=SAME_FIGURE * 1e-3)
     return a == b
 
 
