@@ -28,6 +28,7 @@ from uam_sim.control.base import BaseCommand
 from uam_sim.control.pid_hover import PidGains
 from uam_sim.control.spatial_pid import WRENCH
 from uam_sim.models.base import PlantModel
+from uam_sim.models.spatial import kernels
 from uam_sim.models.spatial.model import SpatialModel
 from uam_sim.models.spatial.rotations import quaternion_rpy
 from uam_sim.models.start import InitialCondition
@@ -38,11 +39,10 @@ AXIS_WEIGHTS = np.array([1.0, 1.0, 2.0])   # yaw's gains twice roll's and pitch'
 
 
 def rotation(quaternion: np.ndarray) -> np.ndarray:
-    """R of the unit quaternion (w, x, y, z)."""
-    w, x, y, z = (float(value) for value in quaternion)
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    """R of the unit quaternion (w, x, y, z): the spatial model's own (kernels.quaternion_matrix)."""
+    out = np.empty((3, 3))
+    kernels.quaternion_matrix(np.asarray(quaternion, dtype=np.float64), out)
+    return out
 
 
 def vee(skew: np.ndarray) -> np.ndarray:
