@@ -18,6 +18,7 @@ from uam_clik.algorithms import make_clik
 from uam_clik.params import ALGORITHMS
 from uam_clik.trajectory import Trajectory
 from uam_sim.models.registry import initial_condition
+from uam_sim.params import ModelErrorParams
 from uam_sim.sensors.noise import BaseState
 
 SCENARIO = Path(__file__).resolve().parents[1] / 'config' / 'scenarios' / 'fig12_acc.yaml'
@@ -31,7 +32,7 @@ def main() -> None:
     for algorithm in ALGORITHMS:
         scenario = load_scenario(SCENARIO, [f'clik.algorithm={algorithm}'])
         initial = initial_condition(scenario.plant, scenario.initial)
-        clik = make_clik(scenario.clik, scenario.plant, scenario.plant, initial.q, scenario.dt)
+        clik = make_clik(scenario.clik, scenario.plant, ModelErrorParams(mode='none'), None, initial.q, scenario.dt)
         reference = Trajectory(scenario.trajectory, scenario.initial.ee_start, ('x', 'z'))(0.0)
         measured = BaseState(np.array(initial.base_pose, float), np.zeros(len(initial.base_pose)))
         for _ in range(args.calls):   # compiled or loaded, and warm

@@ -25,6 +25,7 @@ work: tau = sum_i m_i (dp_i/dq)^T (a_i + g z) - (dp_n/dq)^T F_e.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import ClassVar, NamedTuple
 from xml.etree import ElementTree
@@ -35,6 +36,7 @@ from numba.extending import overload
 
 from uam_sim.control.base import BaseCommand
 from uam_sim.control.pid_hover import PidGains
+from uam_sim.model_error import InertialFactors
 from uam_sim.models import compiled
 from uam_sim.models.base import WORLD, Dimensions, FrameTrack, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
@@ -154,6 +156,8 @@ class PointMassModel:
     def __init__(self, params: UamParams) -> None:
         self.params = params
         self.n = params.arm.n
+        self.joint_limits = params.joint_limits
+        self.reach = sum(params.arm.lengths)
         self.chain = PointChain(np.array([params.uav.mass, *params.uav.joint_offset, params.gravity,
                                           params.total_mass]),
                                 np.array([params.arm.masses, params.arm.lengths]).T.copy())
@@ -161,6 +165,13 @@ class PointMassModel:
                                      task=('x', 'z'),
                                      momentum=('px', 'pz'), joints=self.n, actuation=('fx', 'fz'),
                                      angular=frozenset())
+
+    def believed(self, factors: InertialFactors) -> PointMassModel:
+        """Point masses have no inertia: the base's and the links' masses times (1 + factor)."""
+        arm = dataclasses.replace(self.params.arm, masses=tuple(np.multiply(self.params.arm.masses,
+                                                                            1 + factors.link_mass)))
+        uav = dataclasses.replace(self.params.uav, mass=self.params.uav.mass * (1 + factors.uav_mass))
+        return PointMassModel(dataclasses.replace(self.params, uav=uav, arm=arm))
 
     def initial_condition(self, initial: InitialParams) -> InitialCondition:
         """At rest at initial.base_pose's (x, z) (its pitch must be 0), q given or, for two links, the

@@ -24,6 +24,7 @@ SCRIPT = textwrap.dedent('''
     from uam_sim.models.registry import initial_condition
     from uam_sim.nodes.messages import topic_codec
     from uam_sim.nodes.stamps import header_fields
+    from uam_sim.params import ModelErrorParams
     from uam_sim.sensors.noise import BaseState
     from uam_sim.simulation import PlantSimulation
 
@@ -38,7 +39,8 @@ SCRIPT = textwrap.dedent('''
         record = run_scenario(scenario).topics
         initial = initial_condition(scenario.plant, scenario.initial)
         # The CLIK node's path: measurement and thrust decoded, as its _on_input does.
-        controller = make_clik(scenario.clik, scenario.plant, scenario.plant, initial.q, scenario.dt)
+        controller = make_clik(scenario.clik, scenario.plant, ModelErrorParams(mode='none'), None, initial.q,
+                               scenario.dt)
         trajectory = Trajectory(scenario.trajectory, scenario.initial.ee_start, ('x', 'z'))
         # The plant node's path: the commands decoded, as its _advance_if_ready does.
         simulation = PlantSimulation(scenario.plant, scenario.wind, 1, (), (initial.base_pose, initial.q),

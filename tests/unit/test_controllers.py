@@ -17,7 +17,8 @@ from uam_clik.params import ALGORITHMS, ClikParams
 from uam_clik.singularity import manipulability, robust_solve
 from uam_clik.trajectory import Reference
 from uam_sim.models.planar.snapshot import snapshot
-from uam_sim.params import ParameterError, UamParams
+from uam_sim.models.registry import make_model
+from uam_sim.params import ModelErrorParams, ParameterError, UamParams
 from uam_sim.sensors.noise import BaseState
 
 from model_states import params_for, random_state
@@ -41,7 +42,7 @@ def test_snapshot_matches_the_jacobian_built_terms(n):
 
 
 def _controller(algorithm, params, q, dq, **overrides):
-    clik = make_clik(ClikParams(algorithm=algorithm, **overrides), params, params, q, DT)
+    clik = make_clik(ClikParams(algorithm=algorithm, **overrides), params, ModelErrorParams(mode='none'), None, q, DT)
     clik.dq = np.asarray(dq, dtype=float).copy()
     return clik
 
@@ -143,7 +144,7 @@ def test_one_singularity_measure_for_every_algorithm(algorithm):
     reference = (snapshot(params, np.zeros(3), q).ee + np.array([0.01, 0.0]), np.array([0.1, 0.0]), np.zeros(2))
     out = clik.step(BaseState(np.zeros(3), np.zeros(3)), np.array([47.088, 0.0]), Reference(*reference))
     assert out.arm_manipulability == pytest.approx(lengths[0] * lengths[1] * abs(np.sin(q[1])), rel=1e-12)
-    assert out.arm_manipulability < arm_threshold(ClikParams(), params) == 0.05 * (sum(lengths) / 2) ** 2
+    assert out.arm_manipulability < arm_threshold(ClikParams(), make_model(params)) == 0.05 * (sum(lengths) / 2) ** 2
     assert out.singular and np.all(np.isfinite(out.dq)) and np.all(np.isfinite(out.ddq))
     # Away from the singularity the same controller uses the plain inverse.
     regular = _controller(algorithm, params, np.array([-1.3, -1.1]), np.zeros(2)).step(

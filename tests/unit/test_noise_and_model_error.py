@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from uam_sim.models.planar.model import PlanarModel
-from uam_sim.models.planar.model_error import controller_model
+from uam_sim.models.registry import believed_model
+from uam_sim.models.spatial.model import SpatialModel
 from uam_sim.params import ArmParams, ModelErrorParams, NoiseParams, UamParams
 from uam_sim.sensors.noise import BLOCK, BaseSensor
 
@@ -47,6 +48,11 @@ def test_streams_do_not_shift_when_one_sigma_changes():
     np.testing.assert_array_equal(other[:, [0, 1, 3, 4, 5]], base[:, [0, 1, 3, 4, 5]])
 
 
+def controller_model(true, error, seed=None):
+    """The believed plant parameters (PlanarModel.params) of model_error."""
+    return believed_model(true, error, seed).params
+
+
 def test_maximum_positive_variation():
     true = UamParams(arm=ArmParams.uniform(3))
     model = controller_model(true, ModelErrorParams())
@@ -66,6 +72,26 @@ def test_sampled_variation_is_seeded_and_bounded():
     assert controller_model(true, error, 7) == controller_model(true, error, 7)
     with pytest.raises(ValueError, match='needs a seed'):
         controller_model(true, error)
+
+
+def test_the_spatial_model_believes_in_the_same_factors_on_its_tensors():
+    # The same draw as the planar model's, applied to the base's mass and inertia tensor and to each link's.
+    true = UamParams(model='spatial', arm=ArmParams.uniform(3))
+    error = ModelErrorParams(mode='sampled')
+    planar = controller_model(dataclasses.replace(true, model='planar'), error, 5)
+    spatial = believed_model(true, error, 5)
+    exact = SpatialModel(true).vehicle
+    assert isinstance(spatial, SpatialModel)
+    assert spatial.vehicle.mass == pytest.approx(planar.uav.mass, rel=1e-15)
+    np.testing.assert_allclose(spatial.vehicle.inertia, np.array(exact.inertia) * planar.uav.inertia / true.uav.inertia,
+                               rtol=1e-14)
+    for joint, believed, mass, inertia, link in zip(exact.arm.joints, spatial.vehicle.arm.joints, planar.arm.masses,
+                                                    planar.arm.inertias, range(3), strict=True):
+        assert believed.mass == pytest.approx(mass, rel=1e-15)
+        np.testing.assert_allclose(believed.inertia, np.array(joint.inertia) * inertia / true.arm.inertias[link],
+                                   rtol=1e-14)
+        assert (believed.xyz, believed.axis, believed.cog) == (joint.xyz, joint.axis, joint.cog)
+    assert spatial.vehicle.rotors == exact.rotors and spatial.reach == SpatialModel(true).reach
 
 
 def test_noise_drawn_in_blocks_is_one_draw_per_stream_and_step():

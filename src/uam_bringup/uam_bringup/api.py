@@ -92,7 +92,7 @@ def run(scenario: str | Path, overrides: Iterable[str] = (), seed: int | None = 
                              'the graph\'s CLIK node follows the scenario\'s trajectory')
     if in_process:
         return _in_process(loaded, bag, reference)
-    from uam_bringup.configuration.paths import default_bag
+    from uam_bringup.configuration.scenario import default_bag
     return _through_graph(loaded, bag or default_bag(loaded))
 
 

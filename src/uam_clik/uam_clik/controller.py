@@ -21,8 +21,7 @@ from uam_clik.kernels import NULL_SPACE, Gains, Memory, Options, Step
 from uam_clik.params import ClikParams
 from uam_clik.trajectory import Reference
 from uam_sim.models import servo
-from uam_sim.models.registry import make_model
-from uam_sim.params import UamParams
+from uam_sim.models.base import PlantModel
 from uam_sim.sensors.noise import BaseState
 
 
@@ -41,11 +40,11 @@ class ClikOutput:
     saturation: np.ndarray        # (n,) uint8: the joint limits that shaped the command (servo.py bits)
 
 
-def arm_threshold(params: ClikParams, model: UamParams) -> float:
+def arm_threshold(params: ClikParams, model: PlantModel) -> float:
     """The arm's manipulability [m^2] below which it is singular: clik.singular_threshold of
-    (L/2)^2, L the arm's reach. For two links of L/2, w = (L/2)^2 |sin q2|, so the default 0.05
-    flags the elbow within 2.9 degrees of straight or folded (docs/controllers.md)."""
-    return params.singular_threshold * (sum(model.arm.lengths) / 2) ** 2
+    (L/2)^2, L the arm's reach (PlantModel.reach). For two links of L/2, w = (L/2)^2 |sin q2|, so the
+    default 0.05 flags the elbow within 2.9 degrees of straight or folded (docs/controllers.md)."""
+    return params.singular_threshold * (model.reach / 2) ** 2
 
 
 def _floats(values: object) -> np.ndarray:
@@ -62,28 +61,27 @@ class ClikController(abc.ABC):
     def kernel(self) -> Callable[..., tuple[Any, ...]]:
         """Its compiled step (uam_clik.kernels), a staticmethod of the algorithm's class."""
 
-    def __init__(self, params: ClikParams, model: UamParams, gravity_model: UamParams, q0: np.ndarray,
+    def __init__(self, params: ClikParams, believed: PlantModel, gravity_model: PlantModel, q0: np.ndarray,
                  dt: float) -> None:
         self.params = params
         self.dt = dt
         self.q = np.array(q0, dtype=np.float64)
         self.dq = np.zeros_like(self.q)
-        believed = make_model(model)
         self.dimensions = believed.dimensions
-        self._model, self._gravity = believed.chain, make_model(gravity_model).chain
+        self._model, self._gravity = believed.chain, gravity_model.chain
         momentum, twist = len(believed.dimensions.momentum), len(believed.dimensions.base_twist)
         # The momentum of Eq 14 (about the base CoG), and the known wrench and base twist of the
         # last step that advance it; none before the first. It, the gains and the options are kept
         # as the plain tuples the kernels take (uam_sim.compiled_tuples).
         self.memory = tuple(Memory(np.zeros(momentum), np.zeros(momentum), np.zeros(twist), False))
-        self._gains = tuple(Gains(params.kp, params.kd, params.momentum_gain, arm_threshold(params, model),
+        self._gains = tuple(Gains(params.kp, params.kd, params.momentum_gain, arm_threshold(params, believed),
                                   params.damping, params.null_space_gain))
         rows = params.task_rows(believed.dimensions.task)
         self._options = tuple(Options(params.base_velocity == 'momentum', NULL_SPACE.index(params.null_space), rows))
         # The reference's rows the CLIK tracks (clik.task_axes); None: all of them, as they come.
         self._rows = rows if len(rows) < len(believed.dimensions.task) else None
-        limited = params.respect_limits and model.joint_limits.any
-        self._limits = servo.limits_array(model.joint_limits, len(self.q)) if limited else None
+        limited = params.respect_limits and believed.joint_limits.any
+        self._limits = servo.limits_array(believed.joint_limits, len(self.q)) if limited else None
         self._unlimited = np.zeros(len(self.q), np.uint8)
 
     @property

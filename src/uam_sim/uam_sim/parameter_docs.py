@@ -27,6 +27,8 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'plant.joint_limits.velocity': ('rad/s', 'the limit of |q_dot_i| of each joint; empty: no limit'),
     'plant.joint_limits.acceleration': ('rad/s^2', 'the limit of |q_ddot_i| of each joint; empty: no limit'),
     'plant.joint_limits.torque': ('N m', 'the limit of |tau_i| of each joint; empty: no limit'),
+    'plant.vehicle': ('file', 'a vehicle file (a name of config/plants/ or a path) in place of plant.uav, '
+                      'plant.arm and plant.gravity, for plant.model: spatial; empty: none'),
     # initial: uam_sim.models.start.InitialParams (docs/controllers.md)
     'initial.ee_start': ('m', 'the end-effector (x, z) at t = 0, the start of the path'),
     'initial.base_pose': ('m, m, rad', 'the base (x, z, pitch) at t = 0'),

@@ -220,21 +220,27 @@ class JointLimits:
 
 @dataclasses.dataclass(frozen=True)
 class UamParams:
-    """The whole plant: its model, base, arm, gravity and the limits of the arm's joints."""
+    """The whole plant: its model, base, arm, gravity and the limits of the arm's joints; or, for a model that
+    reads one (plant.model: spatial), a vehicle file in place of uav, arm and gravity."""
 
     model: str = 'planar'                              # the plant model (uam_sim.models.registry)
     uav: UavParams = dataclasses.field(default_factory=UavParams)
     arm: ArmParams = dataclasses.field(default_factory=ArmParams)
     gravity: float = 9.81                              # g [m/s^2], acting along -z
     joint_limits: JointLimits = dataclasses.field(default_factory=JointLimits)
+    vehicle: str = ''                                  # a vehicle file's path ('' none; the scenario loader
+                                                       # resolves a name of config/plants/)
 
     def __post_init__(self) -> None:
         if not isinstance(self.model, str):   # which names exist, the registry checks (make_model)
             raise ParameterError(f'plant.model: expected a name, got {quoted(self.model)}')
+        if not isinstance(self.vehicle, str):
+            raise ParameterError(f'plant.vehicle: expected a file name, got {quoted(self.vehicle)}')
         object.__setattr__(self, 'gravity', check_number('gravity', self.gravity, 0.0, 100.0))
         if not isinstance(self.joint_limits, JointLimits):
             raise ParameterError(f'plant.joint_limits: expected a mapping, got {quoted(self.joint_limits)}')
-        object.__setattr__(self, 'joint_limits', self.joint_limits.sized(self.arm.n))
+        if not self.vehicle:   # a vehicle's joints are the file's: its model sizes the limits (PlantModel.joint_limits)
+            object.__setattr__(self, 'joint_limits', self.joint_limits.sized(self.arm.n))
 
     @property
     def total_mass(self) -> float:

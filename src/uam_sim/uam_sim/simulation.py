@@ -65,10 +65,11 @@ class PlantSimulation:
         self.step = 0
         self.end: RunEnd | None = None
         self.state = self.plant.at_rest(*start, hover)
-        self._last_inputs = PlantInputs(np.asarray(hover, dtype=float), np.zeros(params.arm.n), np.zeros(len(world)),
+        joints, limits = self.plant.dimensions.joints, self.plant.joint_limits
+        self._last_inputs = PlantInputs(np.asarray(hover, dtype=float), np.zeros(joints), np.zeros(len(world)),
                                         np.zeros(len(world)))
-        self._saturation = np.zeros(params.arm.n, np.uint8)
-        self._limits = servo.limits_array(params.joint_limits, params.arm.n) if params.joint_limits.any else None
+        self._saturation = np.zeros(joints, np.uint8)
+        self._limits = servo.limits_array(limits, joints) if limits.any else None
         self._disturbance = self._disturbance_at(0.0)
 
     @property

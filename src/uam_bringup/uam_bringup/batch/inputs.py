@@ -5,7 +5,7 @@ What the per-node runner builds per run (uam_bringup.running.runner.run_scenario
 way here: the plant model (uam_sim.models.registry.make_model), the wind realization
 (uam_sim.disturbances.registry.make_wind), the impulses in the model's world, the sensor
 (BaseSensor), the PID holding the start (make_hover), the controller's believed model
-(controller_model, Table 5) and its CLIK (make_clik), the trajectory. Of these, the kernel takes
+(Table 5) and its CLIK (make_clik), the trajectory. Of these, the kernel takes
 numbers: the chains' arrays, the PID's constants, the CLIK's gains, options and limits.
 
 The signals, O(steps) floats per run:
@@ -46,7 +46,6 @@ from uam_sim.disturbances.registry import make_wind
 from uam_sim.disturbances.wind import SumOfSinesGust, effective_areas
 from uam_sim.models import servo
 from uam_sim.models.planar.model import PlanarModel
-from uam_sim.models.planar.model_error import controller_model
 from uam_sim.models.registry import initial_condition, make_model
 from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError
@@ -155,9 +154,7 @@ def prepare(scenario: Scenario, initial: InitialCondition | None = None) -> Real
     hover = make_hover(plant, scenario.pid, initial)
     if not isinstance(hover, PidHover):
         raise ParameterError(f'plant.model: the batched engine runs the PID hover only, got {type(hover).__name__}')
-    model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
-    gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model
-    controller = make_clik(scenario.clik, model, gravity_model, initial.q, dt)
+    controller = make_clik(scenario.clik, scenario.plant, scenario.model_error, seeds.model_error, initial.q, dt)
     code = ALGORITHMS.get(type(controller))
     if code is None:
         raise ParameterError(f'clik.algorithm: the batched engine has no kernel for {scenario.clik.algorithm!r}')

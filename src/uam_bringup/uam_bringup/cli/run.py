@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 from uam_bringup.cli import scenarios
 from uam_bringup.cli.score import score_summary
-from uam_bringup.configuration.paths import default_bag, logs_of, repository_root, scenario_path
+from uam_bringup.configuration.paths import logs_of, repository_root, scenario_path
 from uam_clik.params import ALGORITHMS
 from uam_sim.params import COMMAND_TIMEOUT_RANGE, ParameterError, check_number
 from uam_sim.termination import ExitStatus, RunEnd
@@ -50,6 +50,7 @@ def command(args: argparse.Namespace) -> int:
     """Run a scenario through the node graph (or in one process), record it to a bag, and print its score."""
     if args.list:
         return scenarios.command(args)
+    from uam_bringup.configuration.scenario import default_bag
     scenario = _scenario(args)
     bag = Path(args.out) if args.out else default_bag(scenario)
     _check_options(args)

@@ -9,14 +9,9 @@ The checkout comes first so that an edited scenario is used without a rebuild (c
 from __future__ import annotations
 
 import os
-import time
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 from uam_sim.params import ParameterError
-
-if TYPE_CHECKING:
-    from uam_bringup.configuration.scenario import Scenario
 
 SHARE_PACKAGE = 'uam_bringup'    # whose share directory holds config/ (src/uam_bringup/setup.py)
 FASTDDS_PROFILE = Path('fastdds') / 'graph.xml'
@@ -69,6 +64,23 @@ def scenario_path(name: str) -> Path:
     return path
 
 
+def vehicle_path(name: str) -> Path:
+    """The vehicle file plant.vehicle names (plant.model: spatial): `name` itself where it is a path (it ends
+    in .yaml or names a folder), else `name`.yaml in config/plants/; absolute either way, so that every node
+    of a run reads the same file."""
+    path = Path(name)
+    if path.suffix == '.yaml' or path.parent != Path('.'):
+        if not path.is_file():
+            raise ParameterError(f'plant.vehicle: no such file {path}')
+        return path.resolve()
+    plants = config_dir() / 'plants'
+    path = plants / f'{name}.yaml'
+    if not path.is_file():
+        known = ', '.join(sorted(p.stem for p in plants.glob('*.yaml')))
+        raise ParameterError(f"plant.vehicle: no vehicle '{name}' in {plants}; known: {known}")
+    return path.resolve()
+
+
 def use_installed_fastdds_profile() -> None:
     """Point Fast DDS at the installed discovery profile where the checkout has none: the launcher
     keeps a `FASTDDS_DEFAULT_PROFILES_FILE` that is set already (docs/architecture.md, Start-up)."""
@@ -77,12 +89,6 @@ def use_installed_fastdds_profile() -> None:
     installed = installed_config()
     if installed is not None and (installed / FASTDDS_PROFILE).is_file():
         os.environ['FASTDDS_DEFAULT_PROFILES_FILE'] = str(installed / FASTDDS_PROFILE)
-
-
-def default_bag(scenario: Scenario) -> Path:
-    """bags/<scenario>_<time>_<algorithm>_s<seed> of the checkout: where a run's bag goes unless told."""
-    stamp = time.strftime('%Y%m%d-%H%M%S')
-    return repository_root() / 'bags' / f'{scenario.name}_{stamp}_{scenario.clik.algorithm}_s{scenario.seed}'
 
 
 def logs_of(bag: Path) -> Path:

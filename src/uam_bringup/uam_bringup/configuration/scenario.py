@@ -18,6 +18,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import re
+import time
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -26,12 +27,13 @@ import numpy as np
 import yaml
 
 from uam_bringup.configuration.claim import Claim
+from uam_bringup.configuration.paths import repository_root, vehicle_path
 from uam_clik.params import ClikParams
 from uam_clik.trajectory import TrajectoryParams
 from uam_sim.control.pid_hover import PidGains
 from uam_sim.disturbances.impulse import Impulse, check_duration, impulses_from_list
 from uam_sim.disturbances.registry import check_wind
-from uam_sim.models.registry import check_model
+from uam_sim.models.registry import check_model, make_model
 from uam_sim.models.start import InitialParams
 from uam_sim.params import (
     DT,
@@ -102,6 +104,10 @@ class Scenario:
             raise ParameterError(f'seed: expected an integer >= 0, got {quoted(self.seed)}')
         check_number('dt', self.dt, *DT_RANGE)
         check_model(self.plant.model)
+        if self.plant.vehicle:   # resolved to its file here, and read now: a bad file fails at load, by name
+            object.__setattr__(self, 'plant', dataclasses.replace(self.plant,
+                                                                  vehicle=str(vehicle_path(self.plant.vehicle))))
+            make_model(self.plant)
         check_wind(self.wind.model)
         if self.steps > MAX_STEPS:
             raise ParameterError(f'trajectory.t_path + trajectory.t_post over dt: {self.duration:g} s / {self.dt:g} s '
@@ -128,6 +134,12 @@ class Scenario:
     @property
     def seeds(self) -> Seeds:
         return Seeds.from_seed(self.seed)
+
+
+def default_bag(scenario: Scenario) -> Path:
+    """bags/<scenario>_<time>_<algorithm>_s<seed> of the checkout: where a run's bag goes unless told."""
+    stamp = time.strftime('%Y%m%d-%H%M%S')
+    return repository_root() / 'bags' / f'{scenario.name}_{stamp}_{scenario.clik.algorithm}_s{scenario.seed}'
 
 
 def scenario_from_mapping(data: Mapping[str, Any]) -> Scenario:

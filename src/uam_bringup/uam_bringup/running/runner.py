@@ -30,8 +30,7 @@ from uam_clik.controller import arm_threshold
 from uam_clik.trajectory import Reference, Trajectory
 from uam_sim import topics as contract
 from uam_sim.control.registry import make_hover
-from uam_sim.models.planar.model_error import controller_model
-from uam_sim.models.registry import initial_condition
+from uam_sim.models.registry import initial_condition, make_model
 from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError
 from uam_sim.sensors.noise import BaseSensor
@@ -130,9 +129,7 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
         Trajectory(scenario.trajectory, scenario.initial.ee_start, simulation.plant.dimensions.task)
         if reference is None else _checked(reference, len(simulation.plant.dimensions.task)))
     pid = make_hover(simulation.plant, scenario.pid, initial)
-    model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
-    gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model
-    clik = make_clik(scenario.clik, model, gravity_model, initial.q, dt)
+    clik = make_clik(scenario.clik, scenario.plant, scenario.model_error, seeds.model_error, initial.q, dt)
 
     recorder = _Recorder()
     first_singular, singular_steps = None, 0
@@ -170,7 +167,7 @@ def verdict_of(scenario: Scenario, first_singular: float | None, singular_steps:
     [s] (None: never) for `singular_steps` steps in all (the per-node runner's and the batched engine's)."""
     reasons = []
     if first_singular is not None:
-        threshold = arm_threshold(scenario.clik, scenario.plant)
+        threshold = arm_threshold(scenario.clik, make_model(scenario.plant))
         reasons.append(f'arm singular from t = {first_singular:.3f} s ({singular_steps} steps with the arm\'s '
                        f'manipulability below {threshold:.3g} m^2; damped least squares used)')
     if end.status.failed:

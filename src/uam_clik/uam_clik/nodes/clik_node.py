@@ -20,7 +20,6 @@ from uam_clik.params import ClikParams
 from uam_clik.trajectory import Trajectory, TrajectoryParams
 from uam_sim import topics as contract
 from uam_sim.graph import CLIK
-from uam_sim.models.planar.model_error import controller_model
 from uam_sim.models.registry import make_model
 from uam_sim.nodes.initial import declare_initial, read_initial
 from uam_sim.nodes.messages import message_class, topic_codec
@@ -57,16 +56,15 @@ class ClikNode(Node):
                                self._subscribe)
         plant, start, initial = read_initial(self)
         params = read_section(self, ClikParams, 'clik')
-        model = controller_model(plant, read_section(self, ModelErrorParams, 'model_error'),
-                                 self.get_parameter('model_error_seed').value)
+        error = read_section(self, ModelErrorParams, 'model_error')
+        error_seed = self.get_parameter('model_error_seed').value
         self.trajectory = Trajectory(read_section(self, TrajectoryParams, 'trajectory'), start.ee_start,
                                      make_model(plant).dimensions.task)
-        gravity = plant if params.gravity_masses == 'true' else model
-        self.controller = make_clik(params, model, gravity, initial.q, self.dt)
+        self.controller = make_clik(params, plant, error, error_seed, initial.q, self.dt)
         # A throwaway controller takes one step now, so its kernels are compiled (or loaded from
         # numba's cache) before the graph connects: a first compile, on a fresh checkout or after a
         # kernel changed, outlasts the command_timeout_s the plant waits for step 0's command.
-        make_clik(params, model, gravity, initial.q, self.dt).step(
+        make_clik(params, plant, error, error_seed, initial.q, self.dt).step(
             BaseState(np.array(initial.base_pose, dtype=float), np.zeros(len(self.controller.dimensions.base_twist))),
             initial.actuation,
             self.trajectory(0.0))

@@ -14,9 +14,10 @@ from typing import Any, ClassVar, NamedTuple, Protocol
 
 import numpy as np
 
+from uam_sim.model_error import InertialFactors
 from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.start import InitialCondition, InitialParams
-from uam_sim.params import UamParams, WindParams
+from uam_sim.params import JointLimits, UamParams, WindParams
 from uam_sim.vectors import Vector
 
 NO_ACTUATORS = np.zeros(0)   # the actuator state of a model without actuator dynamics (never written to)
@@ -111,9 +112,14 @@ class PlantModel(Protocol):
     hover: ClassVar[str]          # the base controller that holds it (uam_sim.control.registry)
     dimensions: Dimensions
     chain: Any                    # its compiled data, a NamedTuple of its own type (models/compiled.py)
+    joint_limits: JointLimits     # the servo's limits, one entry a joint (plant.joint_limits, or the model's own)
+    reach: float                  # [m] the arm stretched out, joint 1 to the end-effector (the singularity scale)
 
     def __init__(self, params: UamParams) -> None:
         """The model of the plant `params` (the scenario's `plant` section)."""
+
+    def believed(self, factors: InertialFactors) -> PlantModel:
+        """The model a controller believes in: its inertial parameters times (1 + factor) (Table 5)."""
 
     def initial_condition(self, initial: InitialParams) -> InitialCondition:
         """The state a run of the scenario section `initial` starts from, and its hover command."""

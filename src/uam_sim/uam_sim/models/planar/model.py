@@ -17,10 +17,12 @@ base part with a local error O(dt^5), global O(dt^4).
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any, ClassVar
 
 import numpy as np
 
+from uam_sim.model_error import InertialFactors
 from uam_sim.models.base import Dimensions, FrameTrack, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.planar import compiled as _compiled, frames, kernels  # noqa: F401 (_compiled: its compiled interface)
@@ -29,7 +31,7 @@ from uam_sim.models.planar.newton_euler import chain
 from uam_sim.models.planar.snapshot import snapshot
 from uam_sim.models.planar.urdf import END_EFFECTOR, joint_names, link_names, urdf
 from uam_sim.models.start import InitialCondition, InitialParams
-from uam_sim.params import UamParams, WindParams
+from uam_sim.params import ArmParams, JointLimits, ParameterError, UamParams, WindParams, quoted
 from uam_sim.vectors import Vector
 
 ACTUATION = ('u1', 'u2')   # thrust along the body z axis [N], torque on the base [N m]
@@ -43,13 +45,28 @@ class PlanarModel:
     hover: ClassVar[str] = 'pid'    # its base controller (uam_sim.control.registry)
 
     def __init__(self, params: UamParams) -> None:
+        if params.vehicle:
+            raise ParameterError(f'plant.vehicle: the planar model is its plant.uav and plant.arm, got a vehicle file '
+                                 f'{quoted(params.vehicle)} (a vehicle file is for plant.model: spatial)')
         self.params = params
         self.n = params.arm.n
+        self.joint_limits: JointLimits = params.joint_limits
+        self.reach = sum(params.arm.lengths)    # [m] the arm stretched out, joint 1 to the end-effector
         self.chain = chain(params)
         self.dimensions = Dimensions(
             base_pose=('x', 'z', 'pitch'), base_twist=('vx', 'vz', 'pitch_rate'), pose_tangent=('x', 'z', 'pitch'),
             task=('x', 'z'),
             momentum=('px', 'pz', 'K'), joints=self.n, actuation=ACTUATION, angular=frozenset(('pitch', 'pitch_rate')))
+
+    def believed(self, factors: InertialFactors) -> PlanarModel:
+        """The model with m_B, I_B, m_i and I_Gi times (1 + factor) (Table 5), the geometry as it is."""
+        true = self.params
+        uav = dataclasses.replace(true.uav, mass=true.uav.mass * (1 + factors.uav_mass),
+                                  inertia=true.uav.inertia * (1 + factors.uav_inertia))
+        arm = ArmParams(tuple(np.asarray(true.arm.masses) * (1 + factors.link_mass)),
+                        tuple(np.asarray(true.arm.inertias) * (1 + factors.link_inertia)),
+                        true.arm.lengths, true.arm.com_distances)
+        return PlanarModel(dataclasses.replace(true, uav=uav, arm=arm))
 
     def initial_condition(self, initial: InitialParams) -> InitialCondition:
         """The run's start (paper Sec 4): at the posture initial.q, or solved for initial.ee_start."""

@@ -16,21 +16,25 @@ themselves (plant.actuation: rotors). Wind: a force on the base CoG (world, 3); 
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 from typing import Any, ClassVar
 
 import numpy as np
 
+from uam_sim.model_error import InertialFactors
 from uam_sim.models.base import NO_ACTUATORS, Dimensions, FrameTrack, Observation, PlantInputs, PlantState
 from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.spatial import compiled as _compiled, frames, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.spatial.chain import build
-from uam_sim.models.spatial.params import SpatialParams
+from uam_sim.models.spatial.params import ArmJoint, Matrix3, SpatialArm, SpatialParams
 from uam_sim.models.spatial.rotations import matrix_quaternion, quaternion_rpy
 from uam_sim.models.spatial.rotors import Allocation, allocate, applied_wrench, clipped
 from uam_sim.models.spatial.urdf import urdf
+from uam_sim.models.spatial.vehicle import load_vehicle
 from uam_sim.models.start import InitialCondition, InitialParams
-from uam_sim.params import ParameterError, UamParams, WindParams
+from uam_sim.params import JointLimits, ParameterError, UamParams, WindParams
 from uam_sim.vectors import Vector
 
 WRENCH = ('thrust', 'tau_x', 'tau_y', 'tau_z')
@@ -43,6 +47,28 @@ def pitch_pose(x: float, z: float, pitch: float) -> np.ndarray:
     return np.array([x, 0.0, z, math.cos(0.5 * pitch), 0.0, -math.sin(0.5 * pitch), 0.0])
 
 
+@functools.lru_cache(maxsize=16)
+def _vehicle_file(path: str) -> SpatialParams:
+    """A vehicle file read once a process (every node and scoring builds the model again)."""
+    return load_vehicle(path)
+
+
+def vehicle_limits(arm: SpatialArm, limits: JointLimits) -> JointLimits:
+    """The servo's limits of the arm `arm`: each kind plant.joint_limits gives (sized to the arm), else the
+    arm's own (a URDF's lower/upper, velocity and effort); no joint acceleration limit but plant.joint_limits'."""
+    given = limits.sized(arm.n)
+    joints: tuple[ArmJoint, ...] = arm.joints
+    own = JointLimits(position=tuple((j.lower, j.upper) for j in joints), velocity=tuple(j.velocity for j in joints),
+                      torque=tuple(j.effort for j in joints)).sized(arm.n)
+    return JointLimits(**{kind.name: getattr(given, kind.name) or getattr(own, kind.name)
+                          for kind in dataclasses.fields(JointLimits)})
+
+
+def _scaled(matrix: Matrix3, factor: float) -> Matrix3:
+    x, y, z = ((a * factor, b * factor, c * factor) for a, b, c in matrix)
+    return x, y, z
+
+
 class SpatialModel:
     """The PlantModel of uam_sim.models.base for a spatial vehicle (SpatialParams)."""
 
@@ -50,9 +76,16 @@ class SpatialModel:
     hover: ClassVar[str] = 'spatial_pid'    # its base controller (uam_sim.control.registry)
 
     def __init__(self, params: UamParams, vehicle: SpatialParams | None = None) -> None:
-        """The vehicle `vehicle`; by default the planar plant `params` as a spatial one (SpatialParams.from_planar)."""
+        """The vehicle `vehicle`; by default the vehicle file plant.vehicle, or without one the planar plant
+        `params` as a spatial one (SpatialParams.from_planar)."""
         self.params = params
-        self.vehicle = SpatialParams.from_planar(params) if vehicle is None else vehicle
+        if vehicle is None:
+            vehicle = _vehicle_file(params.vehicle) if params.vehicle else SpatialParams.from_planar(params)
+        self.vehicle = vehicle
+        self.joint_limits = vehicle_limits(vehicle.arm, params.joint_limits)
+        arm = vehicle.arm
+        # [m] the arm along its links, joint 1 to the end-effector (the planar arm's sum of l_i)
+        self.reach = sum(math.dist(j.xyz, (0.0, 0.0, 0.0)) for j in arm.joints[1:]) + math.dist(arm.ee, (0.0, 0.0, 0.0))
         self.time_constants = np.array([rotor.time_constant for rotor in self.vehicle.rotors])   # [s]
         self.lagged = bool(self.time_constants.any())
         self.n = self.vehicle.arm.n
@@ -66,6 +99,19 @@ class SpatialModel:
             pose_tangent=('x', 'y', 'z', 'roll', 'pitch', 'yaw'), task=('x', 'y', 'z'),
             momentum=('px', 'py', 'pz', 'Lx', 'Ly', 'Lz'), joints=self.n, actuation=actuation,
             angular=frozenset(('roll', 'pitch', 'yaw', 'wx', 'wy', 'wz')))
+
+    def believed(self, factors: InertialFactors) -> SpatialModel:
+        """The model with the base's mass and inertia tensor and each link's mass and inertia tensor (about its
+        CoG) times (1 + factor) (Table 5 in 3-D), the geometry and the rotors as they are."""
+        vehicle = self.vehicle
+        joints = tuple(dataclasses.replace(joint, mass=joint.mass * (1 + float(mass)),
+                                           inertia=_scaled(joint.inertia, 1 + float(inertia)))
+                       for joint, mass, inertia in zip(vehicle.arm.joints, factors.link_mass, factors.link_inertia,
+                                                       strict=True))
+        return SpatialModel(self.params, dataclasses.replace(
+            vehicle, mass=vehicle.mass * (1 + float(factors.uav_mass)),
+            inertia=_scaled(vehicle.inertia, 1 + float(factors.uav_inertia)),
+            arm=dataclasses.replace(vehicle.arm, joints=joints)))
 
     def allocate(self, actuation: Vector) -> Allocation:
         """The rotor thrusts the actuation gives, with the saturation report (rotors.py)."""
