@@ -17,7 +17,7 @@ from uam_sim.models.spatial.model import SpatialModel  # noqa: E402
 from uam_sim.models.spatial.vehicle import load_vehicle  # noqa: E402
 from uam_sim.params import UamParams  # noqa: E402
 
-from oracle.spatial import QUANTITIES, Oracle, random_inputs, random_state, worst  # noqa: E402
+from oracle.spatial import worst, worst_of  # noqa: E402
 
 VEHICLES = Path(__file__).resolve().parents[2] / 'config' / 'plants'
 
@@ -33,9 +33,5 @@ def test_agrees_with_pinocchio():
 def test_the_reference_vehicles_agree_with_pinocchio(vehicle):
     """Every vehicle of config/plants/ (the paper's octocopter, the hexarotor with its 6-DOF arm), read
     from its file, in random states."""
-    model = SpatialModel(UamParams(), load_vehicle(vehicle))
-    oracle, rng, found = Oracle(model), np.random.default_rng(7), dict.fromkeys(QUANTITIES, 0.0)
-    for _ in range(40):
-        for name, error in oracle.errors(random_state(rng, model), random_inputs(rng, model)).items():
-            found[name] = max(found[name], error)
+    found = worst_of(SpatialModel(UamParams(), load_vehicle(vehicle)), np.random.default_rng(7), 40)
     assert max(found.values()) <= TOLERANCE, found

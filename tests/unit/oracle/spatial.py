@@ -135,15 +135,22 @@ class Oracle:
         return {name: float(np.abs(a - b).max()) for name, (a, b) in ours.items()}
 
 
+def worst_of(model: SpatialModel, rng: np.random.Generator, states: int,
+             found: dict[str, float] | None = None) -> dict[str, float]:
+    """The worst error of each quantity over `states` random states and inputs of `model` (into `found`)."""
+    found = dict.fromkeys(QUANTITIES, 0.0) if found is None else found
+    oracle = Oracle(model)
+    for _ in range(states):
+        for name, error in oracle.errors(random_state(rng, model), random_inputs(rng, model)).items():
+            found[name] = max(found[name], error)
+    return found
+
+
 def worst(seed: int, vehicles: int, states: int, joints: tuple[int, ...] = (1, 2, 3, 4, 5, 6)) -> dict[str, float]:
     """The worst error of each quantity over `vehicles` random vehicles per joint count, `states` states each."""
     rng = np.random.default_rng(seed)
     found = dict.fromkeys(QUANTITIES, 0.0)
     for n in joints:
         for _ in range(vehicles):
-            model = SpatialModel(UamParams(), random_vehicle(rng, n))
-            oracle = Oracle(model)
-            for _ in range(states):
-                for name, error in oracle.errors(random_state(rng, model), random_inputs(rng, model)).items():
-                    found[name] = max(found[name], error)
+            worst_of(SpatialModel(UamParams(), random_vehicle(rng, n)), rng, states, found)
     return found
