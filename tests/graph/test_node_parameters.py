@@ -16,7 +16,7 @@ import textwrap
 import pytest
 
 from uam_bringup.configuration.scenario import load_scenario
-from uam_bringup.running.launcher import _params_file, node_parameters
+from uam_bringup.running.node_parameters import node_parameters, write_params_file
 from uam_sim.graph import NODES, PLANT, RECORDER
 from uam_sim.models.registry import initial_condition
 
@@ -65,7 +65,7 @@ def _declared(tmp_path, ros_env, root, live_port):
     files = []
     for node, values in parameters.items():
         files.append(tmp_path / f'{node}.params.yaml')
-        _params_file(files[-1], node, values)
+        write_params_file(files[-1], node, values)
     result = subprocess.run([sys.executable, '-c', SCRIPT, *map(str, files)], env=ros_env, capture_output=True,
                             text=True, timeout=300)
     assert result.returncode == 0, result.stderr[-3000:]

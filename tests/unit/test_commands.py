@@ -1,16 +1,23 @@
 """The `uam` subcommands around runs: `uam compare` naming each bag, `uam reproduce --in-process`
-keeping the tracked results and writing the figures."""
+keeping the tracked results and writing the figures, `uam params` writing the nodes' files."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
+import yaml
 from test_scoring import DT, STEPS, error_signal, run_info, synthetic_topics
 
 from uam_bringup.analysis import report
 from uam_bringup.cli.main import main
+from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.export.bag import write_bag
+from uam_bringup.running.node_parameters import node_parameters
+from uam_sim.graph import GRAPH, RECORDER
+from uam_sim.models.registry import initial_condition
+from uam_sim.params import unflatten
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -69,3 +76,24 @@ def test_reproduce_out_names_the_table(capsys, tmp_path, monkeypatch):
     assert '<!-- results:begin -->' in target.read_text()
     assert (tmp_path / 'mine' / 'figures' / 'fig12_acc_error.png').is_file()
 
+
+
+def test_params_writes_what_uam_run_hands_each_node_and_the_run_info(capsys, tmp_path):
+    # A graph started by hand (`ros2 run ... --params-file`) gets the launcher's parameters, and its bag the
+    # run info a `uam run` bag has: the complete scenario.
+    out, bag = tmp_path / 'params', tmp_path / 'bag'
+    assert main(['params', 'fig08_vel', '--seed', '5', '--set', 'clik.kp=50', '--out', str(out),
+                 '--bag', str(bag)]) == 0
+    printed = capsys.readouterr().out
+    scenario = load_scenario(ROOT / 'config' / 'scenarios' / 'fig08_vel.yaml', ['clik.kp=50'], 5)
+    expected = node_parameters(scenario, initial_condition(scenario.plant, scenario.initial), bag, 10.0)
+    for spec in GRAPH:
+        written = yaml.safe_load((out / f'{spec.name}.params.yaml').read_text())[spec.name]['ros__parameters']
+        info = written.pop('run_info', None)
+        assert written == unflatten(expected[spec.name]) and (info is not None) == (spec is RECORDER)
+        assert f'--params-file {out / spec.name}.params.yaml' in printed
+    recorder = yaml.safe_load((out / 'recorder.params.yaml').read_text())['recorder']['ros__parameters']
+    assert RunInfo.from_yaml(recorder['run_info']).scenario == scenario
+    assert printed.strip().splitlines()[-1].startswith('  ros2 run uam_sim plant ')   # the plant last
+    assert main(['params', 'fig08_vel', '--out', str(out)]) == 2
+    assert f'--out: {out} exists already' in capsys.readouterr().err

@@ -15,6 +15,7 @@ from uam_bringup.cli import (
     controllers,
     export,
     layout,
+    params,
     reproduce,
     run,
     scenarios,
@@ -28,7 +29,8 @@ from uam_sim.params import ParameterError
 # Each subcommand is a module with `add_arguments(parser)` and `command(args) -> exit code`
 # (its docstring is the subcommand's help), listed in the order `uam --help` shows them.
 COMMANDS: dict[str, ModuleType] = {
-    'smoke': smoke, 'scenarios': scenarios, 'run': run, 'urdf': urdf, 'reproduce': reproduce, 'score': score,
+    'smoke': smoke, 'scenarios': scenarios, 'run': run, 'params': params, 'urdf': urdf, 'reproduce': reproduce,
+    'score': score,
     'compare': compare, 'campaign': campaign, 'export': export, 'layout': layout, 'animate': animate,
     'controllers': controllers}
 

@@ -4,7 +4,7 @@ recorder in its own; or, with `process_per_node`, every node its own process, th
 executables `ros2 run` starts.
 
 The launcher derives each node's parameters from the validated scenario and its
-initial condition, solved once here (written as ROS 2 parameter files, passed with
+initial condition, solved once (uam_bringup.running.node_parameters: ROS 2 parameter files, passed with
 --params-file), starts the processes, follows the plant's progress events
 (uam_sim.progress), and stops every process when the run ends, fails, or stops answering.
 """
@@ -21,22 +21,16 @@ import sys
 import time
 from collections.abc import Callable, Iterator
 from pathlib import Path
-from typing import Any
 
-import yaml
-
-from uam_bringup.configuration.run_info import RunInfo, git_revision
 from uam_bringup.configuration.scenario import Scenario
 from uam_bringup.running.domain_id import reserved_domain_id
 from uam_bringup.running.executables import find_executable
+from uam_bringup.running.node_parameters import write_parameter_files
 from uam_sim import progress as status
-from uam_sim.graph import CLIK, ENDPOINTS, GRAPH, LOOP, NODES, OBSERVER, PLANT, RECORDER, SENSOR, NodeSpec
-from uam_sim.models.registry import initial_condition
-from uam_sim.models.start import InitialCondition
-from uam_sim.params import ParameterError, flat_parameters, unflatten
+from uam_sim.graph import GRAPH, LOOP, NODES, OBSERVER, PLANT, RECORDER
+from uam_sim.params import ParameterError
 from uam_sim.recording.standard import check_drawn
 from uam_sim.termination import ExitStatus, RunEnd
-from uam_sim.topics import IMPULSE_APPLIED, subscribers_parameter
 
 # The lock-step loop's nodes take turns, so one process runs them as fast as four, and their
 # messages to each other skip the inter-process transport (docs/architecture.md, "Processes").
@@ -77,49 +71,6 @@ class GraphRun:
     def real_time_factor(self) -> float:
         """Simulated seconds per wall second while stepping."""
         return self.simulated_time / self.stepping_time if self.stepping_time > 0 else 0.0
-
-
-def node_parameters(scenario: Scenario, initial: InitialCondition, bag: Path, command_timeout_s: float,
-                    live_port: int = 0, standard: bool = False) -> dict[str, dict[str, Any]]:
-    """Each node's ROS 2 parameters: the scenario sections it takes (uam_sim.graph), derived from the
-    scenario and its solved initial condition, and its own."""
-    seeds = scenario.seeds
-    # Every node that needs the posture is handed the joint angles solved here, so none solves it
-    # again (the model derives the same start from them: its initial_condition with initial.q).
-    start = dataclasses.replace(scenario.initial, q=tuple(initial.q))
-    sections = {'plant': scenario.plant, 'initial': start, 'wind': scenario.wind, 'noise': scenario.noise,
-                'model_error': scenario.model_error, 'pid': scenario.pid, 'clik': scenario.clik,
-                'trajectory': scenario.trajectory}
-    # No node needs /clock as its time source: each takes a step's time from its messages' stamps,
-    # and a time source is one more 1 kHz subscription per node (docs/architecture.md).
-    common = {'use_sim_time': False, 'dt': scenario.dt}
-    own: dict[NodeSpec, dict[str, Any]] = {
-        PLANT: {'steps': scenario.steps, 'wind_seed': seeds.wind, 'command_timeout_s': command_timeout_s,
-                **_impulse_parameters(scenario)},
-        SENSOR: {'noise_seed': seeds.noise},
-        CLIK: {'model_error_seed': seeds.model_error},
-        RECORDER: {'bag_path': str(bag), 'steps': scenario.steps, 'live_port': live_port,
-                   # the live view draws the plant's frames
-                   **(flat_parameters(scenario.plant, 'plant') if live_port else {})}}
-    nodes = GRAPH + ((OBSERVER,) if standard else ())
-    parameters = {spec.name: {**common, **own.get(spec, {}),
-                              **{name: value for section in spec.sections if section in sections
-                                 for name, value in flat_parameters(sections[section], section).items()}}
-                  for spec in nodes}
-    if standard:
-        # The observer's subscriptions are awaited like the graph's own before the first message.
-        for topic in OBSERVER.inputs:
-            publisher, listeners = ENDPOINTS[topic]
-            parameters[publisher][subscribers_parameter(topic)] = len(listeners) + 1
-        parameters[RECORDER.name]['standard'] = True
-    return parameters
-
-
-def _impulse_parameters(scenario: Scenario) -> dict[str, list[Any]]:
-    """The plant's `impulses` section: one list per field, an entry per impulse; none for no
-    impulse (an empty list has no type in a parameter file)."""
-    return {f'impulses.{name}': [getattr(impulse, name) for impulse in scenario.impulses]
-            for name in IMPULSE_APPLIED.fields} if scenario.impulses else {}
 
 
 class Stopped(KeyboardInterrupt):
@@ -164,10 +115,6 @@ def _renice(pid: int, niceness: int) -> None:
     for thread in Path(f'/proc/{pid}/task').iterdir():
         with contextlib.suppress(ProcessLookupError):   # a thread that has just ended
             os.setpriority(os.PRIO_PROCESS, int(thread.name), niceness)
-
-
-def _params_file(path: Path, node: str, parameters: dict[str, Any]) -> None:
-    path.write_text(yaml.safe_dump({node: {'ros__parameters': unflatten(parameters)}}, sort_keys=False))
 
 
 def _tail(path: Path, lines: int = 8) -> str:
@@ -220,9 +167,7 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
         raise ParameterError(f'{logs} exists already: another run writes its logs there') from None
     bag.parent.mkdir(parents=True, exist_ok=True)
     start = time.monotonic()
-    parameters = node_parameters(scenario, initial_condition(scenario.plant, scenario.initial), bag,
-                                 command_timeout_s, live_port, standard)
-    parameters[RECORDER.name]['run_info'] = RunInfo(scenario, git_revision(root), parameters).to_yaml()
+    files = write_parameter_files(logs, scenario, bag, root, command_timeout_s, live_port, standard)
     layout = processes_of(standard, process_per_node)
     processes: dict[str, subprocess.Popen[bytes]] = {}
     with reserved_domain_id() as reservation, _signals_stop_the_run():
@@ -232,12 +177,10 @@ def run_graph(scenario: Scenario, bag: Path, logs: Path, root: Path, progress: C
         progress(f'ROS_DOMAIN_ID={reservation.domain_id}, discovery {env["ROS_AUTOMATIC_DISCOVERY_RANGE"]}, '
                  f'logs in {logs}')
         try:
-            for node in parameters:
-                _params_file(logs / f'{node}.params.yaml', node, parameters[node])
             for process, nodes in layout.items():
                 with open(logs / f'{process}.log', 'w') as log:
                     processes[process] = subprocess.Popen(
-                        _command(nodes, lambda node: logs / f'{node}.params.yaml'),
+                        _command(nodes, files.__getitem__),
                         env=env, stdout=log, stderr=subprocess.STDOUT, pass_fds=(reservation.lock_fd,),
                         preexec_fn=_die_with(os.getpid()))
             end, connected, stepping = _supervise(
