@@ -25,7 +25,7 @@ from uam_bringup.campaign import controllers as controllers_table, report, stats
 from uam_bringup.campaign.engine import RUNS_PER_WORKER, SCHEDULER_CONFIG, execute
 from uam_bringup.campaign.results import CSV, JOURNAL, LOCK, PARQUET, SPEC, TORN, Journal, read_rows, write_tables
 from uam_bringup.campaign.spec import PlannedRun, load_spec, plan, realization_seed, spec_from_mapping
-from uam_bringup.campaign.task import error_row, identity, run_one
+from uam_bringup.campaign.task import error_row, identity, run_one, search_many
 from uam_bringup.cli.main import main
 from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.running.runner import run_scenario
@@ -553,6 +553,30 @@ def test_a_search_finds_the_threshold_within_its_tolerance():
     assert len(row['tested']) <= spec.bisect.steps
     assert not run_scenario(run.build(f'impulses.0.peak={threshold}')).verdict.completed
     assert run_scenario(run.build(f'impulses.0.peak={survived}')).verdict.completed
+
+
+def test_searches_side_by_side_in_the_batched_engine_try_what_each_alone_tries():
+    # Three realizations (model error sampled, wind and noise on) in two directions: every search of the batch
+    # tries the same values with the same verdicts as the per-run search, and finds the same threshold.
+    spec = spec_from_mapping({'name': 'searches', 'scenarios': ['fig10_vel_impulse'], 'realizations': 3,
+                              'points': [{'trajectory.t_path': 0.3, 'trajectory.t_post': 0.7, 'impulses.0.start': 0.3,
+                                          'model_error.mode': 'sampled', 'wind.enabled': True,
+                                          'noise.enabled': True}],
+                              'grid': {'impulses.0.direction': [0.0, 3.141592653589793]},
+                              'bisect': {'key': 'impulses.0.peak', 'low': 0.0, 'high': 64.0, 'tolerance': 2.0}})
+    runs = plan(spec, files('fig10_vel_impulse'))
+    batched = search_many(runs)   # (run_many hands a task's searches to it)
+    assert len(batched) == len(runs) == 6
+    for run, row in zip(runs, batched, strict=True):
+        alone = run_one(run)
+        assert row['run_id'] == run.run_id and row['status'] == 'completed'
+        assert (row['threshold'], row['survived'], row['verdict']) == (alone['threshold'], alone['survived'],
+                                                                       alone['verdict'])
+        assert [attempt[:2] for attempt in row['tested']] == [attempt[:2] for attempt in alone['tested']]
+        for (*_, settling), (*_, expected) in zip(row['tested'], alone['tested'], strict=True):
+            assert (settling is None) == (expected is None)
+            assert settling is None or settling == pytest.approx(expected, abs=1e-9)
+    assert {row['threshold'] for row in batched} - {None}   # some searches found a threshold within the range
 
 
 # --- the controllers table ---------------------------------------------------------------------

@@ -7,7 +7,7 @@ import functools
 import os
 import socket
 import time
-from collections.abc import Sequence
+from collections.abc import Generator, Sequence
 from typing import Any
 
 import numpy as np
@@ -83,8 +83,9 @@ def batched_row(run: PlannedRun, result: BatchRun, wall_time: float) -> Row:
 
 def run_many(runs: Sequence[PlannedRun]) -> list[Row]:
     """Rows of `runs`, in their order: the realizations in the compiled batched engine (uam_bringup.batch), on one
-    numba thread (a campaign's parallelism is its workers); a bisection, and every run of a batch the engine
-    refused or failed on, by run_one alone (an exception there is that run's error row)."""
+    numba thread (a campaign's parallelism is its workers), and the bisections side by side there (search_many);
+    every run or search the engine refused or failed on by run_one alone (an exception there is that run's
+    error row)."""
     start = time.perf_counter()
     by_trace: dict[float, list[tuple[PlannedRun, Scenario]]] = {}
     done: list[tuple[PlannedRun, BatchRun]] = []
@@ -100,6 +101,11 @@ def run_many(runs: Sequence[PlannedRun]) -> list[Row]:
         done = []
     share = (time.perf_counter() - start) / max(1, len(done))
     results = {run.run_id: batched_row(run, result, share) for run, result in done}
+    try:
+        searched = search_many([run for run in runs if run.bisection and run.build().plant.model == BATCHED_MODEL])
+        results.update({row['run_id']: row for row in searched})
+    except Exception:   # each search again alone, as above
+        pass
     rows = []
     for run in runs:
         row = results.get(run.run_id)
@@ -112,35 +118,79 @@ def run_many(runs: Sequence[PlannedRun]) -> list[Row]:
     return rows
 
 
-def search_one(run: PlannedRun, bisection: Bisection) -> Row:
-    """The smallest value of the bisection's key at which `run` fails, within its tolerance.
+Outcome = tuple[bool, float | None]   # an attempt's (completed, settling time after the first impulse [s] or None)
+Search = Generator[float, bool, tuple[float | None, float | None]]
 
-    `threshold` is the smallest failing value found (None: even `high` is survived),
-    `survived` the largest value survived (None: even `low` fails); `tested` lists every
-    attempt as [value, completed, settling time after the first impulse or None].
-    """
+
+def bisection_search(bisection: Bisection) -> Search:
+    """The search of `bisection` as a generator: it yields each value to try and is sent whether the run failed
+    at it; it returns (threshold, survived): the smallest failing value found (None: even `high` is survived)
+    and the largest survived (None: even `low` fails). Both ends first, then halving to the tolerance."""
+    low, high = bisection.low, bisection.high
+    if not (yield high):
+        return None, high
+    if (yield low):
+        return low, None
+    while high - low > bisection.tolerance:
+        middle = 0.5 * (low + high)
+        low, high = (low, middle) if (yield middle) else (middle, high)
+    return high, low
+
+
+def _outcome(completed: bool, score: Score) -> Outcome:
+    return completed, score.impulses[0].settling_time if score.impulses else None
+
+
+def _search_row(run: PlannedRun, bisection: Bisection, found: tuple[float | None, float | None],
+                tested: list[list[Any]], wall_time: float) -> Row:
+    """The row of a finished search: `threshold`, `survived` (bisection_search's), `tested` every attempt as
+    [value, completed, settling time or None]."""
+    threshold, survived = found
+    verdict = (f'fails from {bisection.key} = {threshold:g}' if threshold is not None
+               else f'survives {bisection.key} = {bisection.high:g}')
+    return {**identity(run), 'status': 'completed', 'verdict': verdict, 'error': '', 'threshold': threshold,
+            'survived': survived, 'tested': tested, 'wall_time': wall_time, 'worker': _where()}
+
+
+def search_one(run: PlannedRun, bisection: Bisection) -> Row:
+    """The smallest value of the bisection's key at which `run` fails, within its tolerance, run by run in the
+    per-node runner (the row of _search_row)."""
     start = time.perf_counter()
     tested: list[list[Any]] = []
-
-    def fails(value: float) -> bool:
+    search = bisection_search(bisection)
+    value = next(search)
+    while True:
         record, score = _simulate(run.build(override(bisection.key, value)))
-        settling = score.impulses[0].settling_time if score.impulses else None
-        tested.append([value, record.verdict.completed, settling])
-        return not record.verdict.completed
+        completed, settling = _outcome(record.verdict.completed, score)
+        tested.append([value, completed, settling])
+        try:
+            value = search.send(not completed)
+        except StopIteration as end:
+            return _search_row(run, bisection, end.value, tested, time.perf_counter() - start)
 
-    low, high = bisection.low, bisection.high
-    threshold: float | None
-    survived: float | None
-    if not fails(high):
-        threshold, survived = None, high
-    elif fails(low):
-        threshold, survived = low, None
-    else:
-        while high - low > bisection.tolerance:
-            middle = 0.5 * (low + high)
-            low, high = (low, middle) if fails(middle) else (middle, high)
-        threshold, survived = high, low
-    verdict = (f'fails from {bisection.key} = {threshold:g}' if threshold is not None
-               else f'survives {bisection.key} = {high:g}')
-    return {**identity(run), 'status': 'completed', 'verdict': verdict, 'error': '', 'threshold': threshold,
-            'survived': survived, 'tested': tested, 'wall_time': time.perf_counter() - start, 'worker': _where()}
+
+def search_many(runs: Sequence[PlannedRun]) -> list[Row]:
+    """search_one's rows of `runs` (each with a bisection), the searches side by side: each round, every search
+    not finished yet tries its next value, all of them in one batch of the compiled engine; the same attempts
+    and verdicts as search_one (the engine's figures are the runner's to 1e-12, uam_bringup.batch)."""
+    start = time.perf_counter()
+    bisections = {run.run_id: run.bisection for run in runs if run.bisection is not None}
+    searches = {run_id: bisection_search(bisection) for run_id, bisection in bisections.items()}
+    values = {run_id: next(search) for run_id, search in searches.items()}
+    tested: dict[str, list[list[Any]]] = {run_id: [] for run_id in searches}
+    found: dict[str, tuple[float | None, float | None]] = {}
+    planned = {run.run_id: run for run in runs}
+    while values:
+        ids = list(values)
+        batch = run_batch([planned[i].build(override(bisections[i].key, values[i])) for i in ids], threads=1)
+        for run_id, result in zip(ids, batch, strict=True):
+            completed, settling = _outcome(result.verdict.completed, result.score)
+            tested[run_id].append([values[run_id], completed, settling])
+            try:
+                values[run_id] = searches[run_id].send(not completed)
+            except StopIteration as end:
+                found[run_id] = end.value
+                del values[run_id]
+    share = (time.perf_counter() - start) / max(1, len(found))
+    return [_search_row(planned[run_id], bisection, found[run_id], tested[run_id], share)
+            for run_id, bisection in bisections.items()]
