@@ -6,11 +6,13 @@ import dataclasses
 
 import numpy as np
 import pytest
+from scipy.spatial.transform import Rotation
 
+from uam_sim.model_error import inertial_factors
 from uam_sim.models.planar.model import PlanarModel
 from uam_sim.models.registry import believed_model
 from uam_sim.models.spatial.model import SpatialModel
-from uam_sim.params import ArmParams, ModelErrorParams, NoiseParams, UamParams
+from uam_sim.params import ArmParams, ModelErrorParams, NoiseParams, ParameterError, UamParams
 from uam_sim.sensors.noise import BLOCK, BaseSensor
 
 N = 100_000
@@ -92,6 +94,28 @@ def test_the_spatial_model_believes_in_the_same_factors_on_its_tensors():
                                    rtol=1e-14)
         assert (believed.xyz, believed.axis, believed.cog) == (joint.xyz, joint.axis, joint.cog)
     assert spatial.vehicle.rotors == exact.rotors and spatial.reach == SpatialModel(true).reach
+
+
+def test_a_turned_base_inertia_is_a_full_3x3_error_and_leaves_the_paper_draws_alone():
+    true = UamParams(model='spatial', arm=ArmParams.uniform(3))
+    plain, turned = ModelErrorParams(mode='sampled'), ModelErrorParams(mode='sampled', inertia_axes=0.3)
+    without, with_axes = inertial_factors(plain, 3, 11), inertial_factors(turned, 3, 11)
+    assert not without.uav_axes.any() and 0.0 < np.linalg.norm(with_axes.uav_axes) <= 0.3
+    for name in ('uav_mass', 'uav_inertia', 'link_mass', 'link_inertia'):   # the same draws, the turn drawn last
+        np.testing.assert_array_equal(getattr(with_axes, name), getattr(without, name))
+    exact = np.array(SpatialModel(true).vehicle.inertia) * (1 + with_axes.uav_inertia)
+    believed = np.array(believed_model(true, turned, 11).vehicle.inertia)
+    rotation = Rotation.from_rotvec(with_axes.uav_axes).as_matrix()
+    np.testing.assert_allclose(believed, rotation @ exact @ rotation.T, atol=1e-15)
+    np.testing.assert_allclose(np.linalg.eigvalsh(believed), np.linalg.eigvalsh(exact), rtol=1e-13)
+    assert np.abs(believed - np.diag(np.diag(believed))).max() > 1e-3 * np.abs(exact).max()   # off-diagonal terms
+    # 'max': the whole angle about (1, 1, 1)/sqrt(3); the planar model has no axes to turn.
+    np.testing.assert_allclose(inertial_factors(ModelErrorParams(inertia_axes=0.3), 3).uav_axes,
+                               np.full(3, 0.3 / np.sqrt(3.0)), rtol=1e-15)
+    with pytest.raises(ParameterError, match='model_error.inertia_axes: the planar base inertia is one moment'):
+        believed_model(UamParams(), ModelErrorParams(inertia_axes=0.3))
+    with pytest.raises(ParameterError, match=r'model_error.inertia_axes: 2 is outside the allowed range'):
+        ModelErrorParams(inertia_axes=2.0)
 
 
 def test_noise_drawn_in_blocks_is_one_draw_per_stream_and_step():

@@ -64,6 +64,8 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'model_error.link_mass': ('1', "the relative error of the link masses in the controller's model"),
     'model_error.uav_inertia': ('1', "the relative error of the base inertia in the controller's model"),
     'model_error.link_inertia': ('1', "the relative error of the link inertias in the controller's model"),
+    'model_error.inertia_axes': ('rad', "the turn of the base inertia's principal axes in the controller's model "
+                                 '(a full 3x3 error; spatial model only); 0: none'),
     # pid: uam_sim.control.pid_hover.PidGains (Eq 2, Table 1)
     'pid.kp_z': ('N/m', 'k_Pz, the proportional gain of the altitude loop'),
     'pid.kd_z': ('N s/m', 'k_Dz, the derivative gain of the altitude loop'),

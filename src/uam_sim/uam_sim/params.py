@@ -323,6 +323,7 @@ class ModelErrorParams:
     link_mass: float = 0.02
     uav_inertia: float = 0.15
     link_inertia: float = 0.05
+    inertia_axes: float = 0.0    # [rad] the base inertia's principal axes turned by up to this (a 3x3 error; 0: none)
 
     MODES = ('max', 'sampled', 'none')
 
@@ -331,6 +332,7 @@ class ModelErrorParams:
             raise ParameterError(f"model_error.mode: {quoted(self.mode)} is not one of {', '.join(self.MODES)}")
         for key in ('uav_mass', 'link_mass', 'uav_inertia', 'link_inertia'):
             check_number(f'model_error.{key}', getattr(self, key), 0.0, 0.9)
+        check_number('model_error.inertia_axes', self.inertia_axes, 0.0, math.pi / 2)
 
 
 T = TypeVar('T')

@@ -60,6 +60,9 @@ class PlanarModel:
 
     def believed(self, factors: InertialFactors) -> PlanarModel:
         """The model with m_B, I_B, m_i and I_Gi times (1 + factor) (Table 5), the geometry as it is."""
+        if factors.uav_axes.any():
+            raise ParameterError('model_error.inertia_axes: the planar base inertia is one moment about y, it has no '
+                                 'axes to turn; allowed 0 (a 3x3 error is for plant.model: spatial)')
         true = self.params
         uav = dataclasses.replace(true.uav, mass=true.uav.mass * (1 + factors.uav_mass),
                                   inertia=true.uav.inertia * (1 + factors.uav_inertia))

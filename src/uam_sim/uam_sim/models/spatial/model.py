@@ -69,6 +69,17 @@ def _scaled(matrix: Matrix3, factor: float) -> Matrix3:
     return x, y, z
 
 
+def _turned(matrix: Matrix3, rotation_vector: np.ndarray) -> Matrix3:
+    """R matrix R^T, R the rotation by `rotation_vector` [rad]; `matrix` itself for a zero vector."""
+    if not rotation_vector.any():
+        return matrix
+    quaternion, rotation = np.empty(4), np.empty((3, 3))
+    kernels.exp_product(np.array([1.0, 0.0, 0.0, 0.0]), np.asarray(rotation_vector, np.float64), quaternion)
+    kernels.quaternion_matrix(quaternion, rotation)
+    (a, b, c), (d, e, f), (g, h, i) = (rotation @ np.array(matrix) @ rotation.T).tolist()
+    return (a, b, c), (d, e, f), (g, h, i)
+
+
 class SpatialModel:
     """The PlantModel of uam_sim.models.base for a spatial vehicle (SpatialParams)."""
 
@@ -102,7 +113,8 @@ class SpatialModel:
 
     def believed(self, factors: InertialFactors) -> SpatialModel:
         """The model with the base's mass and inertia tensor and each link's mass and inertia tensor (about its
-        CoG) times (1 + factor) (Table 5 in 3-D), the geometry and the rotors as they are."""
+        CoG) times (1 + factor) (Table 5 in 3-D), the base tensor's axes turned by factors.uav_axes (R I R^T, R
+        its rotation), the geometry and the rotors as they are."""
         vehicle = self.vehicle
         joints = tuple(dataclasses.replace(joint, mass=joint.mass * (1 + float(mass)),
                                            inertia=_scaled(joint.inertia, 1 + float(inertia)))
@@ -110,7 +122,7 @@ class SpatialModel:
                                                        strict=True))
         return SpatialModel(self.params, dataclasses.replace(
             vehicle, mass=vehicle.mass * (1 + float(factors.uav_mass)),
-            inertia=_scaled(vehicle.inertia, 1 + float(factors.uav_inertia)),
+            inertia=_turned(_scaled(vehicle.inertia, 1 + float(factors.uav_inertia)), factors.uav_axes),
             arm=dataclasses.replace(vehicle.arm, joints=joints)))
 
     def allocate(self, actuation: Vector) -> Allocation:
