@@ -49,16 +49,18 @@ def test_the_live_view_serves_the_run_and_takes_an_impulse(tmp_path):
     run = subprocess.Popen([sys.executable, '-m', 'uam_bringup.cli', 'run', 'fig12_acc', '--live', str(port),
                             '--out', str(bag)], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        channels, received, payloads, sent = {}, {}, {}, False
+        channels, received, payloads, sent, statuses = {}, {}, {}, False, []
         with connect(port, time.monotonic() + 120) as client:
             deadline = time.monotonic() + 60
-            while time.monotonic() < deadline and not (sent and received.get('/tf', 0) > 100):
+            while time.monotonic() < deadline and not (sent and received.get('/tf', 0) > 100 and statuses):
                 try:
                     message = client.recv(timeout=1)
                 except TimeoutError:
                     continue
                 if isinstance(message, str):
                     data = json.loads(message)
+                    if data['op'] == 'status':
+                        statuses.append(data)
                     if data['op'] == 'advertise':
                         channels.update({channel['id']: channel for channel in data['channels']})
                         client.send(json.dumps({'op': 'subscribe', 'subscriptions': [
@@ -73,6 +75,8 @@ def test_the_live_view_serves_the_run_and_takes_an_impulse(tmp_path):
                             {'id': 1, 'topic': '/uam/impulse', 'encoding': 'json',
                              'schemaName': 'uam_interfaces/msg/ImpulseRequest'}]}))
                         client.send(struct.pack('<BI', CLIENT_MESSAGE, 1) + json.dumps(IMPULSE).encode())
+                        # well formed, but after the run's end: the plant refuses it, and the client hears why
+                        client.send(struct.pack('<BI', CLIENT_MESSAGE, 1) + json.dumps({'start': 1e6}).encode())
                         sent = True
         out, err = run.communicate(timeout=300)
     finally:
@@ -91,6 +95,10 @@ def test_the_live_view_serves_the_run_and_takes_an_impulse(tmp_path):
     assert f'uam run: live view for Foxglove on ws://127.0.0.1:{port}' in err
     applied = read_recording(bag).topics['uam/impulse_applied']
     assert len(applied['step']) == 1 and applied['peak'][0] == 5.0
+    # The plant's refusal reached the client as an error status (Foxglove's Problems panel) and the console.
+    assert [status['level'] for status in statuses] == [2], statuses
+    assert statuses[0]['message'].startswith('uam/impulse refused: start 1e+06 s is not before the end of the run')
+    assert 'uam/impulse refused: start 1e+06 s' in err
 
 
 @pytest.mark.parametrize('scenario, extra, drawn', [

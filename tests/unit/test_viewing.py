@@ -41,7 +41,7 @@ from uam_sim.models.planar.urdf import WORLD, joint_names, link_names, urdf
 from uam_sim.params import ParameterError
 from uam_sim.recording import live
 from uam_sim.recording.bag import message_dir, project_typestore
-from uam_sim.recording.live import _Listener, impulse_request
+from uam_sim.recording.live import REFUSED_STATUS, LiveView, _Listener, impulse_request
 from uam_sim.recording.standard import StandardMessages
 
 from model_states import params_for, random_state
@@ -306,12 +306,14 @@ def test_a_refused_request_is_told_to_the_foxglove_clients():
             statuses.append((message, level, id))
 
     view = types.SimpleNamespace(server=Server(), on_impulse=taken.append)
+    view.refused = lambda reason: LiveView.refused(view, reason)
     listener = _Listener(view)
     client, channel = types.SimpleNamespace(id=7), types.SimpleNamespace(id=1, topic=contract.IMPULSE.bag_name)
     listener.on_client_advertise(client, channel)
     listener.on_message_data(client, 1, b'{"peak": true}')
     assert not taken and len(statuses) == 1
-    message, level, _ = statuses[0]
+    message, level, status_id = statuses[0]
     assert message.startswith('/uam/impulse refused: impulse.peak: expected a number') and level == StatusLevel.Error
+    assert status_id == REFUSED_STATUS   # one status for refusals: a new one replaces it
     listener.on_message_data(client, 1, b'{"start": 1.0, "peak": 12}')
     assert taken == [{'start': 1.0, 'peak': 12.0}] and len(statuses) == 1

@@ -81,6 +81,10 @@ IMPULSE = Topic('uam/impulse', 'uam_interfaces/msg/ImpulseRequest')
 # plant's parameters, the scenario's impulses sent to it and the live view's requests use.
 IMPULSE_APPLIED = Topic('uam/impulse_applied', 'uam_interfaces/msg/ImpulseRequest',
                         ('start', 'duration', 'peak', 'direction', 'profile', 'heading'))
+# A live request of IMPULSE the plant refused, and why (one line), as it refuses it: the live view
+# shows it to the Foxglove clients (one may have sent it). Not recorded: the bag holds the request
+# on IMPULSE and no IMPULSE_APPLIED for it.
+IMPULSE_REFUSED = Topic('uam/impulse_refused', 'std_msgs/msg/String')
 # How the run ended (uam_sim.termination), published by the plant once, stamped with the state
 # that ends it: the last step of the run, or the one where it failed.
 RUN_END = Topic('uam/run_end', 'uam_interfaces/msg/RunEnd', ('status', 'reason'))

@@ -105,6 +105,8 @@ class PlantNode(Node):
         self.create_subscription(message_class(contract.IMPULSE), contract.IMPULSE.name, self._on_impulse, GRAPH_QOS)
         self.event_publishers: dict[contract.Topic, Publisher[Any]] = {
             topic: self.create_publisher(message_class(topic), topic.name, GRAPH_QOS) for topic in EVENT_OUTPUTS}
+        self.refusals: Publisher[Any] = self.create_publisher(
+            message_class(contract.IMPULSE_REFUSED), contract.IMPULSE_REFUSED.name, GRAPH_QOS)
         self.description_publisher: Publisher[Any] = self.create_publisher(
             message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name, DESCRIPTION_QOS)
         self.description_publisher.publish(message_class(contract.ROBOT_DESCRIPTION)(data=self.simulation.plant.description(wind)))
@@ -184,12 +186,13 @@ class PlantNode(Node):
         self.get_logger().info(f'impulse added at step {self.simulation.step}: {impulse}')
 
     def _refuse(self, reason: str) -> None:
-        """A live impulse request refused: in the node's log, on stderr, and as a status line the
-        launcher repeats on the console of `uam run`."""
+        """A live impulse request refused: in the node's log, on stderr, as a status line the launcher
+        repeats on the console of `uam run`, and on uam/impulse_refused for the live view's clients."""
         refused = progress.Refused(self.simulation.step, f'{contract.IMPULSE.name} refused: {reason}')
         self.get_logger().error(refused.reason)
         print(f'plant: {refused.line()}', file=sys.stderr, flush=True)
         print(progress.format_event(refused), flush=True)
+        self.refusals.publish(message_class(contract.IMPULSE_REFUSED)(data=refused.line()))
 
     def _publish_event(self, topic: contract.Topic, source: object) -> None:
         """An event message of `topic` from the attributes of `source`, stamped with the current step."""

@@ -127,6 +127,8 @@ class RecorderNode(Node):
                              self.get_parameter('live_every').value, self._requests.put)
         self.create_subscription(message_class(contract.ROBOT_DESCRIPTION), contract.ROBOT_DESCRIPTION.name,
                                  lambda message: view.set_description(message.data), DESCRIPTION_QOS)
+        self.create_subscription(message_class(contract.IMPULSE_REFUSED), contract.IMPULSE_REFUSED.name,
+                                 lambda message: view.refused(message.data), GRAPH_QOS)
         self.get_logger().info(f'live view for Foxglove on {live.address(view.port)}')
         return view
 

@@ -105,9 +105,7 @@ class _Listener(foxglove.ServerListener):
         except ParameterError as error:
             logging.getLogger(__name__).warning('impulse request from Foxglove refused: %s', error)
             print(f'recorder: impulse request from Foxglove refused: {error}', file=sys.stderr, flush=True)
-            # and to the clients, whose Problems panel shows it: the request was theirs
-            self.view.server.publish_status(f'{contract.IMPULSE.bag_name} refused: {error}', StatusLevel.Error,
-                                            REFUSED_STATUS)
+            self.view.refused(f'{contract.IMPULSE.bag_name} refused: {error}')
             return
         self.view.on_impulse(fields)
 
@@ -194,6 +192,11 @@ class LiveView:
         if not self._description:
             return
         self.description_channel.log(self._build.description(self._description))
+
+    def refused(self, reason: str) -> None:
+        """A refused impulse request (here or by the plant) to the clients, whose Problems panel shows it: the
+        request may have been theirs. One status at a time (REFUSED_STATUS): a new refusal replaces it."""
+        self.server.publish_status(reason, StatusLevel.Error, REFUSED_STATUS)
 
     def close(self) -> None:
         self.server.stop()
