@@ -83,13 +83,18 @@ def test_the_sensor_turns_the_attitude_by_a_small_rotation_of_the_angle_sigma():
     np.testing.assert_allclose(np.std(twist, axis=0), [params.velocity] * 3 + [params.angular_rate] * 3, rtol=0.06)
 
 
-def test_the_spatial_model_run_in_the_plane_reproduces_the_planar_run():
-    """fig12_acc without noise and wind (the spatial wind and noise have a y of their own) on both
-    models, closed loop through the runner: the PID, the CLIK (three task rows for two joints: the
-    least-squares branch, docs/controllers.md) and the plant. Planar numbers to rounding, the
-    out-of-plane ones exactly zero."""
-    common = ['noise.enabled=false', 'wind.enabled=false', 'trajectory.t_path=3.0', 'trajectory.t_post=0.5']
-    path = scenario_dir() / 'fig12_acc.yaml'
+@pytest.mark.parametrize('scenario, extra', [
+    ('fig12_acc', []), ('fig08_vel', []),
+    ('fig14_acc_impulse', ['impulses.0.start=2.5']), ('fig10_vel_impulse', ['impulses.0.start=2.5'])])
+def test_the_spatial_model_run_in_the_plane_reproduces_the_planar_run(scenario, extra):
+    """The paper's scenarios without noise and wind (the spatial wind and noise have a y of their own),
+    with their model error (Table 5 at its maximum, applied by each model to its own parameters) and
+    their push, on both models, closed loop through the runner: the PID, each CLIK (three task rows for
+    two joints: the least-squares branch, docs/controllers.md) and the plant. Planar numbers to
+    rounding, the out-of-plane ones exactly zero."""
+    common = ['noise.enabled=false', 'wind.enabled=false', 'trajectory.t_path=3.0', 'trajectory.t_post=0.5',
+              *extra]
+    path = scenario_dir() / f'{scenario}.yaml'
     flat = run_scenario(load_scenario(path, common)).topics['uam/state']
     space = run_scenario(load_scenario(path, [*common, 'plant.model=spatial'])).topics['uam/state']
     pose, rpy = space['base_pose'], quaternion_rpy(space['base_pose'][:, 3:7])

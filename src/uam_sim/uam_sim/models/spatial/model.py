@@ -38,7 +38,7 @@ from uam_sim.params import JointLimits, ParameterError, UamParams, WindParams
 from uam_sim.vectors import Vector
 
 WRENCH = ('thrust', 'tau_x', 'tau_y', 'tau_z')
-REACH_STEPS, REACH_TOLERANCE, REACH_DAMPING = 200, 1e-10, 1e-3
+REACH_STEPS, REACH_TOLERANCE, REACH_DAMPING, POLISH_STEPS = 200, 1e-10, 1e-3, 3
 
 
 def pitch_pose(x: float, z: float, pitch: float) -> np.ndarray:
@@ -160,11 +160,18 @@ class SpatialModel:
         return InitialCondition(pose, q, actuation)
 
     def _reach(self, pose: np.ndarray, target: np.ndarray) -> np.ndarray:
+        """q that puts the end-effector at `target`: damped least squares from q = 0 to REACH_TOLERANCE, then
+        Gauss-Newton steps (the least-squares solve, undamped) to rounding, so that the start is the planar
+        model's to the last digits where the arm is planar (a CLIK answers a start error of 1e-11 m)."""
         q = np.zeros(self.n)
         for _ in range(REACH_STEPS):
             terms = self.terms(pose, q)
             error = target - terms.ee
             if float(np.linalg.norm(error)) < REACH_TOLERANCE:
+                for _ in range(POLISH_STEPS):
+                    q = q + np.linalg.lstsq(terms.jm, error, rcond=None)[0]
+                    terms = self.terms(pose, q)
+                    error = target - terms.ee
                 return q
             jm = terms.jm
             q = q + jm.T @ np.linalg.solve(jm @ jm.T + REACH_DAMPING * np.eye(3), error)
