@@ -49,35 +49,32 @@ def scenario_dir() -> Path:
     return config_dir() / 'scenarios'
 
 
-def scenario_path(name: str) -> Path:
-    """The file of a scenario: `name` itself where it is a path (it ends in .yaml or names a
-    folder), else `name`.yaml in the scenario directory."""
+def _named_file(name: str, folder: Path, what: str, prefix: str = '') -> Path:
+    """The file `name` names: itself where it is a path (it ends in .yaml or names a folder), else `name`.yaml in
+    `folder`; a ParameterError (`prefix` its first words) naming the known names of `what` if there is none."""
     path = Path(name)
     if path.suffix == '.yaml' or path.parent != Path('.'):
         if not path.exists():
-            raise ParameterError(f'no such file {path}')
+            raise ParameterError(f'{prefix}no such file {path}')
         return path
-    path = scenario_dir() / f'{name}.yaml'
+    path = folder / f'{name}.yaml'
     if not path.exists():
-        known = ', '.join(sorted(p.stem for p in scenario_dir().glob('*.yaml')))
-        raise ParameterError(f"no scenario '{name}' in {scenario_dir()}; known: {known}")
+        known = ', '.join(sorted(p.stem for p in folder.glob('*.yaml')))
+        raise ParameterError(f"{prefix}no {what} '{name}' in {folder}; known: {known}")
     return path
 
 
+def scenario_path(name: str) -> Path:
+    """The file of a scenario: `name` itself where it is a path, else `name`.yaml in the scenario directory."""
+    return _named_file(name, scenario_dir(), 'scenario')
+
+
 def vehicle_path(name: str) -> Path:
-    """The vehicle file plant.vehicle names (plant.model: spatial): `name` itself where it is a path (it ends
-    in .yaml or names a folder), else `name`.yaml in config/plants/; absolute either way, so that every node
-    of a run reads the same file."""
-    path = Path(name)
-    if path.suffix == '.yaml' or path.parent != Path('.'):
-        if not path.is_file():
-            raise ParameterError(f'plant.vehicle: no such file {path}')
-        return path.resolve()
-    plants = config_dir() / 'plants'
-    path = plants / f'{name}.yaml'
+    """The vehicle file plant.vehicle names (plant.model: spatial): `name` itself where it is a path, else
+    `name`.yaml in config/plants/; absolute either way, so that every node of a run reads the same file."""
+    path = _named_file(name, config_dir() / 'plants', 'vehicle', 'plant.vehicle: ')
     if not path.is_file():
-        known = ', '.join(sorted(p.stem for p in plants.glob('*.yaml')))
-        raise ParameterError(f"plant.vehicle: no vehicle '{name}' in {plants}; known: {known}")
+        raise ParameterError(f'plant.vehicle: {path} is not a file')
     return path.resolve()
 
 
