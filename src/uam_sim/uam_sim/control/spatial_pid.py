@@ -26,7 +26,7 @@ import numpy as np
 from uam_sim.control.base import BaseCommand
 from uam_sim.control.pid_hover import PidGains
 from uam_sim.models.base import PlantModel
-from uam_sim.models.spatial.rotations import quaternion_rpy
+from uam_sim.models.spatial.rotations import attitude_rpy
 from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError
 from uam_sim.vectors import Vector
@@ -47,7 +47,7 @@ class SpatialPid:
         self.feedforward = np.array(feedforward, dtype=float)   # (U1, tau_x, tau_y, tau_z) at the start
         pose = np.asarray(reference, dtype=float)
         self.position = pose[:3].copy()                          # x, y, z references [m]
-        roll, theta, yaw = quaternion_rpy(pose[3:7])
+        roll, theta, yaw = attitude_rpy(pose[3:7])
         self.angles = np.array([roll, -theta, yaw])              # roll, planar pitch, yaw references [rad]
         self.integral = np.zeros(4)                              # of e_z, e_roll, e_pitch, e_yaw [m s, rad s]
 
@@ -63,7 +63,7 @@ class SpatialPid:
         """(U1 [N], tau_x, tau_y, tau_z [N m]) for the base pose (x, y, z, qw, qx, qy, qz) and twist
         (vx, vy, vz [m/s] world, wx, wy, wz [rad/s] body)."""
         g = self.gains
-        roll, theta, yaw = (float(angle) for angle in quaternion_rpy(np.asarray(base_pose[3:7])))
+        roll, theta, yaw = attitude_rpy(base_pose[3:7])
         e_z = float(base_pose[2]) - self.position[2]
         e_roll = roll - self.angles[0]
         e_pitch = -theta - self.angles[1]

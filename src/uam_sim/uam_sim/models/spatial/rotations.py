@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from uam_sim.models.spatial.params import Triple
+from uam_sim.vectors import Vector
 
 
 def rpy_matrix(rpy: Triple) -> np.ndarray:
@@ -34,6 +35,16 @@ def quaternion_rpy(quaternions: np.ndarray) -> np.ndarray:
     pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
     yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
     return np.stack([roll, pitch, yaw], axis=-1)
+
+
+def attitude_rpy(quaternion: Vector) -> Triple:
+    """quaternion_rpy of one unit quaternion (w, x, y, z), in scalar arithmetic: what a controller calls each
+    step (numpy's array machinery costs more than the arithmetic for one attitude)."""
+    w, x, y, z = (float(value) for value in quaternion)
+    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = math.asin(min(max(2.0 * (w * y - z * x), -1.0), 1.0))
+    yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return roll, pitch, yaw
 
 
 def matrix_quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
