@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from uam_clik.trajectory import Abscissa, Trajectory, TrajectoryParams
+from uam_clik.trajectory import Abscissa, Trajectory, TrajectoryParams, helix, lemniscate
 from uam_sim.models.start import InitialParams
 from uam_sim.params import ParameterError
 
@@ -112,3 +112,112 @@ def test_waypoints_are_visited_in_order_each_segment_rest_to_rest():
 def test_bad_waypoints_are_refused_by_name(waypoints, message):
     with pytest.raises(ParameterError, match=message):
         TrajectoryParams(shape='waypoints', waypoints=waypoints)
+
+
+SPACE = ('x', 'y', 'z')
+START_3D = np.array([START[0], 0.0, START[1]])
+SPATIAL = {
+    'horizontal_circle': TrajectoryParams(shape='horizontal_circle', diameter=0.2, center_angle=0.3),
+    'helix': TrajectoryParams(shape='helix', diameter=0.2, center_angle=-1.0, clockwise=True, turns=2.0,
+                              rise=0.1),
+    'lemniscate': TrajectoryParams(shape='lemniscate', width=0.2, profile='cycloidal'),
+}
+
+
+@pytest.mark.parametrize('shape', sorted(SPATIAL))
+def test_paths_in_space_start_and_end_at_rest_with_analytic_derivatives(shape):
+    """At rest at (ee_start x, 0, ee_start z) at t = 0 and at the end; between, the velocity and the
+    acceleration are the finite differences of the position and of the velocity, and the curve's own
+    tangent and curvature (in s) those of its point."""
+    params = SPATIAL[shape]
+    traj = Trajectory(params, START, SPACE)
+    first = traj(0.0)
+    np.testing.assert_array_equal(first.position, START_3D)
+    np.testing.assert_array_equal(first.velocity, 0.0)
+    np.testing.assert_array_equal(first.acceleration, 0.0)
+    last = traj(params.duration)
+    np.testing.assert_allclose(last.velocity, 0.0, atol=1e-15)
+    np.testing.assert_allclose(last.acceleration, 0.0, atol=1e-15)
+    for t in np.linspace(0.1, 6.9, 25):
+        _, v, a = traj(t)
+        np.testing.assert_allclose(v, (traj(t + H).position - traj(t - H).position) / (2 * H), atol=1e-8)
+        np.testing.assert_allclose(a, (traj(t + H).velocity - traj(t - H).velocity) / (2 * H), atol=1e-7)
+        assert np.linalg.norm(v) > 1e-4          # it moves everywhere on the path, also in space
+    sense = -1.0 if params.clockwise else 1.0
+    turns, rise = (params.turns, params.rise) if shape == 'helix' else (1.0, 0.0)
+    def curve_of(s):
+        return (lemniscate(s, params.width) if shape == 'lemniscate' else
+                helix(s, params.diameter / 2, params.center_angle, sense, turns, rise))
+    for s in np.linspace(0.05, 0.95, 10):
+        np.testing.assert_allclose(curve_of(s).tangent, (curve_of(s + H).point - curve_of(s - H).point) / (2 * H),
+                                   atol=1e-7)
+        np.testing.assert_allclose(curve_of(s).curvature,
+                                   (curve_of(s + H).tangent - curve_of(s - H).tangent) / (2 * H), atol=1e-6)
+
+
+def test_horizontal_circle_and_helix_geometry():
+    """The horizontal circle: radius D/2 about its centre at center_angle from +x toward +y, at the start's
+    height, the far point at half time; the helix: the same circle in plan, z risen by rise * s(t), counter-
+    clockwise seen from above unless clockwise, back over the start after whole turns."""
+    times = np.linspace(0.0, 8.0, 81)
+    circle = Trajectory(SPATIAL['horizontal_circle'], START, SPACE)
+    centre = START_3D + 0.1 * np.array([math.cos(0.3), math.sin(0.3), 0.0])
+    points = np.array([circle(t).position for t in times])
+    np.testing.assert_allclose(np.linalg.norm(points - centre, axis=1), 0.1, atol=1e-15)
+    np.testing.assert_array_equal(points[:, 2], START_3D[2])
+    np.testing.assert_allclose(circle(3.5).position, START_3D + 0.2 * np.array([math.cos(0.3), math.sin(0.3), 0.0]),
+                               atol=1e-15)
+    np.testing.assert_allclose(circle(7.0).position, START_3D, atol=1e-15)
+    assert np.cross(circle(0.5).position - centre, circle(0.6).position - centre)[2] > 0   # counter-clockwise
+
+    params = SPATIAL['helix']
+    spiral = Trajectory(params, START, SPACE)
+    axis = START_3D + 0.1 * np.array([math.cos(-1.0), math.sin(-1.0), 0.0])
+    abscissa = Abscissa(params.t_path, params.profile)
+    for t in times:
+        position = spiral(t).position
+        assert math.isclose(math.hypot(*(position - axis)[:2]), 0.1, abs_tol=1e-15)
+        assert math.isclose(position[2], START_3D[2] + 0.1 * abscissa(t)[0], abs_tol=1e-15)
+    np.testing.assert_allclose(spiral(3.5).position, START_3D + [0.0, 0.0, 0.05], atol=1e-15)   # one of two turns
+    np.testing.assert_allclose(spiral(7.5).position, START_3D + [0.0, 0.0, 0.1], atol=1e-15)
+    assert np.cross(spiral(0.5).position - axis, spiral(0.6).position - axis)[2] < 0             # clockwise
+
+
+def test_lemniscate_is_gerono_s():
+    """Every point on x^4 = a^2 (x^2 - y^2) (a = width / 2, relative to the start), flat in z, through the
+    +x lobe's tip at a quarter of the way, the double point at half way, the -x lobe's tip at three quarters."""
+    params = SPATIAL['lemniscate']
+    traj = Trajectory(params, START, SPACE)
+    a = params.width / 2
+    for t in np.linspace(0.0, 8.0, 81):
+        x, y, z = traj(t).position - START_3D
+        assert abs(x ** 4 - a ** 2 * (x ** 2 - y ** 2)) < 1e-17 and z == 0.0
+    for s, point in ((0.25, (a, 0.0, 0.0)), (0.5, (0.0, 0.0, 0.0)), (0.75, (-a, 0.0, 0.0))):
+        np.testing.assert_allclose(lemniscate(s, params.width).point, point, atol=1e-16)
+    np.testing.assert_allclose(traj(3.5).position, START_3D, atol=1e-16)      # s = 1/2 at half time
+    assert traj(1.0).position[1] > 0.0             # the +x lobe on the +y side first
+
+
+@pytest.mark.parametrize('shape', sorted(SPATIAL))
+def test_paths_in_space_are_refused_by_a_planar_model(shape):
+    with pytest.raises(ParameterError, match=f"trajectory.shape: '{shape}' leaves the x-z plane and this model's "
+                                             'world axes are x, z'):
+        Trajectory(SPATIAL[shape], START, PLANE)
+
+
+def test_paths_in_space_follow_the_model_axes():
+    """A model whose world axes are another order gets the same path in that order."""
+    params = SPATIAL['helix']
+    ordered, shuffled = Trajectory(params, START, SPACE), Trajectory(params, START, ('z', 'x', 'y'))
+    for part, other in zip(ordered(2.0), shuffled(2.0), strict=True):
+        np.testing.assert_array_equal(other, part[[2, 0, 1]])
+
+
+@pytest.mark.parametrize('key, value, message', [
+    ('turns', 0.0, r'trajectory.turns: 0 is outside the allowed range \(0, 20\]'),
+    ('rise', 11.0, r'trajectory.rise: 11 is outside the allowed range \[-10, 10\]'),
+    ('width', -0.1, r'trajectory.width: -0.1 is outside the allowed range \(0, 10\]'),
+])
+def test_bad_parameters_of_paths_in_space(key, value, message):
+    with pytest.raises(ParameterError, match=message):
+        TrajectoryParams(shape='helix', **{key: value})

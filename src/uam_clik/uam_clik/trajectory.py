@@ -1,5 +1,5 @@
 """Desired end-effector trajectories (paper Sec 4): circle, horizontal line, hold, and (not in
-the paper) waypoints.
+the paper) waypoints and three paths in space: a horizontal circle, a helix and a lemniscate.
 
 A path is traversed by a rest-to-rest curvilinear abscissa s(t) in [0, 1] over
 T_path, then held at its end for T_post. Waypoints (`trajectory.waypoints`, offsets from the start
@@ -10,9 +10,17 @@ quintic). The paper's s(t) (its Fig 4) is not given; the default is the quintic 
 zero speed and acceleration at both ends; trapezoidal (constant acceleration, cruise, constant deceleration) and
 cycloidal profiles are options. Every quantity is analytic. Units: m, s.
 
-Every path lies in the world's x-z plane (the paper's), through the end-effector's start; a model
-with a y axis (the spatial one) follows it at y = 0, the start's (uam_sim.disturbances.base,
-"World axes").
+The paper's paths (SHAPES_IN_PLANE) lie in the world's x-z plane, through the end-effector's start; a
+model with a y axis (the spatial one) follows them at y = 0, the start's (uam_sim.disturbances.base,
+"World axes"). The paths in space (SHAPES_IN_SPACE) leave that plane, so a model without a y axis
+refuses them. Each is a curve c(s) of the same abscissa s(t), so it starts and ends at rest as the
+circle does: position c(s), velocity c'(s) s_dot, acceleration c''(s) s_dot^2 + c'(s) s_ddot.
+
+- `horizontal_circle`: one turn of diameter D in the horizontal plane through the start, its centre
+  at `center_angle` from +x toward +y.
+- `helix`: that circle turned `turns` times while z rises by `rise` (uniformly in s).
+- `lemniscate`: Gerono's lemniscate x = (w/2) sin phi, y = (w/4) sin 2 phi (phi = 2 pi s), its double
+  point at the start, its lobes along +x and -x, `width` w from lobe to lobe, flat in z.
 """
 
 from __future__ import annotations
@@ -28,7 +36,9 @@ from uam_sim.params import ParameterError, check_number, vector
 from uam_sim.vectors import Vector
 
 PROFILES = ('quintic', 'trapezoidal', 'cycloidal')
-SHAPES = ('circle', 'line', 'hold', 'waypoints')
+SHAPES_IN_PLANE = ('circle', 'line', 'hold', 'waypoints')
+SHAPES_IN_SPACE = ('horizontal_circle', 'helix', 'lemniscate')
+SHAPES = SHAPES_IN_PLANE + SHAPES_IN_SPACE
 MAX_WAYPOINTS = 1000
 
 
@@ -87,6 +97,9 @@ class TrajectoryParams:
     diameter: float = 0.15                            # circle [m]
     center_angle: float = math.pi / 2                 # circle: direction from start to centre [rad]
     clockwise: bool = False                           # circle: sense of travel
+    turns: float = 2.0                                # helix: turns about its vertical axis [1]
+    rise: float = 0.1                                 # helix: the z it climbs over the path [m]
+    width: float = 0.2                                # lemniscate: from lobe to lobe, along x [m]
     length: float = 0.1                               # line [m]
     line_angle: float = 0.0                           # line: direction of travel [rad] (0: +x)
     waypoints: tuple[float, ...] = ()                 # waypoints: (dx, dz) from the start, flat [m]
@@ -100,6 +113,9 @@ class TrajectoryParams:
         check_number('trajectory.length', self.length, 0.0, 10.0)
         check_number('trajectory.center_angle', self.center_angle, -2 * math.pi, 2 * math.pi)
         check_number('trajectory.line_angle', self.line_angle, -2 * math.pi, 2 * math.pi)
+        check_number('trajectory.turns', self.turns, 0.0, 20.0, low_open=True)
+        check_number('trajectory.rise', self.rise, -10.0, 10.0)
+        check_number('trajectory.width', self.width, 0.0, 10.0, low_open=True)
         if not isinstance(self.clockwise, bool):
             raise ParameterError(f'trajectory.clockwise: expected true or false, got {self.clockwise!r}')
         Abscissa(self.t_path, self.profile)
@@ -134,11 +150,48 @@ class Reference(NamedTuple):
     acceleration: np.ndarray    # [m/s^2]
 
 
+class Curve(NamedTuple):
+    """A path in space at abscissa s and its first two derivatives in s, (3,) each in (x, y, z)."""
+
+    point: np.ndarray           # c(s) [m]
+    tangent: np.ndarray         # dc/ds [m]
+    curvature: np.ndarray       # d^2c/ds^2 [m]
+
+
+def helix(s: float, radius: float, center_angle: float, sense: float, turns: float, rise: float) -> Curve:
+    """The helix about the vertical axis through (radius cos(center_angle), radius sin(center_angle), 0),
+    through the origin at s = 0, the angle phi = center_angle + pi + 2 pi turns sense s, z = rise s:
+    one turn with rise 0 is the horizontal circle. Relative to the start [m]."""
+    k = 2 * math.pi * turns * sense                    # d phi / ds [rad]
+    phi0 = center_angle + math.pi                      # the start seen from the axis
+    phi = phi0 + k * s
+    c, n = math.cos(phi), math.sin(phi)
+    # From the start rather than the axis, so that s = 0 is the start exactly (no rounding of cos + pi).
+    return Curve(np.array([radius * (c - math.cos(phi0)), radius * (n - math.sin(phi0)), rise * s]),
+                 np.array([-radius * k * n, radius * k * c, rise]),
+                 np.array([-radius * k ** 2 * c, -radius * k ** 2 * n, 0.0]))
+
+
+def lemniscate(s: float, width: float) -> Curve:
+    """Gerono's lemniscate x = (w/2) sin phi, y = (w/4) sin 2 phi, phi = 2 pi s, from its double point
+    (the origin at s = 0 and 1) over the +x lobe and then the -x one. Relative to the start [m]."""
+    k = 2 * math.pi
+    phi = k * s
+    a = width / 2
+    return Curve(np.array([a * math.sin(phi), a / 2 * math.sin(2 * phi), 0.0]),
+                 np.array([a * k * math.cos(phi), a * k * math.cos(2 * phi), 0.0]),
+                 np.array([-a * k ** 2 * math.sin(phi), -2 * a * k ** 2 * math.sin(2 * phi), 0.0]))
+
+
 class Trajectory:
     """x_e,des(t), its velocity and acceleration in the world `axes` (the model's Dimensions.task), from
-    `start` (the end-effector at t = 0 in the x-z plane, initial.ee_start)."""
+    `start` (the end-effector at t = 0 in the x-z plane, initial.ee_start; y = 0 in space)."""
 
     def __init__(self, params: TrajectoryParams, start: Vector, axes: tuple[str, ...]) -> None:
+        if params.shape in SHAPES_IN_SPACE and 'y' not in axes:
+            raise ParameterError(f"trajectory.shape: {params.shape!r} leaves the x-z plane and this model's "
+                                 f"world axes are {', '.join(axes)}; a path of {', '.join(SHAPES_IN_PLANE)} "
+                                 'or a model with a y axis (plant.model: spatial)')
         self.params = params
         self.abscissa = Abscissa(params.t_path, params.profile)
         self._start = np.array(start, dtype=float)
@@ -148,10 +201,13 @@ class Trajectory:
         self._segments = [Abscissa(float(end - begin), params.profile)
                           for begin, end in zip(np.concatenate([[0.0], self._ends])[:-1], self._ends, strict=True)]
         self._plane = [world_indices(axes).index(i) for i in world_indices(('x', 'z'))]   # where x, z go
+        self._axes = world_indices(axes)
         self._size = len(axes)
 
     def __call__(self, t: float) -> Reference:
         """The reference at time t [s]."""
+        if self.params.shape in SHAPES_IN_SPACE:
+            return self._in_space(t)
         planar = self._in_plane(t)
         if self._size == 2:
             return planar
@@ -184,6 +240,20 @@ class Trajectory:
         return Reference(np.array([cx + radius * rx, cz + radius * rz]),
                          np.array([radius * dphi * -rz, radius * dphi * rx]),
                          np.array([radius * (ddphi * -rz - dphi ** 2 * rx), radius * (ddphi * rx - dphi ** 2 * rz)]))
+
+    def _in_space(self, t: float) -> Reference:
+        """The path in space (the start at y = 0) at t by the chain rule through s(t), in the model's axes."""
+        p = self.params
+        s, ds, dds = self.abscissa(t)
+        if p.shape == 'lemniscate':
+            curve = lemniscate(s, p.width)
+        else:
+            turns, rise = (p.turns, p.rise) if p.shape == 'helix' else (1.0, 0.0)
+            curve = helix(s, p.diameter / 2, p.center_angle, -1.0 if p.clockwise else 1.0, turns, rise)
+        start = np.array([self._start[0], 0.0, self._start[1]])
+        axes = list(self._axes)
+        return Reference((start + curve.point)[axes], (curve.tangent * ds)[axes],
+                         (curve.curvature * ds ** 2 + curve.tangent * dds)[axes])
 
     def _along_waypoints(self, t: float) -> Reference:
         """On the segment that holds t, rest to rest by the profile over its share of T_path."""
