@@ -84,5 +84,16 @@ def base_excursion(topics: Topics, model: PlantModel) -> dict[str, float]:
     pose = model.coordinates(topics[STATE.name]['base_pose'])
     cog = topics[STATE.name]['cog_position']
     excursion = {f'max_abs_{name}': float(np.abs(pose[:, i]).max()) for i, name in enumerate(coordinates)}
+    if 'roll' in coordinates:
+        # A model in space tilts about two axes at once: the planar model's tilt is its max_abs_pitch.
+        excursion['peak_tilt'] = peak_tilt(pose[:, coordinates.index('roll')], pose[:, coordinates.index('pitch')])
     return {**excursion, f'{coordinates[0]}_drift': float(pose[-1, 0] - pose[0, 0]),
             'max_cog_offset': float(np.abs(cog[:, 0] - pose[:, 0]).max())}
+
+
+def peak_tilt(roll: np.ndarray, pitch: np.ndarray) -> float:
+    """The largest angle [rad] between the base's z axis and the world's over a run of Z-Y-X angles
+    (roll, pitch [rad]; the yaw does not tilt): cos(tilt) = R_zz = cos(roll) cos(pitch), taken in half
+    angles, sin^2(tilt/2) = sin^2(roll/2) + cos(roll) sin^2(pitch/2), which keeps small tilts exact."""
+    half = np.sin(roll / 2) ** 2 + np.cos(roll) * np.sin(pitch / 2) ** 2
+    return float((2 * np.arcsin(np.sqrt(np.clip(half, 0.0, 1.0)))).max())

@@ -22,6 +22,7 @@ from uam_bringup.analysis.metrics import (
     impulse_response,
 )
 from uam_bringup.record import Recording
+from uam_sim.models.base import PlantModel
 from uam_sim.models.servo import LIMIT_BITS, saturation_steps
 from uam_sim.termination import RunEnd
 from uam_sim.topics import CLIK_STATUS, STATE, THRUST
@@ -50,6 +51,7 @@ class Score:
     events: list[dict[str, Any]]
     # Per limit kind, how often the joint limits acted: `servo` in the plant, `clik` in the
     # controller's own commands (steps, time [s], first [s] or None); empty for a bag that predates them.
+    # `rotors`: how often the allocation clipped a rotor, for a model with rotors (rotor_counts).
     limits: dict[str, dict[str, dict[str, float | None]]] = dataclasses.field(default_factory=dict)
     # The unit of each base coordinate of `base`, in the model's order.
     units: dict[str, str] = dataclasses.field(default_factory=lambda: dict(PLANAR_UNITS))
@@ -101,12 +103,25 @@ def limit_counts(t: np.ndarray, bits: np.ndarray, dt: float) -> dict[str, dict[s
     bits = np.asarray(bits)
     if bits.ndim != 2 or bits.dtype.kind not in 'ui':
         return {}
-    counts: dict[str, dict[str, float | None]] = {}
-    for kind in LIMIT_BITS:
-        active = saturation_steps(bits, kind)
-        first = float(t[np.argmax(active)]) if active.any() else None
-        counts[kind] = {'steps': int(active.sum()), 'time': float(active.sum() * dt), 'first': first}
-    return counts
+    return {kind: active_counts(t, saturation_steps(bits, kind), dt) for kind in LIMIT_BITS}
+
+
+def active_counts(t: np.ndarray, active: np.ndarray, dt: float) -> dict[str, float | None]:
+    """The steps a limit acted on (`active`, per step at times `t` [s]), their time [s] and the first [s]."""
+    first = float(t[np.argmax(active)]) if active.any() else None
+    return {'steps': int(active.sum()), 'time': float(active.sum() * dt), 'first': first}
+
+
+def rotor_counts(t: np.ndarray, actuation: np.ndarray, model: PlantModel,
+                 dt: float) -> dict[str, dict[str, float | None]]:
+    """For a model with rotors (an `allocate` of its actuation, SpatialModel's): the steps at which the
+    allocation of the commanded actuation held a rotor at 0 or f_max (`saturation`), their time [s]
+    and the first [s]; {} for a model without (the planar one commands its wrench unbounded)."""
+    allocate = getattr(model, 'allocate', None)
+    if allocate is None:
+        return {}
+    active = np.array([bool(allocate(command).saturated.any()) for command in actuation], dtype=bool)
+    return {'saturation': active_counts(t, active, dt)}
 
 
 def singular_events(t: np.ndarray, singular: np.ndarray) -> list[dict[str, Any]]:
@@ -145,7 +160,8 @@ def score_recording(recording: Recording, threshold: float = THRESHOLD, band: fl
     units = {name: 'rad' if name in dimensions.angular else 'm' for name in dimensions.pose_tangent}
     limits = {where: counts for where, counts in (
         ('servo', limit_counts(state['step'] * dt, state['saturation'], dt)),
-        ('clik', limit_counts(status_topic['step'] * dt, status_topic['saturation'], dt))) if counts}
+        ('clik', limit_counts(status_topic['step'] * dt, status_topic['saturation'], dt)),
+        ('rotors', rotor_counts(topics[THRUST.name]['step'] * dt, actuation, model, dt))) if counts}
     end = recording.end
     if recording.corrupt:
         status, verdict = 'corrupt', f'corrupt: {recording.corrupt}' + (f'; {recording.partial}' if recording.partial
