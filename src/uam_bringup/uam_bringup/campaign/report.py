@@ -82,11 +82,11 @@ def groups_of(spec: CampaignSpec, rows: Sequence[Row]) -> list[Group]:
             for scenario in spec.scenarios for index in range(len(points)) if (scenario, index) in by_key]
 
 
-def _share(interval: stats.Interval) -> str:
+def share(interval: stats.Interval) -> str:
     return f'{interval.value:.1%} [{interval.low:.1%}, {interval.high:.1%}]'
 
 
-def _quantity(interval: stats.Interval, scale: float) -> str:
+def quantity(interval: stats.Interval, scale: float) -> str:
     if math.isnan(interval.value):
         return '-'
     return f'{interval.value * scale:.3g} [{interval.low * scale:.3g}, {interval.high * scale:.3g}]'
@@ -98,7 +98,7 @@ def claims_table(groups: Sequence[Group], claims: dict[str, str]) -> list[str]:
         results = group.results
         held = sum(bool(row['claim_holds']) for row in results)
         lines.append(f'| {group.label} | {claims.get(group.scenario, "")} | {len(results)} | '
-                     f'{len(group.rows) - len(results)} | {_share(stats.wilson(held, len(results)))} |')
+                     f'{len(group.rows) - len(results)} | {share(stats.wilson(held, len(results)))} |')
     return lines
 
 
@@ -111,7 +111,7 @@ def figures_table(groups: Sequence[Group]) -> list[str]:
                 continue
             never = int(np.sum(~np.isfinite(values)))
             label = f'{name} [{unit}]' + (f' ({never} never)' if never and column.endswith('settling_time') else '')
-            cells = ' | '.join(_quantity(stats.quantile(values, q), scale) for q in (0.5, 0.05, 0.95))
+            cells = ' | '.join(quantity(stats.quantile(values, q), scale) for q in (0.5, 0.05, 0.95))
             lines.append(f'| {group.label} | {label} | {cells} |')
     return lines
 
@@ -119,8 +119,7 @@ def figures_table(groups: Sequence[Group]) -> list[str]:
 def comparisons_table(spec: CampaignSpec, groups: Sequence[Group],
                       columns: Sequence[tuple[str, str, float]]) -> list[str]:
     """Each pair of the spec at each point, on each (column, name, scale) of `columns`."""
-    lines = ['| pair (A vs B) | point | figure | pairs | median A - B | A larger in | p (Wilcoxon) |',
-             '|---|---|---|---|---|---|---|']
+    lines = [PAIRED_HEADER, PAIRED_RULE]
     by_key = {(group.scenario, group.point): group for group in groups}
     for a, b in spec.compare:
         for point in spec.grid_points:
@@ -131,13 +130,20 @@ def comparisons_table(spec: CampaignSpec, groups: Sequence[Group],
                 first, second = by_key[(a, point)].by_realization(column), by_key[(b, point)].by_realization(column)
                 common = sorted(set(first) & set(second))
                 result = stats.paired(np.array([first[r] for r in common]), np.array([second[r] for r in common]))
-                if result.pairs == 0:
-                    lines.append(f'| {a} vs {b} | {where} | {name} | 0 | - | - | - |')
-                    continue
-                lines.append(f'| {a} vs {b} | {where} | {name} | {result.pairs} | '
-                             f'{result.median_difference * scale:.3g} | {result.first_larger:.1%} | '
-                             f'{result.p_value:.2g} |')
+                lines.append(paired_row(f'{a} vs {b}', where, name, result, scale))
     return lines
+
+
+PAIRED_HEADER = '| pair (A vs B) | point | figure | pairs | median A - B | A larger in | p (Wilcoxon) |'
+PAIRED_RULE = '|---|---|---|---|---|---|---|'
+
+
+def paired_row(pair: str, where: str, name: str, result: stats.Paired, scale: float) -> str:
+    """A row of PAIRED_HEADER's table: the pair, its point, the figure and the comparison (scaled by `scale`)."""
+    if result.pairs == 0:
+        return f'| {pair} | {where} | {name} | 0 | - | - | - |'
+    return (f'| {pair} | {where} | {name} | {result.pairs} | {result.median_difference * scale:.3g} | '
+            f'{result.first_larger:.1%} | {result.p_value:.2g} |')
 
 
 def envelope_table(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
@@ -147,7 +153,7 @@ def envelope_table(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
              '|---|---|---|---|---|---|']
     for group in groups:
         values = group.column('threshold')
-        cells = ' | '.join(_quantity(stats.quantile(values, q), 1.0) for q in (0.5, 0.05, 0.95))
+        cells = ' | '.join(quantity(stats.quantile(values, q), 1.0) for q in (0.5, 0.05, 0.95))
         lines.append(f'| {group.label} | {len(group.results)} | {cells} | {int(np.sum(np.isnan(values)))} |')
     return lines
 

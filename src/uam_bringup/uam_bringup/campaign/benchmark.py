@@ -1,0 +1,177 @@
+"""Issue 25's benchmark in space (docs/benchmark_3d.md): the spatial scenarios of campaign specs under
+every CLIK algorithm and both base controllers of the spatial model, over N realizations, on the
+campaign engine, and the document of its statistics.
+
+The pass/fail criteria are frozen: each scenario's own claim (its file's `claim` section, written
+before any run of it), which the campaign judges per run (uam_bringup.analysis.judgement). What the
+benchmark adds to a spec is only the grid of algorithms and base controllers, taken from where those
+names live, and the realizations. Each run runs alone (the per-run path): the batched engine runs the
+planar model only.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from uam_bringup.campaign import report, stats
+from uam_bringup.campaign.engine import connect, disconnect
+from uam_bringup.campaign.spec import CampaignSpec, load_spec, plan
+from uam_bringup.campaign.task import Row
+from uam_bringup.configuration.claim import Claim
+from uam_bringup.configuration.paths import scenario_path
+from uam_bringup.configuration.scenario import load_scenario
+from uam_clik.params import ALGORITHMS
+from uam_sim.control.registry import CONTROLLERS
+from uam_sim.params import ParameterError
+
+ALGORITHM_KEY, CONTROLLER_KEY = 'clik.algorithm', 'pid.controller'
+# The spatial model's base controllers (CONTROLLERS' `pid` is the planar model's).
+BASE_CONTROLLERS = ('spatial_pid', 'se3')
+TARGET_REALIZATIONS = 200          # the issue's figure: the frozen target of a full run
+REFERENCE_ALGORITHM = 'acceleration'
+# The summary's figures: (row column, name, unit, scale); the campaign report's and what a run in space adds.
+FIGURES = (*report.FIGURES, ('base.peak_tilt', 'peak tilt', 'deg', 180.0 / math.pi),
+           ('rotors.saturation.time', 'rotor saturation time', 's', 1.0),
+           ('servo.position.time', 'joint-limit time', 's', 1.0))
+COMPARED = (('max_error', 'max error [mm]', 1e3), ('path.rmse', 'rms error on the path [mm]', 1e3))
+
+
+class SpecResult(NamedTuple):
+    """A benchmark spec as run and its rows."""
+
+    spec: CampaignSpec
+    rows: list[Row]
+
+
+def benchmark_spec(spec: CampaignSpec, realizations: int) -> CampaignSpec:
+    """`spec` with `realizations` and its grid crossed with every algorithm (uam_clik.params.ALGORITHMS)
+    and base controller (BASE_CONTROLLERS); ParameterError naming the key the spec sets itself."""
+    missing = [name for name in BASE_CONTROLLERS if name not in CONTROLLERS]
+    if missing:
+        raise ParameterError(f'{CONTROLLER_KEY}: {missing} not among the base controllers {sorted(CONTROLLERS)}')
+    for key in (ALGORITHM_KEY, CONTROLLER_KEY):
+        if key in spec.keys:
+            raise ParameterError(f'{spec.name}: {key} is the benchmark\'s own grid key; leave it out of the spec')
+    grid = (*spec.grid, (ALGORITHM_KEY, ALGORITHMS), (CONTROLLER_KEY, BASE_CONTROLLERS))
+    return dataclasses.replace(spec, realizations=realizations, grid=grid)
+
+
+def run_benchmark(spec_paths: Sequence[Path], realizations: int, out: Path,
+                  workers: int) -> tuple[list[SpecResult], float]:
+    """Each spec of `spec_paths` as benchmark_spec makes it, run on a local cluster of `workers` into
+    out/<spec name> (resuming what is there); its results and the wall time [s] of the whole."""
+    from uam_bringup.campaign.command import run_spec
+    specs = [benchmark_spec(load_spec(path), realizations) for path in spec_paths]
+    planned = [plan(spec, {name: scenario_path(name) for name in spec.scenarios}) for spec in specs]
+    start = time.monotonic()
+    client = connect(workers, None)
+    try:
+        results = []
+        for spec, runs in zip(specs, planned, strict=True):
+            rows = run_spec(spec, runs, out / spec.name, client)
+            if rows is None:
+                raise RuntimeError(f'{spec.name}: the cluster was lost or a row could not be written '
+                                   f'(the finished rows are kept in {out / spec.name})')
+            results.append(SpecResult(spec, rows))
+    finally:
+        disconnect(client)
+    return results, time.monotonic() - start
+
+
+def criteria_table(claims: dict[str, Claim]) -> list[str]:
+    """The frozen criteria: each scenario's claim, its thresholds as its file states them."""
+    lines = ['| scenario | claim | criteria |', '|---|---|---|']
+    for name, claim in claims.items():
+        set_ = {key: value for key, value in dataclasses.asdict(claim).items()
+                if key not in ('text', 'note') and value is not None and not (key == 'settling_slack'
+                                                                               and claim.settles_within is None)}
+        criteria = ', '.join(f'{key} = {value:g}' if isinstance(value, float) else f'{key} = {value}'
+                             for key, value in set_.items())
+        lines.append(f'| {name} | {claim.text} | {criteria} |')
+    return lines
+
+
+def summary_table(groups: Sequence[report.Group]) -> list[str]:
+    """A row per group: the claim's share with its Wilson interval, and each of FIGURES' median with its
+    bootstrap interval (a dash where no run has the figure)."""
+    names = [f'{name} [{unit}] median' for _, name, unit, _ in FIGURES]
+    lines = ['| group | runs | claim holds (95 % CI) | ' + ' | '.join(names) + ' |',
+             '|---|---|---|' + '---|' * len(FIGURES)]
+    for group in groups:
+        results = group.results
+        held = sum(bool(row['claim_holds']) for row in results)
+        cells = [report.quantity(stats.quantile(group.column(column), 0.5), scale) for column, _, _, scale in FIGURES]
+        lines.append(f'| {group.label} | {len(results)} | {report.share(stats.wilson(held, len(results)))} | '
+                     + ' | '.join(cells) + ' |')
+    return lines
+
+
+def quantiles_table(groups: Sequence[report.Group]) -> list[str]:
+    """The max error's 5 %, 50 % and 95 % quantiles per group, each with its bootstrap interval [mm]."""
+    lines = ['| group | max error 5 % [mm] | median | 95 % |', '|---|---|---|---|']
+    for group in groups:
+        values = group.column('max_error')
+        lines.append(f'| {group.label} | '
+                     + ' | '.join(report.quantity(stats.quantile(values, q), 1e3) for q in (0.05, 0.5, 0.95)) + ' |')
+    return lines
+
+
+def algorithm_comparisons(groups: Sequence[report.Group]) -> list[str]:
+    """REFERENCE_ALGORITHM against each other algorithm at every other point (scenario, base controller,
+    the spec's own keys), run by run on the same realizations: report.paired_row on COMPARED."""
+    lines = [report.PAIRED_HEADER, report.PAIRED_RULE]
+    by_point: dict[tuple[str, tuple[tuple[str, object], ...]], dict[str, report.Group]] = {}
+    for group in groups:
+        others = dict(group.point)
+        algorithm = others.pop(ALGORITHM_KEY)
+        by_point.setdefault((group.scenario, tuple(others.items())), {})[algorithm] = group
+    for (scenario, point), members in by_point.items():
+        reference = members.get(REFERENCE_ALGORITHM)
+        if reference is None:
+            continue
+        where = ', '.join(f'{key}={value}' for key, value in point if key in reference.varied) or '-'
+        for algorithm in (name for name in ALGORITHMS if name != REFERENCE_ALGORITHM and name in members):
+            for column, name, scale in COMPARED:
+                first, second = reference.by_realization(column), members[algorithm].by_realization(column)
+                common = sorted(set(first) & set(second))
+                result = stats.paired(np.array([first[r] for r in common]), np.array([second[r] for r in common]))
+                lines.append(report.paired_row(f'{scenario}: {REFERENCE_ALGORITHM} vs {algorithm}', where, name,
+                                               result, scale))
+    return lines
+
+
+def markdown(results: Sequence[SpecResult], wall: float, realizations: int, command: str,
+             figures: dict[str, list[Path]], relative_to: Path) -> str:
+    """The generated part of docs/benchmark_3d.md: how it was run, the frozen criteria, and per spec its
+    summary, quantiles, paired comparisons between algorithms and figures."""
+    import os
+    runs = sum(len(result.rows) for result in results)
+    run_time = sum(row.get('wall_time') or 0.0 for result in results for row in result.rows)
+    claims = {name: load_scenario(scenario_path(name)).claim for result in results for name in result.spec.scenarios}
+    lines = [f'Generated by `{command}`: N = {realizations} realizations per group '
+             f'(the frozen target is {TARGET_REALIZATIONS}: `tools/in-env python tools/benchmark_3d.py '
+             f'--realizations {TARGET_REALIZATIONS}`), {runs} runs, {wall / 60:.1f} min wall on this machine '
+             f'({run_time / 60:.1f} min of run time in all).', '',
+             '**Frozen criteria** (the scenario files\' claims, written before any run; not changed after):', '',
+             *criteria_table(claims), '']
+    for result in results:
+        spec, groups = result.spec, report.groups_of(result.spec, result.rows)
+        errors = sum(row['status'] == 'error' for row in result.rows)
+        lines += [f'### {spec.name}', '', spec.description, '',
+                  f'{len(result.rows)} runs ({errors} errors of the engine), campaign seed {spec.seed}.', '',
+                  '**Claims and figures**: the share of realizations whose claim holds (95 % Wilson interval); '
+                  'each figure\'s median over realizations with its 95 % bootstrap interval.', '',
+                  *summary_table(groups), '', '**Max error quantiles** with their 95 % bootstrap intervals.', '',
+                  *quantiles_table(groups), '',
+                  f'**Paired comparisons** of {REFERENCE_ALGORITHM} with each other algorithm, run by run on the '
+                  'same realizations, Wilcoxon signed-rank test, two-sided.', '', *algorithm_comparisons(groups), '']
+        lines += [f'![{path.stem}]({os.path.relpath(path, relative_to)})' for path in figures.get(spec.name, [])]
+        lines.append('')
+    return '\n'.join(lines)
