@@ -172,6 +172,6 @@ def markdown(results: Sequence[SpecResult], wall: float, realizations: int, comm
                   *quantiles_table(groups), '',
                   f'**Paired comparisons** of {REFERENCE_ALGORITHM} with each other algorithm, run by run on the '
                   'same realizations, Wilcoxon signed-rank test, two-sided.', '', *algorithm_comparisons(groups), '']
-        lines += [f'![{path.stem}]({os.path.relpath(path, relative_to)})' for path in figures.get(spec.name, [])]
-        lines.append('')
+        for path in figures.get(spec.name, []):
+            lines += [f'![{path.stem}]({os.path.relpath(path, relative_to)})', '']
     return '\n'.join(lines)
