@@ -216,7 +216,7 @@ def test_comparison_json_and_csv(synthetic_bag, tmp_path):
     assert set(data[0]) == {'schema_version', 'bag', 'scenario', 'algorithm', 'seed', 'status', 'verdict',
                             'duration', 't_path', 'threshold', 'band', 'phases', 'impulses', 'base', 'effort',
                             'events', 'limits', 'units'}
-    assert data[0]['schema_version'] == SCHEMA_VERSION == 3
+    assert data[0]['schema_version'] == SCHEMA_VERSION == 4
     assert set(data[0]['phases']) == {'whole', 'path', 'hold', 'impulse_0'}
     assert set(data[0]['phases']['path']) == {'max', 'rmse', 'mean', 'median', 'std', 'min', 'fraction_under'}
     assert data[0]['units'] == {'x': 'm', 'z': 'm', 'pitch': 'rad'}

@@ -27,8 +27,9 @@ from uam_sim.models.servo import LIMIT_BITS, saturation_steps
 from uam_sim.termination import RunEnd
 from uam_sim.topics import CLIK_STATUS, STATE, THRUST
 
-SCHEMA_VERSION = 3
-READABLE_VERSIONS = (1, 2, 3)   # version 1 has no `limits`, 1 and 2 no `units` (a planar run's)
+SCHEMA_VERSION = 4
+# Version 1 has no `limits`, 1 and 2 no `units` (a planar run's), 1 to 3 no peak tilt or rotor counts (a run in space).
+READABLE_VERSIONS = (1, 2, 3, 4)
 PLANAR_UNITS = {'x': 'm', 'z': 'm', 'pitch': 'rad'}
 
 
