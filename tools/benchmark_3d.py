@@ -39,6 +39,8 @@ def main(argv: list[str]) -> int:
     figures = {result.spec.name: report.write_figures(result.spec, report.groups_of(result.spec, result.rows),
                                                       args.figures)
                for result in results}
+    paths = benchmark.path_figure(benchmark.PATH_SCENARIOS, args.figures / 'benchmark_3d_paths.png')
+    figures[results[0].spec.name].insert(0, paths)
     command = 'tools/in-env python tools/benchmark_3d.py ' + shlex.join(argv)
     text = benchmark.markdown(results, wall, args.realizations, command.strip(), figures, args.markdown.parent)
     write_section(args.markdown, SECTION, text + '\n')

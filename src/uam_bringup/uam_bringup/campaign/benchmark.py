@@ -27,9 +27,11 @@ from uam_bringup.campaign.task import Row
 from uam_bringup.configuration.claim import Claim
 from uam_bringup.configuration.paths import scenario_path
 from uam_bringup.configuration.scenario import load_scenario
+from uam_bringup.running.runner import run_scenario
 from uam_clik.params import ALGORITHMS
 from uam_sim.control.registry import CONTROLLERS
 from uam_sim.params import ParameterError
+from uam_sim.topics import EE_REFERENCE, STATE
 
 ALGORITHM_KEY, CONTROLLER_KEY = 'clik.algorithm', 'pid.controller'
 # The spatial model's base controllers (CONTROLLERS' `pid` is the planar model's).
@@ -40,6 +42,7 @@ REFERENCE_ALGORITHM = 'acceleration'
 FIGURES = (*report.FIGURES, ('base.peak_tilt', 'peak tilt', 'deg', 180.0 / math.pi),
            ('rotors.saturation.time', 'rotor saturation time', 's', 1.0),
            ('servo.position.time', 'joint-limit time', 's', 1.0))
+PATH_SCENARIOS = ('spatial_horizontal_circle_acc', 'spatial_helix_acc', 'spatial_lemniscate_acc')
 COMPARED = (('max_error', 'max error [mm]', 1e3), ('path.rmse', 'rms error on the path [mm]', 1e3))
 
 
@@ -175,3 +178,31 @@ def markdown(results: Sequence[SpecResult], wall: float, realizations: int, comm
         for path in figures.get(spec.name, []):
             lines += [f'![{path.stem}]({os.path.relpath(path, relative_to)})', '']
     return '\n'.join(lines)
+
+
+def path_figure(names: Sequence[str], path: Path) -> Path:
+    """One run of each scenario of `names` (its own seed and algorithm) in 3-D: the reference, the
+    end-effector and the base CoG [m], side by side; written to `path`."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig = plt.figure(figsize=(4.0 * len(names), 4.4))
+    for i, name in enumerate(names):
+        topics = run_scenario(load_scenario(scenario_path(name))).topics
+        state, reference = topics[STATE.name], topics[EE_REFERENCE.name]
+        ax = fig.add_subplot(1, len(names), i + 1, projection='3d')
+        for points, label, style in ((reference['position'], 'reference', 'k--'),
+                                     (state['ee_position'], 'end-effector', 'C0-'),
+                                     (state['base_pose'][:, :3], 'base CoG', 'C1-')):
+            ax.plot(points[:, 0], points[:, 1], points[:, 2], style, lw=1.0, label=label)
+        ax.set_xlabel('x [m]', fontsize=8)
+        ax.set_ylabel('y [m]', fontsize=8)
+        ax.set_zlabel('z [m]', fontsize=8)
+        ax.tick_params(labelsize=6)
+        ax.set_title(name, fontsize=8)
+    ax.legend(fontsize=7, loc='upper left')
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
