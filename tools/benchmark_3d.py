@@ -11,6 +11,7 @@ A second call with the same --out resumes what is there.
 from __future__ import annotations
 
 import argparse
+import json
 import shlex
 import sys
 from pathlib import Path
@@ -21,6 +22,15 @@ from uam_bringup.configuration.paths import repository_root
 
 SPECS = ('benchmark_3d.yaml', 'benchmark_3d_push.yaml')
 SECTION = 'benchmark_3d'
+WALL = 'wall_time.json'   # in the results folder: the invocations' wall time summed
+
+
+def _total_wall(record: Path, wall: float) -> float:
+    """The wall time [s] of every invocation on these results, this one's `wall` added: a resumed or
+    repeated call (which only reports) must not state its own seconds as the benchmark's."""
+    total = (json.loads(record.read_text())['seconds'] if record.exists() else 0.0) + wall
+    record.write_text(json.dumps({'seconds': total}) + '\n')
+    return float(total)
 
 
 def main(argv: list[str]) -> int:
@@ -36,11 +46,12 @@ def main(argv: list[str]) -> int:
     out = args.out or root / 'bags' / 'campaigns' / f'benchmark_3d_N{args.realizations}'
     results, wall = benchmark.run_benchmark([root / 'config' / 'campaigns' / name for name in SPECS],
                                             args.realizations, out, args.workers)
-    figures = {result.spec.name: report.write_figures(result.spec, report.groups_of(result.spec, result.rows),
-                                                      args.figures)
+    wall = _total_wall(out / WALL, wall)
+    figures = {result.spec.name: [benchmark.error_bands(result.spec, report.groups_of(result.spec, result.rows),
+                                                        args.figures / f'{result.spec.name}_error_bands.png')]
                for result in results}
-    paths = benchmark.path_figure(benchmark.PATH_SCENARIOS, args.figures / 'benchmark_3d_paths.png')
-    figures[results[0].spec.name].insert(0, paths)
+    figures[results[0].spec.name].insert(0, benchmark.path_figure(benchmark.PATH_SCENARIOS,
+                                                                  args.figures / 'benchmark_3d_paths.png'))
     command = 'tools/in-env python tools/benchmark_3d.py ' + shlex.join(argv)
     text = benchmark.markdown(results, wall, args.realizations, command.strip(), figures, args.markdown.parent)
     write_section(args.markdown, SECTION, text + '\n')
