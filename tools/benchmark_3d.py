@@ -4,7 +4,7 @@ controllers, N realizations each, on the campaign engine (a local cluster), then
 generated section and its figures (docs/figures/benchmark_3d/).
 
 Run: tools/in-env python tools/benchmark_3d.py --realizations 200 [--workers 2]
-(200 is the frozen target; a spatial run in process costs ~3-5 s, so 200 takes about a day on one core.)
+(200 is the frozen target: at this stop's 927 s a realization on one loaded worker, about 2 days; 1 on two.)
 A second call with the same --out resumes what is there.
 """
 

@@ -201,7 +201,7 @@ def test_lemniscate_is_gerono_s():
 @pytest.mark.parametrize('shape', sorted(SPATIAL))
 def test_paths_in_space_are_refused_by_a_planar_model(shape):
     with pytest.raises(ParameterError, match=f"trajectory.shape: '{shape}' leaves the x-z plane and this model's "
-                                             'world axes are x, z'):
+                                             'world axes are x, z: choose a path of circle'):
         Trajectory(SPATIAL[shape], START, PLANE)
 
 

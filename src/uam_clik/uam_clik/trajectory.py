@@ -190,7 +190,7 @@ class Trajectory:
     def __init__(self, params: TrajectoryParams, start: Vector, axes: tuple[str, ...]) -> None:
         if params.shape in SHAPES_IN_SPACE and 'y' not in axes:
             raise ParameterError(f"trajectory.shape: {params.shape!r} leaves the x-z plane and this model's "
-                                 f"world axes are {', '.join(axes)}; a path of {', '.join(SHAPES_IN_PLANE)} "
+                                 f"world axes are {', '.join(axes)}: choose a path of {', '.join(SHAPES_IN_PLANE)} "
                                  'or a model with a y axis (plant.model: spatial)')
         self.params = params
         self.abscissa = Abscissa(params.t_path, params.profile)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import time
 from collections.abc import Sequence
 from pathlib import Path
@@ -21,6 +22,7 @@ from typing import NamedTuple
 import numpy as np
 
 from uam_bringup.campaign import report, stats
+from uam_bringup.campaign.command import run_spec
 from uam_bringup.campaign.engine import connect, disconnect
 from uam_bringup.campaign.spec import CampaignSpec, load_spec, plan
 from uam_bringup.campaign.task import Row
@@ -70,7 +72,6 @@ def run_benchmark(spec_paths: Sequence[Path], realizations: int, out: Path,
                   workers: int) -> tuple[list[SpecResult], float]:
     """Each spec of `spec_paths` as benchmark_spec makes it, run on a local cluster of `workers` into
     out/<spec name> (resuming what is there); its results and the wall time [s] of the whole."""
-    from uam_bringup.campaign.command import run_spec
     specs = [benchmark_spec(load_spec(path), realizations) for path in spec_paths]
     planned = [plan(spec, {name: scenario_path(name) for name in spec.scenarios}) for spec in specs]
     start = time.monotonic()
@@ -90,15 +91,18 @@ def run_benchmark(spec_paths: Sequence[Path], realizations: int, out: Path,
 
 def criteria_table(claims: dict[str, Claim]) -> list[str]:
     """The frozen criteria: each scenario's claim, its thresholds as its file states them."""
-    lines = ['| scenario | claim | criteria |', '|---|---|---|']
-    for name, claim in claims.items():
-        set_ = {key: value for key, value in dataclasses.asdict(claim).items()
-                if key not in ('text', 'note') and value is not None and not (key == 'settling_slack'
-                                                                               and claim.settles_within is None)}
-        criteria = ', '.join(f'{key} = {value:g}' if isinstance(value, float) else f'{key} = {value}'
-                             for key, value in set_.items())
-        lines.append(f'| {name} | {claim.text} | {criteria} |')
-    return lines
+    return ['| scenario | claim | criteria |', '|---|---|---|',
+            *(f'| {name} | {claim.text} | {_criteria(claim)} |' for name, claim in claims.items())]
+
+
+def _criteria(claim: Claim) -> str:
+    """The thresholds `claim` sets, `key = value`; settling_slack only with settles_within, which it qualifies."""
+    values = dataclasses.asdict(claim)
+    keys = [key for key, value in values.items() if key not in ('text', 'note', 'settling_slack') and value is not None]
+    if claim.settles_within is not None:
+        keys.append('settling_slack')
+    return ', '.join(f'{key} = {values[key]:g}' if isinstance(values[key], float) else f'{key} = {values[key]}'
+                     for key in keys)
 
 
 def summary_table(groups: Sequence[report.Group]) -> list[str]:
@@ -154,7 +158,6 @@ def markdown(results: Sequence[SpecResult], wall: float, realizations: int, comm
              figures: dict[str, list[Path]], relative_to: Path) -> str:
     """The generated part of docs/benchmark_3d.md: how it was run, the frozen criteria, and per spec its
     summary, quantiles, paired comparisons between algorithms and figures."""
-    import os
     runs = sum(len(result.rows) for result in results)
     run_time = sum(row.get('wall_time') or 0.0 for result in results for row in result.rows)
     claims = {name: load_scenario(scenario_path(name)).claim for result in results for name in result.spec.scenarios}
