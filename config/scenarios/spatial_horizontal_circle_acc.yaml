@@ -3,9 +3,9 @@
 # the end-effector's (x, y, z), the paper's carried to space. Kinematics, checked before running: the
 # arm's joints turn about -y, so its Jacobian's y row is zero at every posture, and the momentum coupling
 # of an arm moving in the x-z plane pushes the base in that plane only; the Generalized Jacobian's y row
-# is zero too. No arm a scenario can name today does better (the 3-link arm's joints are about -y as
-# well; the hexarotor's 6-DOF arm, whose waist turns about z, is a vehicle file a scenario cannot name
-# yet: docs/spatial_model.md, "What is not here yet"). So y is the base's, and the spatial PID holds the
+# is zero too. The 3-link arm does no better (its joints are about -y as well); the hexarotor's 6-DOF
+# arm, whose waist turns about z, flies the same path in spatial_hexarotor_horizontal_circle_acc.yaml
+# (a vehicle file, named after this claim was written). So y is the base's, and the spatial PID holds the
 # base's y at its start: the CLIK tracks x and z and the y error is the path's own y, up to D = 0.15 m.
 # The claim is the paper's (Fig 12's 4 mm) carried to the new path, written before running and
 # expected to fail by that margin: the benchmark's record of what does not generalize from the plane.
