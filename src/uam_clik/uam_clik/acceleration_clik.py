@@ -24,4 +24,5 @@ from uam_clik.controller import ClikController
 
 class AccelerationClik(ClikController):
     algorithm = 'acceleration'
+    command_level = 'acceleration'
     kernel = staticmethod(kernels.acceleration_step)

@@ -15,9 +15,11 @@ from uam_clik.controller import ClikController
 
 class FixedBaseClik(ClikController):
     algorithm = 'fixed_base'
+    command_level = 'rate'
     kernel = staticmethod(kernels.fixed_base_step)
 
 
 class FrozenArm(ClikController):
     algorithm = 'frozen'
+    command_level = 'rate'
     kernel = staticmethod(kernels.frozen_step)

@@ -17,13 +17,15 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from uam_clik.kernels import NULL_SPACE, Gains, Memory, Options, Step
+from uam_clik.kernels import NULL_SPACE, Gains, Memory, Options, Step, with_residual
 from uam_clik.params import ClikParams
 from uam_clik.trajectory import Reference
 from uam_sim.models import servo
 from uam_sim.models.registry import make_model
 from uam_sim.params import UamParams
 from uam_sim.sensors.noise import BaseState
+
+COMMAND_LEVELS = ('rate', 'acceleration')
 
 
 @dataclasses.dataclass(slots=True)
@@ -56,6 +58,8 @@ class ClikController(abc.ABC):
     """A CLIK algorithm: `step` once per control step, in step order."""
 
     algorithm: ClassVar[str]              # its name in clik.algorithm
+    command_level: ClassVar[str]          # what its kernel commands: 'rate' (a joint rate, ramped over the
+                                          # step) or 'acceleration' (held over it); one of COMMAND_LEVELS
 
     @property
     @abc.abstractmethod
@@ -107,15 +111,23 @@ class ClikController(abc.ABC):
         with them and `memory`."""
         return self._model, self._gravity, self._gains, self._options, self._limits
 
-    def step(self, measured: BaseState, actuation: np.ndarray, reference: Reference) -> ClikOutput:
-        """The joint command of this step from the measured base state, the step's base command
-        (the model's actuation: the planar U1, U2) and the desired end-effector position, velocity
-        and acceleration; keeps its state."""
+    def solve(self, measured: BaseState, actuation: np.ndarray, reference: Reference) -> Step:
+        """Its kernel's step from the measured base state, the step's base command (the model's
+        actuation: the planar U1, U2) and the desired end-effector position, velocity and
+        acceleration; its state unchanged until `commit`."""
         # Plain tuples of float64 arrays and floats, whatever the caller's: one compiled signature.
-        out = Step._make(self.kernel(
+        return Step._make(self.kernel(
             self._model, self._gravity, tuple(map(_floats, measured)), _floats(actuation),
             self._tracked(reference), self.q, self.dq, self.memory, self._gains, self._options, self.dt))
+
+    def commit(self, out: Step, residual: np.ndarray | None = None, level: str | None = None) -> ClikOutput:
+        """The joint command of the step `solve` gave, with `residual` added to it at `level` (one of
+        COMMAND_LEVELS, by default the algorithm's `command_level`: [rad/s] on a rate, [rad/s^2] on an
+        acceleration; a learned policy's correction; None: its own command); keeps its state, its
+        joints moving as commanded."""
         q, dq, ddq = out.q, out.dq, out.ddq
+        if residual is not None:
+            q, dq, ddq = self._with_residual(out, _floats(residual), level or self.command_level)
         saturation = self._unlimited
         if self._limits is not None:
             limited, saturation = servo.kinematic(self._limits, self.q, self.dq, ddq, self.dt, True)
@@ -126,3 +138,15 @@ class ClikController(abc.ABC):
         self.q, self.dq, self.memory = q, dq, out.memory
         return ClikOutput(q, dq, ddq, out.error, out.error_norm, float(out.manipulability),
                           float(out.arm_manipulability), bool(out.singular), saturation)
+
+    def _with_residual(self, out: Step, residual: np.ndarray, level: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(q, q_dot, q_ddot) reached with `residual` added to the command of `out` at `level`
+        (uam_clik.kernels.with_residual)."""
+        if level not in COMMAND_LEVELS:
+            raise ValueError(f'level: {level!r} is not one of {", ".join(COMMAND_LEVELS)}')
+        q, dq, ddq = with_residual(self.q, self.dq, out.dq, out.ddq, residual, level == 'rate', self.dt)
+        return q, dq, ddq
+
+    def step(self, measured: BaseState, actuation: np.ndarray, reference: Reference) -> ClikOutput:
+        """The joint command of this step (`solve`, then `commit` of its own command); keeps its state."""
+        return self.commit(self.solve(measured, actuation, reference))

@@ -23,7 +23,7 @@ import numpy as np
 
 from uam_clik.trajectory import Reference
 from uam_sim.compiled_tuples import plain
-from uam_sim.models import compiled as model_terms, registry  # noqa: F401 (registry: every model's implementations)
+from uam_sim.models import compiled as model_terms, registry, servo  # noqa: F401 (registry: every model's implementations)
 from uam_sim.models.compiled import ModelTerms
 from uam_sim.sensors.noise import BaseState
 
@@ -318,6 +318,21 @@ def acceleration_step(model, gravity, measured, actuation, reference, q, dq, mem
     ddq = solution[b:].copy()
     q_new = q + dt * dq + 0.5 * dt ** 2 * ddq
     return _result(q_new, dq + dt * ddq, ddq, error, w, w_arm, singular, h, wrench, twist)
+
+
+@jit
+def with_residual(q, dq, out_dq, out_ddq, residual, rate, dt):
+    """(q [rad], q_dot [rad/s], q_ddot [rad/s^2]) at the end of a step of dt [s] from (q, dq), with `residual`
+    added to the command of a step that gave out_dq / out_ddq: to its rate when `rate`, ramped over the step as
+    the velocity level integrates its own (q + dt (q_dot + q_dot_new) / 2), else to its acceleration, held
+    (servo.held_motion, as the acceleration level integrates); a zero residual at the algorithm's own level
+    changes no bit. A learned policy's correction (uam_gym): the per-node CLIK and the batched engine call it."""
+    if rate:
+        new_dq = out_dq + residual
+        return q + 0.5 * dt * (dq + new_dq), new_dq, (new_dq - dq) / dt
+    ddq = out_ddq + residual
+    new_q, new_dq = servo.held_motion(q, dq, ddq, dt)
+    return new_q, new_dq, ddq
 
 
 @jit

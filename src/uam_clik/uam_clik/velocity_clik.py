@@ -24,4 +24,5 @@ from uam_clik.controller import ClikController
 
 class VelocityClik(ClikController):
     algorithm = 'velocity'
+    command_level = 'rate'
     kernel = staticmethod(kernels.velocity_step)

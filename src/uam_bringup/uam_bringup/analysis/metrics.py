@@ -56,10 +56,16 @@ def ee_error_components(topics: Topics) -> tuple[np.ndarray, np.ndarray]:
     return steps, reference['position'][j] - state['ee_position'][i]
 
 
+def error_norm(components: np.ndarray) -> np.ndarray:
+    """e [m], the norm of x_e,des - x_e over its last axis (one step's components, or steps x axes): the
+    one formula of the scored error, which the Gymnasium environment's reward sums (uam_gym)."""
+    return np.linalg.norm(components, axis=-1)
+
+
 def ee_error(topics: Topics) -> tuple[np.ndarray, np.ndarray]:
     """(steps, e) over the steps present in both the state and the reference."""
     steps, components = ee_error_components(topics)
-    return steps, np.linalg.norm(components, axis=1)
+    return steps, error_norm(components)
 
 
 def impulse_response(t: np.ndarray, e: np.ndarray, start: float, band: float = SETTLING_BAND) -> ImpulseResponse:

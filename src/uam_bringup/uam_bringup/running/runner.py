@@ -26,16 +26,18 @@ from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.configuration.scenario import Scenario
 from uam_bringup.record import Recording, Topics
 from uam_clik.algorithms import make_clik
-from uam_clik.controller import arm_threshold
+from uam_clik.controller import ClikOutput, arm_threshold
+from uam_clik.kernels import Step
 from uam_clik.trajectory import Reference, Trajectory
 from uam_sim import topics as contract
+from uam_sim.control.base import BaseCommand
 from uam_sim.control.registry import make_hover
 from uam_sim.models.planar.model_error import controller_model
 from uam_sim.models.registry import initial_condition
 from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError
-from uam_sim.sensors.noise import BaseSensor
-from uam_sim.simulation import PlantSimulation
+from uam_sim.sensors.noise import BaseSensor, BaseState
+from uam_sim.simulation import PlantSample, PlantSimulation
 from uam_sim.termination import RunEnd
 
 
@@ -109,6 +111,93 @@ def _checked(reference: Callable[[float], Any], size: int) -> Callable[[float], 
     return checked
 
 
+@dataclasses.dataclass(slots=True)
+class Sensed:
+    """What the nodes compute from state k before the plant integrates (the graph's step k): the
+    CLIK's kernel step solved, its command not yet committed (Lockstep.act)."""
+
+    sample: PlantSample           # state k, its observation and the disturbances of step k
+    measured: BaseState           # the sensor's noisy base state at t_k
+    thrust: BaseCommand           # the base controller's command from the true state at t_k
+    desired: Reference            # the end-effector reference at t_k [m, m/s, m/s^2]
+    solved: Step                  # the CLIK's step (uam_clik.kernels.Step)
+
+
+class Lockstep:
+    """The nodes of a run of `scenario` in one process, stepped in the graph's order: `sense` state k
+    (plant, sensor, PID, reference, CLIK), then `act` (the CLIK's command committed, the plant
+    integrated with it unless state k ended the run). `run_scenario` and the Gymnasium environment
+    (uam_gym) drive these same calls; `recorded` keeps every topic (run_scenario's record)."""
+
+    def __init__(self, scenario: Scenario, initial: InitialCondition | None = None,
+                 reference: Callable[[float], Any] | None = None, recorded: bool = True) -> None:
+        """`initial` is the scenario's solved initial condition, when the caller has it already;
+        `reference`, a caller's own desired end-effector motion (run_scenario's)."""
+        self.scenario = scenario
+        dt, seeds = scenario.dt, scenario.seeds
+        self.initial = initial_condition(scenario.plant, scenario.initial) if initial is None else initial
+        self.simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
+                                          (self.initial.base_pose, self.initial.q), self.initial.actuation, dt,
+                                          scenario.steps)
+        self.sensor = BaseSensor(scenario.noise, seeds.noise, self.simulation.plant, dt)
+        task = self.simulation.plant.dimensions.task
+        self.trajectory: Callable[[float], Reference] = (
+            Trajectory(scenario.trajectory, scenario.initial.ee_start, task)
+            if reference is None else _checked(reference, len(task)))
+        self.pid = make_hover(self.simulation.plant, scenario.pid, self.initial)
+        model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
+        gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model
+        self.clik = make_clik(scenario.clik, model, gravity_model, self.initial.q, dt)
+        self.recorder = _Recorder() if recorded else None
+        self.first_singular: float | None = None   # [s]
+        self.singular_steps = 0
+        self.finished = False    # the state that ends the run has been answered: nothing more to step
+
+    def sense(self) -> Sensed:
+        """Step k up to the CLIK's solve: the plant's state k, the sensor's, the PID's and the reference."""
+        dt, recorder = self.scenario.dt, self.recorder
+        sample = self.simulation.sample()
+        k, state = sample.step, sample.state
+        measured = self.sensor.measure(state.base_pose, state.base_twist)
+        thrust = self.pid.update(state.base_pose, state.base_twist, dt)
+        desired = self.trajectory(k * dt)
+        if recorder is not None:
+            recorder.add(contract.STATE, k, state, sample.inputs, sample.observation, sample)
+            recorder.add(contract.DISTURBANCE, k, sample.disturbance)
+            recorder.add(contract.MEASURED, k, measured)
+            recorder.add(contract.THRUST, k, thrust)
+            recorder.add(contract.EE_REFERENCE, k, desired)
+        return Sensed(sample, measured, thrust, desired, self.clik.solve(measured, thrust.actuation, desired))
+
+    def act(self, sensed: Sensed, residual: np.ndarray | None = None, level: str | None = None) -> ClikOutput:
+        """The rest of step k: the CLIK's command committed (plus `residual` at `level`,
+        ClikController.commit), then the plant integrated to k+1 with it, unless state k ends the run
+        (then `finished`)."""
+        k = sensed.sample.step
+        out = self.clik.commit(sensed.solved, residual, level)
+        if self.recorder is not None:
+            self.recorder.add(contract.JOINT_COMMAND, k, out)
+            self.recorder.add(contract.CLIK_STATUS, k, out)
+        if out.singular:
+            self.singular_steps += 1
+            if self.first_singular is None:
+                self.first_singular = k * self.scenario.dt
+        if self.simulation.end is not None:
+            self.finished = True
+        else:
+            self.simulation.advance(sensed.thrust.actuation, out.ddq)
+        return out
+
+    def record(self) -> RunRecord:
+        """The finished run's record (every topic) and verdict."""
+        end = self.simulation.end
+        if self.recorder is None or not self.finished or end is None:
+            raise RuntimeError('record: only a recorded Lockstep that has answered its last state has a record')
+        self.recorder.add(contract.RUN_END, end.step, end)
+        return RunRecord(self.scenario, self.initial, self.recorder.arrays(),
+                         verdict_of(self.scenario, self.first_singular, self.singular_steps, end))
+
+
 def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
                  on_step: Callable[[int], None] | None = None,
                  reference: Callable[[float], Any] | None = None) -> RunRecord:
@@ -120,49 +209,13 @@ def run_scenario(scenario: Scenario, initial: InitialCondition | None = None,
     end-effector motion in place of the scenario's trajectory: t [s] -> (position, velocity,
     acceleration), each in the model's world axes [m, m/s, m/s^2], recorded as the run's reference.
     """
-    dt, seeds = scenario.dt, scenario.seeds
-    if initial is None:
-        initial = initial_condition(scenario.plant, scenario.initial)
-    simulation = PlantSimulation(scenario.plant, scenario.wind, seeds.wind, scenario.impulses,
-                                 (initial.base_pose, initial.q), initial.actuation, dt, scenario.steps)
-    sensor = BaseSensor(scenario.noise, seeds.noise, simulation.plant, dt)
-    trajectory: Callable[[float], Reference] = (
-        Trajectory(scenario.trajectory, scenario.initial.ee_start, simulation.plant.dimensions.task)
-        if reference is None else _checked(reference, len(simulation.plant.dimensions.task)))
-    pid = make_hover(simulation.plant, scenario.pid, initial)
-    model = controller_model(scenario.plant, scenario.model_error, seeds.model_error)
-    gravity_model = scenario.plant if scenario.clik.gravity_masses == 'true' else model
-    clik = make_clik(scenario.clik, model, gravity_model, initial.q, dt)
-
-    recorder = _Recorder()
-    first_singular, singular_steps = None, 0
+    run = Lockstep(scenario, initial, reference)
     while True:
-        sample = simulation.sample()
-        k = sample.step
-        recorder.add(contract.STATE, k, sample.state, sample.inputs, sample.observation, sample)
-        recorder.add(contract.DISTURBANCE, k, sample.disturbance)
-        state = sample.state
-        measured = sensor.measure(state.base_pose, state.base_twist)
-        recorder.add(contract.MEASURED, k, measured)
-        thrust = pid.update(state.base_pose, state.base_twist, dt)
-        recorder.add(contract.THRUST, k, thrust)
-        desired = trajectory(k * dt)
-        recorder.add(contract.EE_REFERENCE, k, desired)
-        out = clik.step(measured, thrust.actuation, desired)
-        recorder.add(contract.JOINT_COMMAND, k, out)
-        recorder.add(contract.CLIK_STATUS, k, out)
-        if out.singular:
-            singular_steps += 1
-            if first_singular is None:
-                first_singular = k * dt
-        if simulation.end is not None:
-            break
-        simulation.advance(thrust.actuation, out.ddq)
+        run.act(run.sense())
+        if run.finished:
+            return run.record()
         if on_step is not None:
-            on_step(simulation.step)
-    end = simulation.end
-    recorder.add(contract.RUN_END, end.step, end)
-    return RunRecord(scenario, initial, recorder.arrays(), verdict_of(scenario, first_singular, singular_steps, end))
+            on_step(run.simulation.step)
 
 
 def verdict_of(scenario: Scenario, first_singular: float | None, singular_steps: int, end: RunEnd) -> Verdict:
