@@ -79,50 +79,84 @@ def _shared(arrays: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
     return stacked, np.array([distinct[id(array)] for array in arrays], dtype=np.int64)
 
 
-def _run_chunk(chunk: list[Realization], traces: bool, trace_every: float, medians: bool = False) -> list[BatchRun]:
+class Stacked(NamedTuple):
+    """A chunk's arrays as the kernel's batch entries take them (uam_bringup.batch.kernel: run_batch, ...)."""
+
+    live: kernel.Live
+    constants: kernel.Constants
+    figures: kernel.Figures
+    ee_index: np.ndarray
+    reference_index: np.ndarray
+    impulse_count: np.ndarray
+    pose0: np.ndarray
+    q0: np.ndarray
+    hover: np.ndarray
+
+
+def empty_live(count: int, n: int) -> kernel.Live:
+    """A batch's Live for `count` realizations of n joints, zeros (kernel.start sets it)."""
+    shapes = {'memory': (3, 3), 'solved': (3, n), 'solved_memory': (3, 3), 'counters': (kernel.COUNTERS,),
+              'pose': (3,), 'twist': (3,), 'last_actuation': (2,), 'last_forces': (4,), 'integrals': (2,),
+              'measured': (6,), 'ee': (2,), 'cog': (2,), 'actuation': (2,), 'error': (2,), 'e': (1,)}
+    types = {'saturation': np.uint8, 'counters': np.int64}
+    return kernel.Live(*(np.zeros((count, *shapes.get(name, (n,))), dtype=types.get(name, np.float64))
+                         for name in kernel.Live._fields))
+
+
+def stack(chunk: list[Realization], traces: bool, kept: np.ndarray) -> Stacked:
+    """The kernel's arrays for `chunk` (realizations of one shape: joints, steps), the error kept every
+    kept[i] steps into the figures' error_trace."""
     first = chunk[0].scenario
     n, steps, count = first.plant.arm.n, first.steps, len(chunk)
     impulses = max(len(r.impulse_starts) for r in chunk)
     no_limits = np.full((n, 5), np.inf)
-    every = np.array([max(1, round(trace_every / r.scenario.dt)) for r in chunk], dtype=np.int64)
-    kept = np.ones(count, dtype=np.int64) if medians else every    # the kernel's error_trace: every e, or decimated
     ee_forces, ee_index = _shared([r.ee_forces for r in chunk])
     references, reference_index = _shared([r.reference for r in chunk])
     starts = np.zeros((count, max(impulses, 1)))
     for i, r in enumerate(chunk):
         starts[i, :len(r.impulse_starts)] = r.impulse_starts
     plant_limits = np.stack([r.plant_limits if r.plant_limits is not None else no_limits for r in chunk])
-    phases = np.zeros((count, 3 + impulses, slot.PHASE_SLOTS))
-    responses = np.zeros((count, max(impulses, 1), slot.RESPONSE_SLOTS))
-    base = np.zeros((count, slot.BASE_SLOTS))
-    effort = np.zeros((count, slot.EFFORTS, slot.EFFORT_SLOTS))
-    counts = np.zeros((count, slot.COUNT_SLOTS), dtype=np.int64)
-    limits = np.zeros((count, 2, 4, 2), dtype=np.int64)
-    events = np.zeros((count, slot.MAX_EVENTS, 2), dtype=np.int64)
-    final = np.zeros((count, 8 + 3 * n))
-    trace = np.zeros((count, steps + 1 if traces else 1, slot.trace_width(n)))
-    error_trace = np.full((count, steps // int(kept.min()) + 1), np.nan)
 
-    def stack(name: str, index: int | None = None) -> np.ndarray:
+    def rows(name: str, index: int | None = None) -> np.ndarray:
         values = [getattr(r, name) if index is None else getattr(r, name)[index] for r in chunk]
         return np.ascontiguousarray(np.stack(values))
 
-    kernel.run_batch(
-        stack('chains', 0), stack('chains', 1), stack('chains', 2), stack('chains', 3), stack('chains', 4),
-        stack('chains', 5), np.stack([r.initial.base_pose for r in chunk]).astype(float),
-        np.stack([r.initial.q for r in chunk]).astype(float),
-        np.stack([r.initial.actuation for r in chunk]).astype(float),
-        stack('pid'), np.array([r.algorithm for r in chunk], dtype=np.int64), stack('gains'), stack('options'),
-        np.stack([r.clik_limits if r.clik_limits is not None else no_limits for r in chunk]),
+    constants = kernel.Constants(
+        rows('chains', 0), rows('chains', 1), rows('chains', 2), rows('chains', 3), rows('chains', 4),
+        rows('chains', 5), rows('pid'), np.array([r.algorithm for r in chunk], dtype=np.int64), rows('gains'),
+        rows('options'), np.stack([r.clik_limits if r.clik_limits is not None else no_limits for r in chunk]),
         np.array([r.clik_limits is not None for r in chunk]), plant_limits,
         np.array([r.plant_limits is not None for r in chunk]),
         np.array([r.plant_limits is not None and r.plant_limits[:, 4].min() < np.inf for r in chunk]),
-        np.array([r.noise_on for r in chunk]), stack('sigma'), stack('draws'), stack('wind_velocity'), stack('areas'),
-        ee_forces, ee_index, references, reference_index, np.array([r.scenario.steps for r in chunk], dtype=np.int64),
-        np.array([r.scenario.dt for r in chunk]), np.array([r.scenario.trajectory.t_path for r in chunk]),
-        np.full(count, scores.THRESHOLD), np.full(count, scores.SETTLING_BAND), starts,
-        np.array([len(r.impulse_starts) for r in chunk], dtype=np.int64), kept, phases, responses, base, effort,
-        counts, limits, events, final, trace, error_trace, traces)
+        np.array([r.noise_on for r in chunk]), rows('sigma'), rows('draws'), rows('wind_velocity'), rows('areas'),
+        ee_forces, references, np.array([r.scenario.steps for r in chunk], dtype=np.int64),
+        np.array([r.scenario.dt for r in chunk]))
+    figures = kernel.Figures(
+        np.array([r.scenario.trajectory.t_path for r in chunk]), np.full(count, scores.THRESHOLD),
+        np.full(count, scores.SETTLING_BAND), starts, kept, np.zeros((count, 3 + impulses, slot.PHASE_SLOTS)),
+        np.zeros((count, max(impulses, 1), slot.RESPONSE_SLOTS)), np.zeros((count, slot.BASE_SLOTS)),
+        np.zeros((count, slot.EFFORTS, slot.EFFORT_SLOTS)), np.zeros((count, slot.COUNT_SLOTS), dtype=np.int64),
+        np.zeros((count, 2, 4, 2), dtype=np.int64), np.zeros((count, slot.MAX_EVENTS, 2), dtype=np.int64),
+        np.zeros((count, 8 + 3 * n)), np.zeros((count, steps + 1 if traces else 1, slot.trace_width(n))),
+        np.full((count, steps // int(kept.min()) + 1), np.nan), traces)
+    return Stacked(empty_live(count, n), constants, figures, ee_index, reference_index,
+                   np.array([len(r.impulse_starts) for r in chunk], dtype=np.int64),
+                   np.stack([r.initial.base_pose for r in chunk]).astype(float),
+                   np.stack([r.initial.q for r in chunk]).astype(float),
+                   np.stack([r.initial.actuation for r in chunk]).astype(float))
+
+
+def _run_chunk(chunk: list[Realization], traces: bool, trace_every: float, medians: bool = False) -> list[BatchRun]:
+    n = chunk[0].scenario.plant.arm.n
+    every = np.array([max(1, round(trace_every / r.scenario.dt)) for r in chunk], dtype=np.int64)
+    kept = np.ones(len(chunk), dtype=np.int64) if medians else every    # the error_trace: every e, or decimated
+    batch = stack(chunk, traces, kept)
+    kernel.run_batch(*batch)
+    figures = batch.figures
+    phases, responses, base, effort, counts = figures.phases, figures.responses, figures.base, figures.effort, \
+        figures.counts
+    limits, events, final, trace, error_trace = figures.limits, figures.events, figures.final, figures.trace, \
+        figures.error_trace
     out = []
     for i, r in enumerate(chunk):
         scenario = r.scenario

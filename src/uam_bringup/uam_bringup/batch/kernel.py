@@ -31,6 +31,7 @@ final state and refuses a disagreement (uam_bringup.batch.engine).
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -156,14 +157,12 @@ def _start_figures(phases, responses, base, effort, counts, pose0):
 
 
 @jit
-def _score_step(k, dt, t_path, threshold, band, impulse_starts, desired, ee, pose, cog, actuation, dq, ddq, tau,
+def _score_step(k, dt, t_path, threshold, band, impulse_starts, e, pose, cog, actuation, dq, ddq, tau,
                 saturation, clik_bits, singular, singular_before, phases, responses, base, effort, counts, limits,
                 events):
     """State k's part of every streamed figure (layout; uam_bringup.analysis.score: the phases, the impulse
-    responses, base excursion, effort, limits, singular stretches); returns its error e [m]."""
+    responses, base excursion, effort, limits, singular stretches), its error e [m] given (`sense`)."""
     t = k * dt
-    dx, dz = desired[0] - ee[0], desired[1] - ee[1]
-    e = math.sqrt(dx * dx + dz * dz)
     _add_error(phases[slot.WHOLE], e, threshold)
     _add_error(phases[slot.PATH if t < t_path else slot.HOLD], e, threshold)
     for i in range(impulse_starts.shape[0]):
@@ -189,7 +188,6 @@ def _score_step(k, dt, t_path, threshold, band, impulse_starts, desired, ee, pos
     _add_limits(limits[slot.CLIK], clik_bits, k)
     if singular:
         _add_singular(k, singular_before, counts, events)
-    return e
 
 
 @jit
@@ -253,99 +251,272 @@ def _servo(plant_limited, torque_limited, plant_limits, tau_max, true_base, true
     return applied, bits
 
 
+class Live(NamedTuple):
+    """One realization's state between compiled steps (each field an array; a batch's with a leading
+    realization axis): the plant, the PID's integrals, the CLIK's joints and memory, and what `_sense`
+    gave of state k for `_act` (the CLIK's step solved, not yet committed). Units SI."""
+
+    pose: np.ndarray            # (3,) base pose of state k
+    twist: np.ndarray           # (3,)
+    q: np.ndarray               # (n,)
+    dq: np.ndarray              # (n,)
+    last_actuation: np.ndarray  # (2,) the inputs of step k-1 (hover before the first)
+    last_ddq: np.ndarray        # (n,)
+    last_forces: np.ndarray     # (4,) wind x, z and end-effector x, z force of step k-1 [N]
+    integrals: np.ndarray       # (2,) the PID's z and pitch integrals
+    clik_q: np.ndarray          # (n,) the CLIK's own joints
+    clik_dq: np.ndarray         # (n,)
+    memory: np.ndarray          # (3, 3) its Memory: h, wrench, twist
+    saturation: np.ndarray      # (n,) uint8: the servo's bits of step k-1
+    counters: np.ndarray        # (COUNTERS,) int64: LIVE_* below
+    measured: np.ndarray        # (6,) the sensor's pose and twist of state k
+    tau: np.ndarray             # (n,) the observation's joint torques
+    ee: np.ndarray              # (2,) the true end-effector position
+    cog: np.ndarray             # (2,)
+    actuation: np.ndarray       # (2,) the PID's command of step k
+    solved: np.ndarray          # (3, n) the CLIK's q, dq, ddq of step k
+    error: np.ndarray           # (2,) its estimate of x_e,des - x_e
+    solved_memory: np.ndarray   # (3, 3)
+    e: np.ndarray               # (1,) the scored error of state k [m]
+
+
+# Live.counters: the step k, its end code (layout), the step k-1's singular flag, the Memory's `valid`, the
+# solved step's singular flag and its memory's `valid`, and whether state k has been answered (the run over).
+LIVE_K, LIVE_END, LIVE_SINGULAR_BEFORE, LIVE_VALID, LIVE_SINGULAR, LIVE_SOLVED_VALID, LIVE_FINISHED = range(7)
+COUNTERS = 7
+# What `_act` does with a residual (uam_gym's action modes): none, added to the rate or to the acceleration
+# command (uam_clik.kernels.with_residual), or an acceleration in place of the CLIK's.
+NO_RESIDUAL, RATE_RESIDUAL, ACCELERATION_RESIDUAL, JOINT_COMMAND = range(4)
+
+
+class Constants(NamedTuple):
+    """A realization's numbers as uam_bringup.batch.inputs prepares them (its rows of run_batch's arrays)."""
+
+    true_base: np.ndarray
+    true_links: np.ndarray
+    model_base: np.ndarray
+    model_links: np.ndarray
+    gravity_base: np.ndarray
+    gravity_links: np.ndarray
+    pid: np.ndarray
+    algorithm: int
+    gains_row: np.ndarray
+    options_row: np.ndarray
+    clik_limits: np.ndarray
+    clik_limited: bool
+    plant_limits: np.ndarray
+    plant_limited: bool
+    torque_limited: bool
+    noise_on: bool
+    sigma: np.ndarray
+    draws: np.ndarray
+    wind_velocity: np.ndarray
+    areas: np.ndarray
+    ee_forces: np.ndarray
+    reference: np.ndarray
+    steps: int
+    dt: float
+
+
+class Figures(NamedTuple):
+    """A realization's streamed figures and traces (layout), and what they need of the scenario."""
+
+    t_path: float
+    threshold: float
+    band: float
+    impulse_starts: np.ndarray
+    trace_every: int
+    phases: np.ndarray
+    responses: np.ndarray
+    base: np.ndarray
+    effort: np.ndarray
+    counts: np.ndarray
+    limits: np.ndarray
+    events: np.ndarray
+    final: np.ndarray
+    trace: np.ndarray
+    error_trace: np.ndarray
+    traced: bool
+
+
 @jit
-def simulate(true_base, true_links, model_base, model_links, gravity_base, gravity_links, pose0, q0, hover, pid,
-             algorithm, gains_row, options_row, clik_limits, clik_limited, plant_limits, plant_limited,
-             torque_limited, noise_on, sigma, draws, wind_velocity, areas, ee_forces, reference, steps, dt, t_path,
-             threshold, band, impulse_starts, trace_every, phases, responses, base, effort, counts, limits, events,
-             final, trace, error_trace, traced):
-    """One realization from its start until it ends (uam_sim.termination), the streamed figures and
-    the final state into the output rows (layout); per-step rows into `trace` when `traced`, and e [m]
-    every `trace_every` steps into `error_trace`. Units SI; the arrays as uam_bringup.batch.inputs
-    builds them."""
-    n = q0.shape[0]
-    plant = PlanarChain(true_base, true_links)
-    model = PlanarChain(model_base, model_links)
-    gravity = PlanarChain(gravity_base, gravity_links)
-    gains = (gains_row[0], gains_row[1], gains_row[2], gains_row[3], gains_row[4], gains_row[5])
-    options = (options_row[0] != 0, options_row[1], np.arange(TASK_AXES))   # every task row (inputs.prepare)
-    s_ex, s_ez, air_factor = areas[0], areas[1], areas[2]
-    tau_max = np.ascontiguousarray(plant_limits[:, 4])
+def _chains(c):
+    return (PlanarChain(c.true_base, c.true_links), PlanarChain(c.model_base, c.model_links),
+            PlanarChain(c.gravity_base, c.gravity_links))
 
-    pose, twist, q, dq = pose0.copy(), np.zeros(3), q0.copy(), np.zeros(n)
-    last_actuation, last_ddq = hover.copy(), np.zeros(n)
-    last_wind_x = last_wind_z = last_ee_x = last_ee_z = 0.0
-    saturation = np.zeros(n, np.uint8)
-    integral_z = integral_pitch = 0.0
-    clik_q, clik_dq = q0.copy(), np.zeros(n)
-    memory = (np.zeros(3), np.zeros(3), np.zeros(3), False)
-    _start_figures(phases, responses, base, effort, counts, pose0)
-    singular_before = False
-    end = 0
-    k = 0
+
+@jit
+def start(live, c, pose0, q0, hover, f):
+    """State 0 at rest at (pose0, q0) under `hover`, the figures before the first step (`_start_figures`)."""
+    live.pose[:], live.twist[:], live.q[:], live.dq[:] = pose0, 0.0, q0, 0.0
+    live.last_actuation[:], live.last_ddq[:], live.last_forces[:], live.integrals[:] = hover, 0.0, 0.0, 0.0
+    live.clik_q[:], live.clik_dq[:], live.memory[:], live.saturation[:], live.counters[:] = q0, 0.0, 0.0, 0, 0
+    _start_figures(f.phases, f.responses, f.base, f.effort, f.counts, pose0)
+
+
+@jit
+def sense(live, c):
+    """Step k up to the CLIK's solve (the runner's Lockstep.sense): the plant's observation of state k under
+    the inputs of step k-1, the sensor, the PID from the true state, the reference, the CLIK's kernel step."""
+    plant, model, gravity = _chains(c)
+    k = live.counters[LIVE_K]
+    pose, twist, q, dq, dt = live.pose, live.twist, live.q, live.dq, c.dt
+    forces = live.last_forces
+    _, tau, ee, _, cog, _ = planar.observe(c.true_base, c.true_links, pose, q, twist, dq, live.last_actuation[0],
+                                           live.last_actuation[1], live.last_ddq, forces[0], forces[1], forces[2],
+                                           forces[3])
+    measured = _measure(plant, c.noise_on, c.sigma, c.draws[k], pose, twist)
+    u1, u2, live.integrals[0], live.integrals[1] = pid_command(c.pid, live.integrals[0], live.integrals[1], pose[0],
+                                                               pose[1], pose[2], twist[0], twist[1], twist[2], dt)
+    g = c.gains_row
+    gains = (g[0], g[1], g[2], g[3], g[4], g[5])
+    options = (c.options_row[0] != 0, c.options_row[1], np.arange(TASK_AXES))   # every task row (inputs.prepare)
+    desired = (c.reference[k, 0].copy(), c.reference[k, 1].copy(), c.reference[k, 2].copy())
+    memory = (live.memory[0].copy(), live.memory[1].copy(), live.memory[2].copy(), live.counters[LIVE_VALID] != 0)
+    out = _clik_step(c.algorithm, model, gravity, measured, np.array([u1, u2]), desired, live.clik_q, live.clik_dq,
+                     memory, gains, options, dt)
+    live.measured[:3], live.measured[3:] = measured[0], measured[1]
+    live.tau[:], live.ee[:], live.cog[:], live.actuation[0], live.actuation[1] = tau, ee, cog, u1, u2
+    live.solved[0], live.solved[1], live.solved[2], live.error[:] = out[0], out[1], out[2], out[3]
+    solved_memory = out[8]
+    live.solved_memory[0], live.solved_memory[1], live.solved_memory[2] = solved_memory[0], solved_memory[1], \
+        solved_memory[2]
+    live.counters[LIVE_SINGULAR], live.counters[LIVE_SOLVED_VALID] = out[7], solved_memory[3]
+    reference = c.reference[k, 0]
+    dx, dz = reference[0] - ee[0], reference[1] - ee[1]
+    live.e[0] = math.sqrt(dx * dx + dz * dz)
+
+
+@jit
+def act(live, c, f, residual, mode):
+    """The rest of step k (the runner's Lockstep.act): the CLIK's command committed (with `residual` as
+    `mode` says: NO_RESIDUAL, ...) and clamped to the limits it knows, state k scored, then the plant
+    integrated to k+1 (the servo, RK4 with the wind and impulse forces of step k) and the end checked,
+    unless state k ends the run (then LIVE_FINISHED, and the final state into f.final)."""
+    k, dt, n = live.counters[LIVE_K], c.dt, live.q.shape[0]
+    pose, twist, q, dq = live.pose, live.twist, live.q, live.dq
+    new_q, new_dq, ddq = live.solved[0].copy(), live.solved[1].copy(), live.solved[2].copy()
+    if mode == JOINT_COMMAND:
+        new_q, new_dq, ddq = clik.with_residual(live.clik_q, live.clik_dq, new_dq, ddq, residual - ddq, False, dt)
+    elif mode != NO_RESIDUAL:
+        new_q, new_dq, ddq = clik.with_residual(live.clik_q, live.clik_dq, new_dq, ddq, residual,
+                                                mode == RATE_RESIDUAL, dt)
+    clik_q, clik_dq, ddq, clik_bits = _clamp(c.clik_limited, c.clik_limits, live.clik_q, live.clik_dq, new_q, new_dq,
+                                             ddq, dt)
+    live.clik_q[:], live.clik_dq[:], live.memory[:] = clik_q, clik_dq, live.solved_memory
+    live.counters[LIVE_VALID] = live.counters[LIVE_SOLVED_VALID]
+    singular = live.counters[LIVE_SINGULAR] != 0
+    actuation = live.actuation.copy()
+    e = live.e[0]
+    _score_step(k, dt, f.t_path, f.threshold, f.band, f.impulse_starts, e, pose, live.cog, actuation, dq,
+                live.last_ddq, live.tau, live.saturation, clik_bits, singular, live.counters[LIVE_SINGULAR_BEFORE] != 0,
+                f.phases, f.responses, f.base, f.effort, f.counts, f.limits, f.events)
+    live.counters[LIVE_SINGULAR_BEFORE] = singular
+    if f.traced:
+        _trace_row(f.trace[k], pose, q, dq, live.ee, e)
+    if k % f.trace_every == 0:
+        f.error_trace[k // f.trace_every] = e
+    if live.counters[LIVE_END] != 0:
+        live.counters[LIVE_FINISHED] = 1
+        f.counts[slot.C_END_STEP], f.counts[slot.C_END_CODE] = k, live.counters[LIVE_END]
+        f.final[:3], f.final[3:6], f.final[6:6 + n], f.final[6 + n:6 + 2 * n] = pose, twist, q, dq
+        f.final[6 + 2 * n:8 + 2 * n], f.final[8 + 2 * n:8 + 3 * n] = live.last_actuation, live.last_ddq
+        return
+
+    # plant: the commands of step k over [t_k, t_k+1)
+    s_ex, s_ez, air_factor = c.areas[0], c.areas[1], c.areas[2]
+    wind_x, wind_z = plane_force(s_ex, s_ez, air_factor, c.wind_velocity[k, 0], c.wind_velocity[k, 1])
+    ee_x, ee_z = c.ee_forces[k, 0], c.ee_forces[k, 1]
+    u1, u2 = actuation[0], actuation[1]
+    tau_max = np.ascontiguousarray(c.plant_limits[:, 4])
+    applied, saturation = _servo(c.plant_limited, c.torque_limited, c.plant_limits, tau_max, c.true_base,
+                                 c.true_links, pose, q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z, dt,
+                                 live.saturation)
+    y = planar.rk4_step(c.true_base, c.true_links, pose, q, twist, dq, u1, u2, applied, wind_x, wind_z, ee_x, ee_z,
+                        dt)
+    live.saturation[:] = saturation
+    pose[:], q[:], twist[:], dq[:] = y[:3], y[3:3 + n], y[3 + n:6 + n], y[6 + n:]
+    live.last_actuation[:], live.last_ddq[:] = actuation, applied
+    live.last_forces[0], live.last_forces[1], live.last_forces[2], live.last_forces[3] = wind_x, wind_z, ee_x, ee_z
+    live.counters[LIVE_K] = k + 1
+    live.counters[LIVE_END] = _end_code(pose, twist, q, dq, actuation, applied, k + 1, c.steps)
+
+
+@jit
+def simulate(live, c, pose0, q0, hover, f):
+    """One realization from its start until it ends (uam_sim.termination): `sense` and `act` in turn, as
+    run_scenario drives the runner's Lockstep; the streamed figures and the final state into `f` (layout)."""
+    start(live, c, pose0, q0, hover, f)
+    no_residual = np.zeros(q0.shape[0])
     while True:
-        # plant: state k and its observation under the inputs of step k-1
-        _, tau, ee, _, cog, _ = planar.observe(true_base, true_links, pose, q, twist, dq, last_actuation[0],
-                                               last_actuation[1], last_ddq, last_wind_x, last_wind_z, last_ee_x,
-                                               last_ee_z)
-        # sensor
-        measured = _measure(plant, noise_on, sigma, draws[k], pose, twist)
-        # PID, from the true state
-        u1, u2, integral_z, integral_pitch = pid_command(pid, integral_z, integral_pitch, pose[0], pose[1],
-                                                         pose[2], twist[0], twist[1], twist[2], dt)
-        actuation = np.array([u1, u2])
-        # CLIK
-        desired = (reference[k, 0].copy(), reference[k, 1].copy(), reference[k, 2].copy())
-        out = _clik_step(algorithm, model, gravity, measured, actuation, desired, clik_q, clik_dq, memory, gains,
-                         options, dt)
-        new_q, new_dq, ddq, singular, memory = out[0], out[1], out[2], out[7], out[8]
-        clik_q, clik_dq, ddq, clik_bits = _clamp(clik_limited, clik_limits, clik_q, clik_dq, new_q, new_dq, ddq, dt)
-
-        # score: the step's figures
-        e = _score_step(k, dt, t_path, threshold, band, impulse_starts, reference[k, 0], ee, pose, cog, actuation, dq,
-                        last_ddq, tau, saturation, clik_bits, singular, singular_before, phases, responses, base,
-                        effort, counts, limits, events)
-        singular_before = singular
-        if traced:
-            _trace_row(trace[k], pose, q, dq, ee, e)
-        if k % trace_every == 0:
-            error_trace[k // trace_every] = e
-        if end != 0:
+        sense(live, c)
+        act(live, c, f, no_residual, NO_RESIDUAL)
+        if live.counters[LIVE_FINISHED]:
             break
 
-        # plant: the commands of step k over [t_k, t_k+1)
-        wind_x, wind_z = plane_force(s_ex, s_ez, air_factor, wind_velocity[k, 0], wind_velocity[k, 1])
-        ee_x, ee_z = ee_forces[k, 0], ee_forces[k, 1]
-        applied, saturation = _servo(plant_limited, torque_limited, plant_limits, tau_max, true_base, true_links, pose,
-                                     q, twist, dq, u1, u2, ddq, wind_x, wind_z, ee_x, ee_z, dt, saturation)
-        y = planar.rk4_step(true_base, true_links, pose, q, twist, dq, u1, u2, applied, wind_x, wind_z, ee_x, ee_z,
-                            dt)
-        pose, q, twist, dq = y[:3].copy(), y[3:3 + n].copy(), y[3 + n:6 + n].copy(), y[6 + n:].copy()
-        last_actuation, last_ddq = actuation, applied
-        last_wind_x, last_wind_z, last_ee_x, last_ee_z = wind_x, wind_z, ee_x, ee_z
-        k += 1
-        end = _end_code(pose, twist, q, dq, actuation, applied, k, steps)
 
-    counts[slot.C_END_STEP], counts[slot.C_END_CODE] = k, end
-    final[:3], final[3:6], final[6:6 + n], final[6 + n:6 + 2 * n] = pose, twist, q, dq
-    final[6 + 2 * n:8 + 2 * n], final[8 + 2 * n:8 + 3 * n] = last_actuation, last_ddq
+@jit
+def advance(live, c, f, residual, mode, substeps):
+    """`substeps` steps of a started realization with `residual` held (`act`), each followed by `sense` of the
+    state it reached (a Gymnasium env step, uam_gym.vector); returns -dt times the sum of the errors e [m] of
+    the states reached, as UamEnv's reward. The state that ends the run is answered at once (its command
+    never applied), so the run is then finished."""
+    reward = 0.0
+    no_residual = np.zeros_like(residual)
+    for _ in range(substeps):
+        act(live, c, f, residual, mode)
+        sense(live, c)
+        reward -= c.dt * live.e[0]
+        if live.counters[LIVE_END] != 0:
+            act(live, c, f, no_residual, NO_RESIDUAL)
+            break
+    return reward
+
+
+@jit
+def _rows(live, c, f, r, ee_index, reference_index, impulse_count):
+    """Realization r's Live, Constants and Figures (views) of a batch's (each field with a leading
+    realization axis; the shared signals c.ee_forces[ee_index[r]], c.reference[reference_index[r]], its first
+    impulse_count[r] impulses)."""
+    m = impulse_count[r]
+    return (Live(live.pose[r], live.twist[r], live.q[r], live.dq[r], live.last_actuation[r], live.last_ddq[r],
+                 live.last_forces[r], live.integrals[r], live.clik_q[r], live.clik_dq[r], live.memory[r],
+                 live.saturation[r], live.counters[r], live.measured[r], live.tau[r], live.ee[r], live.cog[r],
+                 live.actuation[r], live.solved[r], live.error[r], live.solved_memory[r], live.e[r]),
+            Constants(c.true_base[r], c.true_links[r], c.model_base[r], c.model_links[r], c.gravity_base[r],
+                      c.gravity_links[r], c.pid[r], c.algorithm[r], c.gains_row[r], c.options_row[r],
+                      c.clik_limits[r], c.clik_limited[r], c.plant_limits[r], c.plant_limited[r], c.torque_limited[r],
+                      c.noise_on[r], c.sigma[r], c.draws[r], c.wind_velocity[r], c.areas[r],
+                      c.ee_forces[ee_index[r]], c.reference[reference_index[r]], c.steps[r], c.dt[r]),
+            Figures(f.t_path[r], f.threshold[r], f.band[r], f.impulse_starts[r, :m], f.trace_every[r],
+                    f.phases[r, :3 + m], f.responses[r, :m], f.base[r], f.effort[r], f.counts[r], f.limits[r],
+                    f.events[r], f.final[r], f.trace[r], f.error_trace[r], f.traced))
 
 
 @numba.njit(cache=True, parallel=True)
-def run_batch(true_base, true_links, model_base, model_links, gravity_base, gravity_links, pose0, q0, hover, pid,
-              algorithm, gains, options, clik_limits, clik_limited, plant_limits, plant_limited, torque_limited,
-              noise_on, sigma, draws, wind_velocity, areas, ee_forces, ee_index, references, reference_index, steps,
-              dt, t_path, threshold, band, impulse_starts, impulse_count, trace_every, phases, responses, base, effort,
-              counts, limits, events, final, trace, error_trace, traced):
-    """`simulate` for every realization r of the batch (the leading axis of each array), in parallel over r
-    (numba's threads: numba.set_num_threads). Realization r reads the shared signals ee_forces[ee_index[r]]
-    and references[reference_index[r]], and its first impulse_count[r] impulses."""
+def run_batch(live, c, f, ee_index, reference_index, impulse_count, pose0, q0, hover):
+    """`simulate` for every realization r of the batch (`_rows`), in parallel over r (numba's threads:
+    numba.set_num_threads), from (pose0[r], q0[r]) under hover[r]."""
     for r in numba.prange(pose0.shape[0]):
-        m = impulse_count[r]
-        simulate(true_base[r], true_links[r], model_base[r], model_links[r], gravity_base[r], gravity_links[r],
-                 pose0[r], q0[r], hover[r], pid[r], algorithm[r], gains[r], options[r], clik_limits[r],
-                 clik_limited[r], plant_limits[r], plant_limited[r], torque_limited[r], noise_on[r], sigma[r],
-                 draws[r], wind_velocity[r], areas[r], ee_forces[ee_index[r]], references[reference_index[r]],
-                 steps[r], dt[r], t_path[r], threshold[r], band[r], impulse_starts[r, :m], trace_every[r],
-                 phases[r, :3 + m], responses[r, :m], base[r], effort[r], counts[r], limits[r], events[r], final[r],
-                 trace[r], error_trace[r], traced)
+        live_r, c_r, f_r = _rows(live, c, f, r, ee_index, reference_index, impulse_count)
+        simulate(live_r, c_r, pose0[r], q0[r], hover[r], f_r)
+
+
+@numba.njit(cache=True, parallel=True)
+def start_batch(live, c, f, ee_index, reference_index, impulse_count, pose0, q0, hover, which):
+    """`start` and the first `sense` of each realization r with which[r] (a reset), in parallel."""
+    for r in numba.prange(pose0.shape[0]):
+        if which[r]:
+            live_r, c_r, f_r = _rows(live, c, f, r, ee_index, reference_index, impulse_count)
+            start(live_r, c_r, pose0[r], q0[r], hover[r], f_r)
+            sense(live_r, c_r)
+
+
+@numba.njit(cache=True, parallel=True)
+def advance_batch(live, c, f, ee_index, reference_index, impulse_count, residual, mode, substeps, which, rewards):
+    """`advance` of each realization r with which[r] by `substeps` steps with residual[r], in parallel; its
+    reward into rewards[r]."""
+    for r in numba.prange(residual.shape[0]):
+        if which[r]:
+            live_r, c_r, f_r = _rows(live, c, f, r, ee_index, reference_index, impulse_count)
+            rewards[r] = advance(live_r, c_r, f_r, residual[r], mode, substeps)
