@@ -31,7 +31,7 @@ final state and refuses a disagreement (uam_bringup.batch.engine).
 from __future__ import annotations
 
 import math
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numba
 import numpy as np
@@ -289,8 +289,12 @@ COUNTERS = 7
 NO_RESIDUAL, RATE_RESIDUAL, ACCELERATION_RESIDUAL, JOINT_COMMAND = range(4)
 
 
+# A realization's scalar field of Constants or Figures; in a batch's tuple, an array of them over realizations.
+PerRealization = Any
+
+
 class Constants(NamedTuple):
-    """A realization's numbers as uam_bringup.batch.inputs prepares them (its rows of run_batch's arrays)."""
+    """A realization's numbers as uam_bringup.batch.inputs prepares them (a batch's: each field stacked)."""
 
     true_base: np.ndarray
     true_links: np.ndarray
@@ -299,33 +303,34 @@ class Constants(NamedTuple):
     gravity_base: np.ndarray
     gravity_links: np.ndarray
     pid: np.ndarray
-    algorithm: int
+    algorithm: PerRealization
     gains_row: np.ndarray
     options_row: np.ndarray
     clik_limits: np.ndarray
-    clik_limited: bool
+    clik_limited: PerRealization
     plant_limits: np.ndarray
-    plant_limited: bool
-    torque_limited: bool
-    noise_on: bool
+    plant_limited: PerRealization
+    torque_limited: PerRealization
+    noise_on: PerRealization
     sigma: np.ndarray
     draws: np.ndarray
     wind_velocity: np.ndarray
     areas: np.ndarray
     ee_forces: np.ndarray
     reference: np.ndarray
-    steps: int
-    dt: float
+    steps: PerRealization
+    dt: PerRealization
 
 
 class Figures(NamedTuple):
-    """A realization's streamed figures and traces (layout), and what they need of the scenario."""
+    """A realization's streamed figures and traces (layout), and what they need of the scenario (a batch's:
+    each field stacked, `traced` one for all)."""
 
-    t_path: float
-    threshold: float
-    band: float
+    t_path: PerRealization
+    threshold: PerRealization
+    band: PerRealization
     impulse_starts: np.ndarray
-    trace_every: int
+    trace_every: PerRealization
     phases: np.ndarray
     responses: np.ndarray
     base: np.ndarray
@@ -336,7 +341,7 @@ class Figures(NamedTuple):
     final: np.ndarray
     trace: np.ndarray
     error_trace: np.ndarray
-    traced: bool
+    traced: PerRealization
 
 
 @jit
