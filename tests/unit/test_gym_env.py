@@ -23,6 +23,7 @@ from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.export.bag import write_bag
 from uam_bringup.running.runner import run_scenario
 from uam_gym.env import UamEnv
+from uam_gym.vector import UamVectorEnv
 from uam_sim import topics as contract
 
 SCENARIOS = Path(__file__).resolve().parents[2] / 'config' / 'scenarios'
@@ -167,3 +168,13 @@ def test_the_vector_envs_env_i_is_the_single_env_bit_for_bit(scenario: str, acti
     observations, reward, terminated, truncated, info = vector.step(actions)
     assert np.array_equal(info['realization'], [3, 4, 5]) and not reward.any() and not (terminated | truncated).any()
     assert np.array_equal(observations[2], single.reset(seed=5, options={'realization': 5})[0])
+
+
+def test_the_vector_env_refuses_what_it_cannot_batch() -> None:
+    vector = UamVectorEnv(2, 'fig08_vel', SHORT)
+    with pytest.raises(ValueError, match='options.overrides: .* all 400 steps'):
+        vector.reset(options={'overrides': ['trajectory.t_post=0.5']})
+    with pytest.raises(ValueError, match='options.realization'):
+        vector.reset(options={'realization': 1})
+    with pytest.raises(ValueError, match='num_envs'):
+        UamVectorEnv(0, 'fig08_vel', SHORT)

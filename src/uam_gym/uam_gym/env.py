@@ -63,7 +63,7 @@ class UamEnv(gymnasium.Env[np.ndarray, np.ndarray]):
         self.action_scale = self.params.action_bound(self.scenario.plant.joint_limits, dimensions.joints)
         self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (dimensions.joints,), np.float64)
         self._campaign_seed = self.scenario.seed
-        self._realization = -1
+        self._realization = -1     # the last realization started (-1: none since the campaign seed was set)
         self._run: Lockstep | None = None
         self._sensed: Sensed | None = None
 

@@ -22,7 +22,7 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
 from uam_bringup.batch import engine, kernel, layout
-from uam_bringup.batch.inputs import prepare
+from uam_bringup.batch.inputs import Realization, prepare
 from uam_gym.env import UamEnv
 from uam_gym.realizations import checked_options
 from uam_gym.spaces import ACTIONS, ActionMode, EnvParams
@@ -63,7 +63,8 @@ class UamVectorEnv(gymnasium.vector.VectorEnv[np.ndarray, np.ndarray, np.ndarray
         self._realizations = np.zeros(num_envs, dtype=np.int64)
         self._done = np.zeros(num_envs, dtype=bool)
         self._batch: engine.Stacked | None = None
-        self._chunk: list[Any] = []
+        self._chunk: list[Realization] = []        # each env's realization as the engine takes it
+        self._overrides: tuple[str, ...] = ()      # the episodes' overrides (reset's options)
 
     def reset(self, *, seed: int | None = None,
               options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
@@ -77,7 +78,7 @@ class UamVectorEnv(gymnasium.vector.VectorEnv[np.ndarray, np.ndarray, np.ndarray
         if seed is not None:
             self._campaign_seed, self._next = seed, 0
         self._overrides = tuple(options.get('overrides', ()))
-        self._chunk = [None] * self.num_envs
+        self._chunk = []
         self._start(np.ones(self.num_envs, dtype=bool))
         return self._observations(), self._infos()
 
@@ -109,11 +110,18 @@ class UamVectorEnv(gymnasium.vector.VectorEnv[np.ndarray, np.ndarray, np.ndarray
         for i in np.flatnonzero(which):
             self._realizations[i] = self._next
             scenario = self.single.realizations.scenario(self._campaign_seed, self._next, self._overrides)
-            self._chunk[i] = prepare(scenario)
+            if scenario.steps != self.single.scenario.steps:   # the batch's arrays are of one length
+                raise ValueError(f'options.overrides: the vector env\'s episodes are all {self.single.scenario.steps} '
+                                 f'steps long; allowed: overrides that keep the duration')
+            realization = prepare(scenario)
+            if i < len(self._chunk):
+                self._chunk[i] = realization
+            else:
+                self._chunk.append(realization)
             self._next += 1
         if self._threads is not None:
             kernel.set_threads(self._threads)
-        # One episode length for all: every env steps the same scenario (its overrides may change no duration).
+        # The figures are the kernel's scratch here (an episode's score is not the env's): none kept per step.
         kept = np.full(self.num_envs, self.single.scenario.steps + 1, dtype=np.int64)
         live = self._batch.live if self._batch is not None else None
         self._batch = engine.stack(self._chunk, False, kept)
