@@ -16,7 +16,8 @@ from collections.abc import Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-PACKAGES = ('uam_sim', 'uam_clik', 'uam_bringup')     # the ament_python packages of src/, src/<p>/<p>/
+# The Python packages of src/: src/<p>/<p>/__init__.py (the ament_python packages; uam_interfaces is generated).
+PACKAGES = tuple(sorted(p.name for p in (ROOT / 'src').iterdir() if (p / p.name / '__init__.py').is_file()))
 OUT = ROOT / 'docs' / 'api'
 INDEX = OUT / 'README.md'
 
