@@ -41,8 +41,17 @@ def spatial() -> None:
 
 
 def batch() -> None:
-    """The batched engine's kernel (one compiled loop for every planar scenario)."""
+    """The batched engine's kernels: its whole runs (every planar scenario) and its stepping (the vector env's)."""
+    import gymnasium
+    import numpy as np
+
+    import uam_gym  # noqa: F401 (registers the environments)
     run_batch([load_scenario(scenario_path('fig12_acc'), SHORT)])
+    for name in ('uam/VelocityCircle-v0', 'uam/AccelerationCircle-v0'):
+        vector = gymnasium.make_vec(name, 2, overrides=SHORT[:2])
+        vector.reset(seed=1)
+        vector.step(np.zeros(vector.action_space.shape))
+        vector.close()
 
 
 PARTS: dict[str, Callable[[], None]] = {'planar': planar, 'spatial': spatial, 'batch': batch}
