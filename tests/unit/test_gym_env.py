@@ -44,8 +44,10 @@ def zero_episode(env: UamEnv, seed: int, realization: int) -> list[np.ndarray]:
 
 
 @pytest.mark.parametrize(('scenario', 'action'), [('fig08_vel', 'residual_rate'),
-                                                  ('fig12_acc', 'residual_acceleration')])
+                                                  ('fig12_acc', 'residual_acceleration'),
+                                                  ('spatial_fig12_acc', 'residual_acceleration')])
 def test_zero_residual_is_the_runners_run_bit_for_bit(scenario: str, action: str) -> None:
+    # The spatial model too (its quaternion pose, the end-effector in x, y, z, the gust in three axes).
     env = UamEnv(scenario, SHORT, action=action, privileged=True, recorded=True)
     observations = zero_episode(env, seed=11, realization=3)
     expected = run_scenario(load_scenario(SCENARIOS / f'{scenario}.yaml', SHORT, seed=realization_seed(11, 3)))
@@ -69,8 +71,9 @@ def test_zero_residual_is_the_runners_run_bit_for_bit(scenario: str, action: str
 
 
 def test_checker_passes_without_warnings() -> None:
-    for action in uam_gym.ACTIONS:
-        env = gymnasium.make('uam/Scenario-v0', overrides=SHORT, action=action)
+    for scenario, action in [*(('fig08_vel', action) for action in uam_gym.ACTIONS),
+                             ('spatial_fig12_acc', 'residual_acceleration')]:
+        env = gymnasium.make('uam/Scenario-v0', scenario=scenario, overrides=SHORT, action=action)
         with warnings.catch_warnings():
             warnings.simplefilter('error')
             check_env(env.unwrapped, skip_render_check=True)
