@@ -36,10 +36,8 @@ PLANTS = Path(__file__).resolve().parents[2] / 'config' / 'plants'
 
 def pinocchio_velocity(oracle: Oracle, state: PlantState) -> tuple[np.ndarray, np.ndarray]:
     """(end-effector velocity (world axes), momentum (P, L about the base CoG, world axes)) of `state` by pinocchio."""
-    pose, twist = state.base_pose, state.base_twist
-    rotation = pin.Quaternion(pose[3], pose[4], pose[5], pose[6]).toRotationMatrix()
-    q_pin = np.concatenate([pose[:3], pose[4:7], pose[3:4], state.q])
-    v_pin = np.concatenate([rotation.T @ twist[:3], twist[3:6], state.dq])
+    pose = state.base_pose
+    _, q_pin, v_pin = oracle.coordinates(state)
     model, data = oracle.pin, oracle.data
     pin.forwardKinematics(model, data, q_pin, v_pin)
     pin.updateFramePlacements(model, data)

@@ -81,14 +81,21 @@ class Oracle:
         self.data = self.pin.createData()
         self.ee = self.pin.getFrameId(END_EFFECTOR)
 
+    @staticmethod
+    def coordinates(state: PlantState) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(R, q_pin, v_pin): the base's rotation and pinocchio's free-flyer q and v of `state` (the module's
+        docstring: v_pin = T xi, the base velocity in base axes)."""
+        pose, twist = state.base_pose, state.base_twist
+        rotation = pin.Quaternion(pose[3], pose[4], pose[5], pose[6]).toRotationMatrix()
+        q_pin = np.concatenate([pose[:3], pose[4:7], pose[3:4], state.q])
+        return rotation, q_pin, np.concatenate([rotation.T @ twist[:3], twist[3:6], state.dq])
+
     def errors(self, state: PlantState, inputs: PlantInputs) -> dict[str, float]:
         """The worst absolute difference of each of QUANTITIES in this state under these inputs."""
         model, data, n = self.model, self.data, self.model.n
         pose, twist = state.base_pose, state.base_twist
-        rotation = pin.Quaternion(pose[3], pose[4], pose[5], pose[6]).toRotationMatrix()
-        q_pin = np.concatenate([pose[:3], pose[4:7], pose[3:4], state.q])
-        v_local = rotation.T @ twist[:3]
-        v_pin = np.concatenate([v_local, twist[3:6], state.dq])
+        rotation, q_pin, v_pin = self.coordinates(state)
+        v_local = v_pin[:3]
         t = np.eye(6 + n)
         t[:3, :3] = rotation.T
         t_dot_xi = np.zeros(6 + n)
