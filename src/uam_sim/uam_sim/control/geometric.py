@@ -30,7 +30,7 @@ from uam_sim.control.spatial_pid import WRENCH
 from uam_sim.models.base import PlantModel
 from uam_sim.models.spatial import kernels
 from uam_sim.models.spatial.model import SpatialModel
-from uam_sim.models.spatial.rotations import quaternion_rpy
+from uam_sim.models.spatial.rotations import attitude_rpy
 from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError
 from uam_sim.vectors import Vector
@@ -60,7 +60,7 @@ class GeometricHover:
         self.inertia = np.asarray(inertia, dtype=float)
         pose = np.asarray(start, dtype=float)
         self.position = pose[:3].copy()
-        yaw = float(quaternion_rpy(pose[3:7])[2])
+        yaw = attitude_rpy(pose[3:7])[2]
         self.heading = np.array([math.cos(yaw), math.sin(yaw), 0.0])
         self.hover_torque = np.asarray(hover_torque, dtype=float)
 

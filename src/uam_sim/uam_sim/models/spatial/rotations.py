@@ -27,24 +27,22 @@ def matrix_rpy(rotation: np.ndarray) -> Triple:
     return math.atan2(rotation[2, 1], rotation[2, 2]), pitch, math.atan2(rotation[1, 0], rotation[0, 0])
 
 
-def quaternion_rpy(quaternions: np.ndarray) -> np.ndarray:
-    """(roll, pitch, yaw) [rad] of unit quaternions (w, x, y, z) (..., 4) -> (..., 3), the same angles as
-    rpy_matrix's: R = Rz(yaw) Ry(pitch) Rx(roll) (pitch clipped to +-pi/2 against rounding)."""
-    w, x, y, z = np.moveaxis(np.asarray(quaternions, dtype=float), -1, 0)
-    roll = np.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
-    pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
-    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-    return np.stack([roll, pitch, yaw], axis=-1)
-
-
 def attitude_rpy(quaternion: Vector) -> Triple:
-    """quaternion_rpy of one unit quaternion (w, x, y, z), in scalar arithmetic: what a controller calls each
-    step (numpy's array machinery costs more than the arithmetic for one attitude)."""
+    """(roll, pitch, yaw) [rad] of a unit quaternion (w, x, y, z), the same angles as rpy_matrix's: R = Rz(yaw)
+    Ry(pitch) Rx(roll) (pitch clipped to +-pi/2 against rounding). Scalar arithmetic: a controller calls it each
+    step, where numpy's array machinery would cost more than the arithmetic."""
     w, x, y, z = (float(value) for value in quaternion)
     roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
     pitch = math.asin(min(max(2.0 * (w * y - z * x), -1.0), 1.0))
     yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
     return roll, pitch, yaw
+
+
+def quaternion_rpy(quaternions: np.ndarray) -> np.ndarray:
+    """attitude_rpy of unit quaternions (..., 4) -> (..., 3): a run's poses, as scoring and plots read them."""
+    quaternion = np.asarray(quaternions, dtype=float)
+    angles = np.array([attitude_rpy(row) for row in quaternion.reshape(-1, 4)], dtype=float)
+    return angles.reshape(*quaternion.shape[:-1], 3)
 
 
 def matrix_quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
