@@ -21,6 +21,7 @@ F_d = M g e3, R_d = R, and the command is the hover wrench.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -35,7 +36,7 @@ from uam_sim.models.start import InitialCondition
 from uam_sim.params import ParameterError
 from uam_sim.vectors import Vector
 
-AXIS_WEIGHTS = np.array([1.0, 1.0, 2.0])   # yaw's gains twice roll's and pitch's, as the PID's (I_zz = 2 I_xx)
+AXIS_WEIGHTS = (1.0, 1.0, 2.0)   # yaw's gains twice roll's and pitch's, as the PID's (I_zz = 2 I_xx)
 
 
 def rotation(quaternion: np.ndarray) -> np.ndarray:
@@ -57,12 +58,12 @@ class GeometricHover:
     def __init__(self, gains: PidGains, mass: float, gravity: float, inertia: np.ndarray, start: Vector,
                  hover_torque: Vector) -> None:
         self.gains, self.mass, self.gravity = gains, mass, gravity
-        self.inertia = np.asarray(inertia, dtype=float)
+        self.inertia_rows = np.asarray(inertia, dtype=float).tolist()    # J [kg m^2]
         pose = np.asarray(start, dtype=float)
         self.position = pose[:3].copy()
         yaw = attitude_rpy(pose[3:7])[2]
-        self.heading = np.array([math.cos(yaw), math.sin(yaw), 0.0])
-        self.hover_torque = np.asarray(hover_torque, dtype=float)
+        self.heading = (math.cos(yaw), math.sin(yaw), 0.0)
+        self.hover_torque = np.asarray(hover_torque, dtype=float).tolist()   # tau_0 [N m]
 
     @classmethod
     def holding(cls, model: PlantModel, gains: PidGains, initial: InitialCondition) -> GeometricHover:
@@ -78,20 +79,38 @@ class GeometricHover:
 
     def update(self, base_pose: Vector, base_twist: Vector, dt: float) -> BaseCommand:
         """(U1 [N], tau_x, tau_y, tau_z [N m]) for the pose (x, y, z, qw, qx, qy, qz) and twist (v world,
-        Omega body)."""
+        Omega body). In scalar arithmetic on 3-tuples: numpy's machinery for 3-vectors (np.cross above
+        all) cost this controller more per step than the plant's dynamics."""
         g = self.gains
-        pose, twist = np.asarray(base_pose, dtype=float), np.asarray(base_twist, dtype=float)
-        attitude = rotation(pose[3:7])
-        force = -g.se3_position * (pose[:3] - self.position) - g.se3_velocity * twist[:3]
-        force[2] += self.mass * self.gravity
-        thrust = float(force @ attitude[:, 2])
-        b3 = force / np.linalg.norm(force)
-        b2 = np.cross(b3, self.heading)
-        b2 /= np.linalg.norm(b2)
-        desired = np.column_stack([np.cross(b2, b3), b2, b3])
-        e_r = 0.5 * vee(desired.T @ attitude - attitude.T @ desired)
+        pose, twist = np.asarray(base_pose, dtype=float), np.asarray(base_twist, dtype=float).tolist()
+        columns = rotation(pose[3:7]).T.tolist()                 # R's columns: the base axes in the world
+        error = (pose[:3] - self.position).tolist()
+        force = tuple(-g.se3_position * e - g.se3_velocity * v for e, v in zip(error, twist[:3], strict=True))
+        force = (force[0], force[1], force[2] + self.mass * self.gravity)
+        thrust = _dot(force, columns[2])
+        b3 = _unit(force)
+        b2 = _unit(_cross(b3, self.heading))
+        desired = (_cross(b2, b3), b2, b3)                        # R_d's columns
+
+        def m(i: int, j: int) -> float:                           # (R_d^T R)_ij
+            return _dot(desired[i], columns[j])
+
+        e_r = (0.5 * (m(2, 1) - m(1, 2)), 0.5 * (m(0, 2) - m(2, 0)), 0.5 * (m(1, 0) - m(0, 1)))
         omega = twist[3:6]
-        torque = (self.hover_torque - g.se3_attitude * e_r * AXIS_WEIGHTS - g.se3_rate * omega * AXIS_WEIGHTS
-                  + np.cross(omega, self.inertia @ omega))
+        gyroscopic = _cross(omega, tuple(_dot(row, omega) for row in self.inertia_rows))
+        torque = [tau - g.se3_attitude * e * w - g.se3_rate * o * w + c
+                  for tau, e, o, w, c in zip(self.hover_torque, e_r, omega, AXIS_WEIGHTS, gyroscopic, strict=True)]
         return BaseCommand(np.array([thrust, *torque]))
 
+
+def _dot(a: Sequence[float], b: Sequence[float]) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _cross(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float]:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _unit(a: Sequence[float]) -> tuple[float, float, float]:
+    norm = math.sqrt(_dot(a, a))
+    return (a[0] / norm, a[1] / norm, a[2] / norm)
