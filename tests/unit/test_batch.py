@@ -40,6 +40,8 @@ VARIANTS = {
     'null_space': ('fig08_vel', ['clik.null_space=manipulability']),
     'momentum_3dof': ('fig13_acc_3dof', ['clik.null_space=reaction', 'clik.base_velocity=momentum',
                                          'clik.momentum_gain=5', 'clik.gravity_masses=model']),
+    'joint_limit_task_3dof': ('fig09_vel_3dof', ['clik.null_space=joint_limits', 'plant.joint_limits.position='
+                                                 '[[-3.1416, 0.0], [-2.9, 2.9], [-2.5, 2.5]]']),
     'fixed_base': ('fig12_acc', ['clik.algorithm=fixed_base']),
     'frozen': ('fig12_acc', ['clik.algorithm=frozen']),
     'two_impulses': ('fig12_acc', ['impulses=[{start: 0.1, duration: 0.05, peak: 20, profile: half_sine}, '

@@ -3,6 +3,8 @@ their behaviour at a singular configuration."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy.optimize import brentq
@@ -12,13 +14,14 @@ from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.running.runner import run_scenario
 from uam_clik.algorithms import CONTROLLERS, make_clik
 from uam_clik.controller import ClikController, arm_threshold
+from uam_clik.kernels import joint_range_gradient
 from uam_clik.momentum import known_wrench
 from uam_clik.params import ALGORITHMS, ClikParams
 from uam_clik.singularity import manipulability, robust_solve
 from uam_clik.trajectory import Reference
 from uam_sim.models.planar.snapshot import snapshot
 from uam_sim.models.registry import make_model
-from uam_sim.params import ModelErrorParams, ParameterError, UamParams
+from uam_sim.params import JointLimits, ModelErrorParams, ParameterError, UamParams
 from uam_sim.sensors.noise import BaseState
 
 from model_states import params_for, random_state
@@ -213,13 +216,47 @@ def test_one_registry_names_the_algorithms():
         ClikController(ClikParams(), UamParams(), UamParams(), np.zeros(2), 1e-3)  # type: ignore[abstract]
 
 
+def _joint_range_function(q, ranges):
+    """w(q) = -1/(2n) sum ((q_i - qbar_i) / (q_iM - q_im))^2 over the finite ranges (Siciliano, Eq 3.57)."""
+    finite = np.isfinite(ranges).all(axis=1)
+    middle, span = ranges[finite].mean(axis=1), ranges[finite, 1] - ranges[finite, 0]
+    return -float((((q[finite] - middle) / span) ** 2).sum()) / (2 * len(q))
+
+
+def test_the_joint_range_gradient_is_the_functions():
+    """kernels.joint_range_gradient against central differences of w written here, a free joint adding
+    nothing and the gradient pointing to each range's middle."""
+    rng = np.random.default_rng(70)
+    for n in (1, 3, 6):
+        ranges = np.sort(rng.uniform(-3.0, 3.0, (n, 2)), axis=1)
+        ranges[0] = (-np.inf, np.inf)
+        q = rng.uniform(-3.0, 3.0, n)
+        gradient = joint_range_gradient(q, ranges)
+        numeric = [(_joint_range_function(q + e, ranges) - _joint_range_function(q - e, ranges)) / 2e-6
+                   for e in 1e-6 * np.eye(n)]
+        np.testing.assert_allclose(gradient, numeric, rtol=1e-6, atol=1e-12)
+        assert gradient[0] == 0.0
+        assert (np.sign(gradient[1:]) == np.sign(ranges[1:].mean(axis=1) - q[1:])).all()
+
+
+def test_the_joint_limit_task_needs_limits_it_respects():
+    with pytest.raises(ParameterError, match="clik.null_space: 'joint_limits' keeps the joints within the position "
+                                             'ranges the CLIK respects; give plant.joint_limits.position'):
+        _controller('velocity', params_for(3), np.zeros(3), np.zeros(3), null_space='joint_limits')
+    limited = dataclasses.replace(params_for(3), joint_limits=JointLimits(position=((-2.0, 2.0),) * 3).sized(3))
+    with pytest.raises(ParameterError, match="clik.null_space: 'joint_limits'"):
+        _controller('velocity', limited, np.zeros(3), np.zeros(3), null_space='joint_limits', respect_limits=False)
+
+
 @pytest.mark.parametrize('algorithm', ['velocity', 'acceleration'])
-@pytest.mark.parametrize('task', ['manipulability', 'reaction'])
+@pytest.mark.parametrize('task', ['manipulability', 'reaction', 'joint_limits'])
 def test_the_null_space_task_leaves_the_end_effector_alone(algorithm, task):
     """With the same state and reference, the task changes the joint command only by a motion
     J_gen sees nothing of (the Generalized Jacobian of the oracle's H and J), and that motion
-    goes the task's way: up the arm's manipulability, or toward the arm's CoG under the base."""
-    params = params_for(3)
+    goes the task's way: up the arm's manipulability, toward the arm's CoG under the base, or
+    toward the middle of the joints' ranges (wide ones, so that no command meets a limit)."""
+    ranges = ((-5.0, 4.0), (-4.5, 5.0), (-6.0, 3.5))
+    params = dataclasses.replace(params_for(3), joint_limits=JointLimits(position=ranges).sized(3))
     rng = np.random.default_rng(50)
     for _ in range(10):
         base_pose, q, twist, dq = random_state(rng, 3)
@@ -248,8 +285,10 @@ def test_the_null_space_task_leaves_the_end_effector_alone(algorithm, task):
             step = 1e-4 * change / np.linalg.norm(change)
             if task == 'manipulability':
                 assert w(q + step) > w(q)
-            else:
+            elif task == 'reaction':
                 assert offset(q + step) < offset(q)
+            else:
+                assert _joint_range_function(q + step, np.array(ranges)) > _joint_range_function(q, np.array(ranges))
 
 
 @pytest.mark.parametrize('algorithm', ['fixed_base', 'frozen'])

@@ -16,6 +16,7 @@ from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.running.runner import run_scenario
 from uam_sim.control.pid_hover import PidGains, PidHover
 from uam_sim.control.spatial_pid import SpatialPid
+from uam_sim.models.registry import make_model
 from uam_sim.models.spatial.model import SpatialModel, pitch_pose
 from uam_sim.models.spatial.params import SpatialParams
 from uam_sim.models.spatial.rotations import quaternion_rpy
@@ -141,3 +142,24 @@ def test_task_axes_name_the_model_s_axes():
         ClikParams(task_axes=('y',)).task_rows(('x', 'z'))
     with pytest.raises(ParameterError, match='clik.task_axes: each axis once'):
         ClikParams(task_axes=('x', 'x'))
+
+
+def test_the_joint_limit_task_keeps_the_helix_off_the_joints_stops():
+    """The hexarotor's helix (spatial_hexarotor_helix_acc) misses its claim where a joint of the minimum-norm
+    solution reaches the end of its range (the wrist_angle, clamped there); with the joint-limit task in the
+    arm's null space (spatial_hexarotor_helix_joint_limits_acc, the same scenario otherwise) every joint stays
+    half a radian off its stops and the claim holds."""
+    margins, errors = {}, {}
+    for name in ('spatial_hexarotor_helix_acc', 'spatial_hexarotor_helix_joint_limits_acc'):
+        scenario = load_scenario(scenario_dir() / f'{name}.yaml')
+        record = run_scenario(scenario)
+        assert record.verdict.completed, record.verdict.reason
+        ranges = np.array(make_model(scenario.plant).joint_limits.position)
+        q = record.topics['uam/state']['q']
+        margins[name] = float(np.minimum(q - ranges[:, 0], ranges[:, 1] - q).min())
+        state, reference = record.topics['uam/state'], record.topics['uam/ee_reference']
+        errors[name] = float(np.linalg.norm(state['ee_position'] - reference['position'], axis=1).max())
+        claim = scenario.claim.max_error
+    assert margins['spatial_hexarotor_helix_acc'] < 1e-3 and errors['spatial_hexarotor_helix_acc'] > claim
+    assert margins['spatial_hexarotor_helix_joint_limits_acc'] > 0.5
+    assert errors['spatial_hexarotor_helix_joint_limits_acc'] < claim

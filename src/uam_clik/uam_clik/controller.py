@@ -22,6 +22,7 @@ from uam_clik.params import ClikParams
 from uam_clik.trajectory import Reference
 from uam_sim.models import servo
 from uam_sim.models.base import PlantModel
+from uam_sim.params import JointLimits, ParameterError
 from uam_sim.sensors.noise import BaseState
 
 COMMAND_LEVELS = ('rate', 'acceleration')
@@ -81,11 +82,16 @@ class ClikController(abc.ABC):
         self._gains = tuple(Gains(params.kp, params.kd, params.momentum_gain, arm_threshold(params, believed),
                                   params.damping, params.null_space_gain))
         rows = params.task_rows(believed.dimensions.task)
-        self._options = tuple(Options(params.base_velocity == 'momentum', NULL_SPACE.index(params.null_space), rows))
-        # The reference's rows the CLIK tracks (clik.task_axes); None: all of them, as they come.
-        self._rows = rows if len(rows) < len(believed.dimensions.task) else None
         limited = params.respect_limits and believed.joint_limits.any
         self._limits = servo.limits_array(believed.joint_limits, len(self.q)) if limited else None
+        ranges = servo.limits_array(believed.joint_limits if limited else JointLimits(), len(self.q))[:, :2]
+        if params.null_space == 'joint_limits' and not np.isfinite(ranges).all(axis=1).any():
+            raise ParameterError("clik.null_space: 'joint_limits' keeps the joints within the position ranges the "
+                                 'CLIK respects; give plant.joint_limits.position with clik.respect_limits true')
+        self._options = tuple(Options(params.base_velocity == 'momentum', NULL_SPACE.index(params.null_space), rows,
+                                      np.ascontiguousarray(ranges)))
+        # The reference's rows the CLIK tracks (clik.task_axes); None: all of them, as they come.
+        self._rows = rows if len(rows) < len(believed.dimensions.task) else None
         self._unlimited = np.zeros(len(self.q), np.uint8)
 
     @property

@@ -36,7 +36,8 @@ class ClikParams:
                                          # manipulability sqrt(det(J J^T)) (controller.arm_threshold)
     damping: float = 0.01                # lambda of damped least squares
     null_space: str = 'none'             # the secondary task of a redundant arm (docs/controllers.md)
-    null_space_gain: float = 100.0       # k of the task's joint rate q_dot_0 = k grad [rad/s per m^2/rad]
+    null_space_gain: float = 100.0       # k of the task's joint rate q_dot_0 = k grad [rad/s per m^2/rad; rad^2/s
+                                         # for joint_limits]
     respect_limits: bool = True          # keep the commands inside plant.joint_limits (position, velocity,
                                          # acceleration; uam_sim.models.servo); false leaves it to the servo
     task_axes: tuple[str, ...] = ()      # the end-effector coordinates it tracks, of the model's world

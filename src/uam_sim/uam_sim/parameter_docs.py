@@ -100,7 +100,7 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'clik.singular_threshold': ('1', "the arm is singular below this share of (L/2)^2 in its manipulability"),
     'clik.damping': ('1', 'lambda of the damped least squares'),
     'clik.null_space': ('name', 'the secondary task of a redundant arm, a name of uam_clik.kernels.NULL_SPACE'),
-    'clik.null_space_gain': ('rad/s per m^2/rad', 'k of the secondary task q_dot_0 = k grad'),
+    'clik.null_space_gain': ('rad/s per m^2/rad; rad^2/s for joint_limits', 'k of the secondary task q_dot_0 = k grad'),
     'clik.respect_limits': ('true/false', 'whether the commands are kept inside plant.joint_limits'),
     'clik.task_axes': ('names', "the end-effector coordinates tracked, of the model's world axes (empty: all)"),
     # trajectory: uam_clik.trajectory.TrajectoryParams (docs/controllers.md)
