@@ -20,7 +20,7 @@ from uam_sim.params import ParameterError
 SPECS = repository_root() / 'config' / 'campaigns'
 
 
-@pytest.mark.parametrize('name', ['benchmark_3d.yaml', 'benchmark_3d_push.yaml'])
+@pytest.mark.parametrize('name', ['benchmark_3d.yaml', 'benchmark_3d_push.yaml', 'benchmark_3d_envelope.yaml'])
 def test_every_spec_runs_every_algorithm_and_base_controller_on_spatial_scenarios(name):
     spec = benchmark.benchmark_spec(load_spec(SPECS / name), 3)
     assert dict(spec.grid)[benchmark.ALGORITHM_KEY] == ALGORITHMS
@@ -60,11 +60,31 @@ def test_algorithms_are_compared_run_by_run_on_the_same_realizations():
         error = base[run.realization] - (gain[run.realization] if algorithm == 'acceleration' else 0.0)
         rows.append({**identity(run), 'status': 'completed', 'claim_holds': True, 'max_error': error,
                      'path.rmse': error / 2})
-    lines = benchmark.algorithm_comparisons(report.groups_of(spec, rows))
+    lines = benchmark.algorithm_comparisons(report.groups_of(spec, rows), report.compared_figures(spec))
     ours = [line for line in lines if 'acceleration vs velocity' in line and 'max error' in line]
     assert len(ours) == len(benchmark.BASE_CONTROLLERS)
     cells = [cell.strip() for cell in ours[0].split('|')[1:-1]]
     assert cells[3] == '8' and float(cells[4]) == pytest.approx(float(f'{np.median(-gain) * 1e3:.3g}'))
     assert cells[5] == f'{np.mean(-gain > 0):.1%}'
     assert float(cells[6]) == pytest.approx(float(f'{scipy_stats.wilcoxon(-gain).pvalue:.2g}'))
-    assert len(lines) == 2 + len(benchmark.BASE_CONTROLLERS) * (len(ALGORITHMS) - 1) * len(benchmark.COMPARED)
+    compared = len(report.compared_figures(spec))
+    assert len(lines) == 2 + len(benchmark.BASE_CONTROLLERS) * (len(ALGORITHMS) - 1) * compared
+
+
+def test_the_envelope_pushes_toward_the_axes_and_the_diagonals():
+    """benchmark_3d_envelope.yaml's points as the plant applies them (Impulse.force in space): the unit
+    vectors of the six axes and the eight diagonals, each once, the push at the path's end."""
+    spec = load_spec(SPECS / 'benchmark_3d_envelope.yaml')
+    wanted = {tuple(v) for v in np.vstack([np.eye(3), -np.eye(3)])}
+    wanted |= {(x / np.sqrt(3), y / np.sqrt(3), z / np.sqrt(3)) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)}
+    directions = []
+    for run in plan(spec, {'spatial_push_acc': scenario_path('spatial_push_acc')}):
+        if run.realization == 0:
+            scenario = run.build()
+            impulse = scenario.impulses[0]
+            assert impulse.start == scenario.trajectory.t_path
+            force = impulse.force(impulse.start + impulse.duration / 2, (0, 1, 2))
+            directions.append(force / np.linalg.norm(force))
+    assert len(directions) == len(wanted) == 14
+    for vector in wanted:
+        assert sum(np.allclose(d, vector, atol=1e-12) for d in directions) == 1, vector

@@ -64,7 +64,7 @@ def _number(row: Row, name: str) -> float:
     return np.nan if value is None else value
 
 
-def _nan_quantile(values: np.ndarray, q: float) -> float:
+def nan_quantile(values: np.ndarray, q: float) -> float:
     """The q-quantile of the finite values, NaN when there are none."""
     return float(np.nanquantile(values, q)) if np.any(np.isfinite(values)) else np.nan
 
@@ -144,6 +144,23 @@ def paired_row(pair: str, where: str, name: str, result: stats.Paired, scale: fl
         return f'| {pair} | {where} | {name} | 0 | - | - | - |'
     return (f'| {pair} | {where} | {name} | {result.pairs} | {result.median_difference * scale:.3g} | '
             f'{result.first_larger:.1%} | {result.p_value:.2g} |')
+
+
+def compared_figures(spec: CampaignSpec) -> tuple[tuple[str, str, float], ...]:
+    """The row figures two groups of `spec` are compared on, (column, name, scale): a bisecting spec's
+    threshold, else the max error and the path's rms error [mm]."""
+    if spec.bisect:
+        return (('threshold', spec.bisect.key, 1.0),)
+    return (('max_error', 'max error [mm]', 1e3), ('path.rmse', 'rms error on the path [mm]', 1e3))
+
+
+def envelope_section(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
+    """A bisecting spec's envelope in words and its table (envelope_table), as a report's lines."""
+    assert spec.bisect is not None
+    return [f'**Envelope.** Per realization, the smallest {spec.bisect.key} in [{spec.bisect.low:g}, '
+            f'{spec.bisect.high:g}] at which the run fails (arm singular or base diverged), by bisection to '
+            f'{spec.bisect.tolerance:g}; median and 5 % / 95 % quantiles with 95 % bootstrap intervals.', '',
+            *envelope_table(spec, groups), '']
 
 
 def envelope_table(spec: CampaignSpec, groups: Sequence[Group]) -> list[str]:
@@ -236,7 +253,7 @@ def envelope_figures(spec: CampaignSpec, groups: Sequence[Group], folder: Path) 
             rows = sorted(((dict(g.point)[key], g.column('threshold')) for g in members),
                           key=lambda item: item[0] if numeric else values.index(item[0]))
             x = _positions(values, numeric, [value for value, _ in rows], n, len(series))
-            median, low, high = (np.array([_nan_quantile(v, q) for _, v in rows]) for q in (0.5, 0.05, 0.95))
+            median, low, high = (np.array([nan_quantile(v, q) for _, v in rows]) for q in (0.5, 0.05, 0.95))
             # A point where no run failed is drawn at the search's upper end, hollow: "at least this".
             never = np.isnan(median)
             median, low, high = (np.where(never, spec.bisect.high, a) for a in (median, low, high))
@@ -359,10 +376,7 @@ def markdown(spec: CampaignSpec, rows: Sequence[Row], claims: dict[str, str], fi
              f'{spec.realizations} realizations each (campaign seed {spec.seed}), varied: {varied}; '
              f'{wall / 60:.1f} min of run time in all.', '']
     if spec.bisect:
-        lines += [f'**Envelope.** Per realization, the smallest {spec.bisect.key} in [{spec.bisect.low:g}, '
-                  f'{spec.bisect.high:g}] at which the run fails (arm singular or base diverged), by bisection to '
-                  f'{spec.bisect.tolerance:g}; median and 5 % / 95 % quantiles with 95 % bootstrap intervals.', '',
-                  *envelope_table(spec, groups), '']
+        lines += envelope_section(spec, groups)
     else:
         lines += ['**Claims.** The share of realizations in which the scenario\'s claim holds by its own '
                   'thresholds (`uam_bringup/configuration/claim.py`, as `uam reproduce` judges it), with its 95 % '
@@ -371,10 +385,8 @@ def markdown(spec: CampaignSpec, rows: Sequence[Row], claims: dict[str, str], fi
                   '**Figures.** Median and 5 % / 95 % quantiles over realizations, each with its 95 % bootstrap '
                   'interval.', '', *figures_table(groups), '']
     if spec.compare:
-        compared = ((('threshold', spec.bisect.key, 1.0),) if spec.bisect else
-                    (('max_error', 'max error [mm]', 1e3), ('path.rmse', 'rms error on the path [mm]', 1e3)))
         lines += ['**Paired comparisons**, run by run on the same realizations (the same seeds), Wilcoxon '
-                  'signed-rank test, two-sided.', '', *comparisons_table(spec, groups, compared), '']
+                  'signed-rank test, two-sided.', '', *comparisons_table(spec, groups, compared_figures(spec)), '']
     for path in figures:
         shown = os.path.relpath(path, relative_to) if relative_to else path
         lines += [f'![{path.stem}]({shown})', '']
