@@ -163,3 +163,47 @@ def test_the_joint_limit_task_keeps_the_helix_off_the_joints_stops():
     assert margins['spatial_hexarotor_helix_acc'] < 1e-3 and errors['spatial_hexarotor_helix_acc'] > claim
     assert margins['spatial_hexarotor_helix_joint_limits_acc'] > 0.5
     assert errors['spatial_hexarotor_helix_joint_limits_acc'] < claim
+
+
+def test_a_start_moved_and_turned_about_z_flies_the_moved_and_turned_run():
+    """The closed loop is equivariant under a horizontal turn and a translation: the hexarotor's horizontal
+    circle (SE(3) controller, no wind, noise or model error) started at initial.base_pose (x, y, z, roll,
+    pitch, yaw) = (1, -2, 0.3, 0, 0, 0.7) with initial.ee_start (x, y, z) and the circle's centre turned
+    alike flies the original run turned by 0.7 rad about z and moved, to rounding (1e-12 m and rad).
+    (The spatial PID without its position loop is not a check of this: nothing holds the base's x and y,
+    and the run drifts apart from rounding, 1e-7 m; with pid.control_x it is translation-invariant, not
+    turn-invariant: its loop acts along the world's x and y.)"""
+    name, yaw, offset = 'spatial_hexarotor_horizontal_circle_acc', 0.7, np.array([1.0, -2.0, 0.3])
+    quiet = ['wind.enabled=false', 'noise.enabled=false', 'model_error.mode=none']
+    original = load_scenario(scenario_dir() / f'{name}.yaml', quiet)
+    turn = np.array([[math.cos(yaw), -math.sin(yaw), 0.0], [math.sin(yaw), math.cos(yaw), 0.0], [0.0, 0.0, 1.0]])
+    ee = offset + turn @ np.array(original.initial.ee_start_in_space())
+    moved = load_scenario(scenario_dir() / f'{name}.yaml', [
+        *quiet, f'initial.base_pose=[{offset[0]}, {offset[1]}, {offset[2]}, 0.0, 0.0, {yaw}]',
+        'initial.ee_start=[' + ', '.join(repr(float(v)) for v in ee) + ']',
+        f'trajectory.center_angle={original.trajectory.center_angle + yaw!r}'])
+    runs = [run_scenario(scenario) for scenario in (original, moved)]
+    assert all(run.verdict.completed for run in runs)
+    first, second = (run.topics['uam/state'] for run in runs)
+    np.testing.assert_allclose(second['ee_position'][0], ee, atol=1e-12)
+    np.testing.assert_allclose(offset + first['ee_position'] @ turn.T, second['ee_position'], atol=1e-12)
+    np.testing.assert_allclose(offset + first['base_pose'][:, :3] @ turn.T, second['base_pose'][:, :3], atol=1e-12)
+    np.testing.assert_allclose(first['q'], second['q'], atol=1e-12)
+    np.testing.assert_allclose(quaternion_rpy(second['base_pose'][:, 3:7])[:, 2],
+                               quaternion_rpy(first['base_pose'][:, 3:7])[:, 2] + yaw, atol=1e-12)
+
+
+def test_a_start_in_space_is_refused_where_there_is_no_y():
+    with pytest.raises(ParameterError, match=r'initial.ee_start: expected 2 values \(x, z\) in the x-z plane or 3 '
+                                             r'\(x, y, z\) in space, got 4'):
+        InitialParams(ee_start=(0.1, 0.2, 0.3, 0.4))
+    with pytest.raises(ParameterError, match=r'initial.base_pose: expected 3 values \(x, z, pitch\) in the x-z '
+                                             r'plane or 6 \(x, y, z, roll, pitch, yaw\) in space, got 2'):
+        InitialParams(base_pose=(0.0, 0.0))
+    planar = make_model(UamParams())
+    with pytest.raises(ParameterError, match=r'initial.ee_start: plant.model planar starts in the x-z plane: 2 '
+                                             r'values \(x, z\), got 3'):
+        planar.initial_condition(InitialParams(ee_start=(-0.12941, 0.0, -0.49902)))
+    with pytest.raises(ParameterError, match=r'initial.base_pose: plant.model planar starts in the x-z plane: 3 '
+                                             r'values \(x, z, pitch\), got 6'):
+        planar.initial_condition(InitialParams(base_pose=(0.0,) * 6))

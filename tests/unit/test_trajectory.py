@@ -84,6 +84,23 @@ def test_a_path_in_space_is_the_planar_one_at_y_0():
             assert embedded[1] == 0.0
 
 
+@pytest.mark.parametrize('shape', ['circle', 'horizontal_circle'])
+def test_a_start_off_the_x_z_plane_moves_the_path_with_it(shape):
+    """initial.ee_start (x, y, z): the plane's paths in the vertical plane y = y0 through the start, the
+    paths in space from the start; everything else as from (x, 0, z). A planar model refuses the y."""
+    params = TrajectoryParams(shape=shape)
+    moved = Trajectory(params, (START[0], 0.25, START[1]), ('x', 'y', 'z'))
+    at_zero = Trajectory(params, START, ('x', 'y', 'z'))
+    for t in (0.0, 2.5, 7.5):
+        (position, *rates), (reference, *reference_rates) = moved(t), at_zero(t)
+        np.testing.assert_allclose(position - [0.0, 0.25, 0.0], reference, rtol=0.0, atol=1e-15)
+        for rate, reference_rate in zip(rates, reference_rates, strict=True):
+            np.testing.assert_array_equal(rate, reference_rate)
+    with pytest.raises(ParameterError, match=r'initial.ee_start: 3 values for a model of world axes x, z; '
+                                             r'expected \(x, z\)$'):
+        Trajectory(TrajectoryParams(), (START[0], 0.25, START[1]), PLANE)
+
+
 def test_waypoints_are_visited_in_order_each_segment_rest_to_rest():
     """Three waypoints: each reached at its share of T_path (by length), at rest there; the velocity is
     the derivative of the position and the acceleration that of the velocity (finite differences)."""

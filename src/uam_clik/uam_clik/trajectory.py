@@ -185,16 +185,22 @@ def lemniscate(s: float, width: float) -> Curve:
 
 class Trajectory:
     """x_e,des(t), its velocity and acceleration in the world `axes` (the model's Dimensions.task), from
-    `start` (the end-effector at t = 0 in the x-z plane, initial.ee_start; y = 0 in space)."""
+    `start` (the end-effector at t = 0, initial.ee_start: (x, z) in the x-z plane, y = 0 in space; or
+    (x, y, z) in space, the plane's paths then in the vertical plane through the start)."""
 
     def __init__(self, params: TrajectoryParams, start: Vector, axes: tuple[str, ...]) -> None:
         if params.shape in SHAPES_IN_SPACE and 'y' not in axes:
             raise ParameterError(f"trajectory.shape: {params.shape!r} leaves the x-z plane and this model's "
                                  f"world axes are {', '.join(axes)}: choose a path of {', '.join(SHAPES_IN_PLANE)} "
                                  'or a model with a y axis (plant.model: spatial)')
+        given = np.array(start, dtype=float)
+        if len(given) not in (2, 3) or len(given) == 3 and 'y' not in axes:
+            raise ParameterError(f"initial.ee_start: {len(given)} values for a model of world axes "
+                                 f"{', '.join(axes)}; expected (x, z){' or (x, y, z)' if 'y' in axes else ''}")
         self.params = params
         self.abscissa = Abscissa(params.t_path, params.profile)
-        self._start = np.array(start, dtype=float)
+        self._start = given[[0, -1]]                    # (x, z): the plane's paths are computed there
+        self._y = float(given[1]) if len(given) == 3 else 0.0
         self._corners = self._start + np.vstack([np.zeros(2), np.reshape(params.waypoints, (-1, 2))])
         lengths = np.linalg.norm(np.diff(self._corners, axis=0), axis=1)
         self._ends = params.t_path * np.cumsum(lengths) / lengths.sum() if len(lengths) else np.zeros(0)
@@ -216,6 +222,7 @@ class Trajectory:
             out = np.zeros(self._size)
             out[self._plane] = flat
             embedded.append(out)
+        embedded[0][self._axes.index(1)] = self._y          # the plane through the start: y there
         return Reference(*embedded)
 
     def _in_plane(self, t: float) -> Reference:
@@ -242,7 +249,7 @@ class Trajectory:
                          np.array([radius * (ddphi * -rz - dphi ** 2 * rx), radius * (ddphi * rx - dphi ** 2 * rz)]))
 
     def _in_space(self, t: float) -> Reference:
-        """The path in space (the start at y = 0) at t by the chain rule through s(t), in the model's axes."""
+        """The path in space from the start at t by the chain rule through s(t), in the model's axes."""
         p = self.params
         s, ds, dds = self.abscissa(t)
         if p.shape == 'lemniscate':
@@ -250,7 +257,7 @@ class Trajectory:
         else:
             turns, rise = (p.turns, p.rise) if p.shape == 'helix' else (1.0, 0.0)
             curve = helix(s, p.diameter / 2, p.center_angle, -1.0 if p.clockwise else 1.0, turns, rise)
-        start = np.array([self._start[0], 0.0, self._start[1]])
+        start = np.array([self._start[0], self._y, self._start[1]])
         axes = list(self._axes)
         return Reference((start + curve.point)[axes], (curve.tangent * ds)[axes],
                          (curve.curvature * ds ** 2 + curve.tangent * dds)[axes])

@@ -30,8 +30,8 @@ SECTION_DOCS: dict[str, tuple[str, str]] = {
     'plant.vehicle': ('file', 'a vehicle file (a name of config/plants/ or a path) in place of plant.uav, '
                       'plant.arm and plant.gravity, for plant.model: spatial; empty: none'),
     # initial: uam_sim.models.start.InitialParams (docs/controllers.md)
-    'initial.ee_start': ('m', 'the end-effector (x, z) at t = 0, the start of the path'),
-    'initial.base_pose': ('m, m, rad', 'the base (x, z, pitch) at t = 0'),
+    'initial.ee_start': ('m', 'the end-effector at t = 0, the start of the path: (x, z), or (x, y, z) in space'),
+    'initial.base_pose': ('m, rad', 'the base at t = 0: (x, z, pitch), or (x, y, z, roll, pitch, yaw) in space'),
     'initial.q': ('rad', 'the joint angles at t = 0; empty: solved for initial.ee_start with the CoGs aligned'),
     # wind: uam_sim.params.WindParams (Eqs 29-36, Table 3)
     'wind.enabled': ('true/false', 'whether the gusts act on the base'),

@@ -72,8 +72,9 @@ class PlanarModel:
         return PlanarModel(dataclasses.replace(true, uav=uav, arm=arm))
 
     def initial_condition(self, initial: InitialParams) -> InitialCondition:
-        """The run's start (paper Sec 4): at the posture initial.q, or solved for initial.ee_start."""
-        return initial_condition(self.params, initial)
+        """The run's start (paper Sec 4): at the posture initial.q, or solved for initial.ee_start (both in the
+        x-z plane)."""
+        return initial_condition(self.params, initial.in_the_plane(self.name))
 
     def description(self, wind: WindParams) -> str:
         """Its URDF (urdf.py)."""

@@ -29,11 +29,11 @@ from uam_sim.models.compiled import ModelTerms
 from uam_sim.models.spatial import compiled as _compiled, frames, kernels  # noqa: F401 (_compiled: its compiled interface)
 from uam_sim.models.spatial.chain import build
 from uam_sim.models.spatial.params import ArmJoint, Matrix3, SpatialArm, SpatialParams
-from uam_sim.models.spatial.rotations import matrix_quaternion, quaternion_rpy
+from uam_sim.models.spatial.rotations import matrix_quaternion, quaternion_rpy, rpy_matrix
 from uam_sim.models.spatial.rotors import Allocation, allocate, applied_wrench, clipped
 from uam_sim.models.spatial.urdf import urdf
 from uam_sim.models.spatial.vehicle import load_vehicle
-from uam_sim.models.start import InitialCondition, InitialParams
+from uam_sim.models.start import IN_SPACE, InitialCondition, InitialParams
 from uam_sim.params import JointLimits, ParameterError, UamParams, WindParams
 from uam_sim.vectors import Vector
 
@@ -45,6 +45,13 @@ def pitch_pose(x: float, z: float, pitch: float) -> np.ndarray:
     """The pose (x, 0, z) turned by the planar model's pitch: a rotation by `pitch` about -y (which
     turns +x toward +z, the planar angle's sense), quaternion (cos(pitch/2), 0, -sin(pitch/2), 0)."""
     return np.array([x, 0.0, z, math.cos(0.5 * pitch), 0.0, -math.sin(0.5 * pitch), 0.0])
+
+
+def start_pose(x: float, y: float, z: float, roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """The pose (x, y, z) [m] with the attitude R = Rz(yaw) Ry(pitch) Rx(roll) [rad] (the angles of
+    `coordinates`), as (x, y, z, qw, qx, qy, qz), qw >= 0."""
+    qx, qy, qz, qw = matrix_quaternion(rpy_matrix((roll, pitch, yaw)))
+    return np.array([x, y, z, qw, qx, qy, qz])
 
 
 @functools.lru_cache(maxsize=16)
@@ -139,16 +146,18 @@ class SpatialModel:
                               self.vehicle.actuation == 'wrench')
 
     def initial_condition(self, initial: InitialParams) -> InitialCondition:
-        """At rest at initial.base_pose (x, z, pitch) in the x-z plane (pitch_pose), q given or solved for the
-        end-effector at (ee_start x, 0, ee_start z) by damped least squares from q = 0; the hover command the
-        total weight along base z and the torque against the start's gravity moment about the base CoG."""
-        pose = pitch_pose(*initial.base_pose)
+        """At rest at initial.base_pose, (x, z, pitch) in the x-z plane (pitch_pose) or (x, y, z, roll, pitch,
+        yaw) in space (start_pose), q given or solved for the end-effector at initial.ee_start ((x, 0, z) from
+        the plane's two values) by damped least squares from q = 0; the hover command the total weight along
+        base z and the torque against the start's gravity moment about the base CoG."""
+        base = initial.base_pose
+        pose = start_pose(*base) if len(base) == len(IN_SPACE.base_pose) else pitch_pose(*base)
         if initial.q:
             if len(initial.q) != self.n:
                 raise ParameterError(f'initial.q: expected {self.n} values, got {len(initial.q)}')
             q = np.array(initial.q)
         else:
-            q = self._reach(pose, np.array([initial.ee_start[0], 0.0, initial.ee_start[1]]))
+            q = self._reach(pose, np.array(initial.ee_start_in_space()))
         terms = self.terms(pose, q)
         masses = np.asarray(self.chain.masses)
         first_moment = masses @ (terms.cogs - pose[:3])
@@ -175,7 +184,7 @@ class SpatialModel:
                 return q
             jm = terms.jm
             q = q + jm.T @ np.linalg.solve(jm @ jm.T + REACH_DAMPING * np.eye(3), error)
-        raise ParameterError(f'initial.ee_start: {target[[0, 2]].tolist()} is out of the arm\'s reach '
+        raise ParameterError(f'initial.ee_start: {target.tolist()} (x, y, z) is out of the arm\'s reach '
                              f'(error {float(np.linalg.norm(error)):.3g} m); give initial.q')
 
     def description(self, wind: WindParams) -> str:
