@@ -9,12 +9,14 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
+from uam_bringup.configuration.run_info import RunInfo
 from uam_bringup.configuration.scenario import load_scenario
 from uam_bringup.running.runner import run_scenario
 from uam_sim.models.registry import believed_model, make_model
 from uam_sim.models.spatial.model import SpatialModel
-from uam_sim.models.spatial.vehicle import load_vehicle
+from uam_sim.models.spatial.vehicle import load_vehicle, vehicle_mapping
 from uam_sim.params import ModelErrorParams, ParameterError, UamParams
 from uam_sim.termination import ExitStatus
 
@@ -84,3 +86,37 @@ def test_the_hexarotor_runs_its_six_joints_through_the_runner():
     assert q.shape[1] == 6 and np.ptp(q, axis=0).max() > 1e-4   # the arm moved
     ranges = np.array([(joint.lower, joint.upper) for joint in load_vehicle(HEXAROTOR).arm.joints])
     assert np.all(q >= ranges[:, 0]) and np.all(q <= ranges[:, 1])
+
+
+@pytest.mark.parametrize('name', ['octocopter_2link', 'hexarotor_wx250s'])
+def test_a_vehicle_reads_back_from_its_mapping(tmp_path, name):
+    vehicle = load_vehicle(ROOT / 'config' / 'plants' / f'{name}.yaml')
+    copy = tmp_path / 'copy.yaml'
+    copy.write_text(yaml.safe_dump(vehicle_mapping(vehicle)))
+    assert load_vehicle(copy) == vehicle
+
+
+def test_a_bag_keeps_its_vehicle_when_the_file_is_gone_or_changed(tmp_path, monkeypatch):
+    """The run info records the vehicle (configuration/run_info.py): read back where the file still holds it,
+    the scenario names the file; where the file changed or is gone, the recorded vehicle, written to the
+    cache; a recorded vehicle that does not match its digest is refused as damaged."""
+    monkeypatch.setenv('XDG_CACHE_HOME', str(tmp_path / 'cache'))
+    original = HEXAROTOR.read_text()
+    flown = tmp_path / 'flown.yaml'
+    flown.write_text(original)
+    text = RunInfo(load_scenario(SCENARIO, [f'plant.vehicle={flown}', *SHORT])).to_yaml()
+    assert RunInfo.from_yaml(text).scenario.plant.vehicle == str(flown)
+    recorded = load_vehicle(HEXAROTOR)
+    for change in ('edited', 'deleted'):
+        if change == 'edited':
+            flown.write_text(original.replace('\nmass: 5.0', '\nmass: 5.5'))
+            assert load_vehicle(flown) != recorded
+        else:
+            flown.unlink()
+        path = Path(RunInfo.from_yaml(text).scenario.plant.vehicle)
+        assert path.parent == tmp_path / 'cache' / 'uam' / 'vehicles'
+        assert load_vehicle(path) == recorded
+    damaged = yaml.safe_load(text)
+    damaged['vehicle']['params']['rotors'][0]['f_max'] *= 2
+    with pytest.raises(ParameterError, match=r'run info: vehicle: its params do not match their sha256 \w+: damaged'):
+        RunInfo.from_yaml(yaml.safe_dump(damaged))

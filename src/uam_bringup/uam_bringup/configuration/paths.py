@@ -9,6 +9,7 @@ The checkout comes first so that an edited scenario is used without a rebuild (c
 from __future__ import annotations
 
 import os
+import tempfile
 from pathlib import Path
 
 from uam_sim.params import ParameterError
@@ -76,6 +77,22 @@ def vehicle_path(name: str) -> Path:
     if not path.is_file():
         raise ParameterError(f'plant.vehicle: {path} is not a file')
     return path.resolve()
+
+
+def vehicle_cache() -> Path:
+    """Where vehicles a bag recorded are written back when their file is gone or changed
+    (configuration/run_info.py): $XDG_CACHE_HOME/uam/vehicles (~/.cache by default), created here; the
+    system's temporary folder where that cannot be written."""
+    base = Path(os.environ.get('XDG_CACHE_HOME') or Path.home() / '.cache')
+    for folder in (base / 'uam' / 'vehicles', Path(tempfile.gettempdir()) / f'uam-vehicles-{os.getuid()}'):
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except OSError:
+            continue
+        if os.access(folder, os.W_OK):
+            return folder
+    raise ParameterError(f'plant.vehicle: no folder to write a recorded vehicle to ({base / "uam" / "vehicles"} '
+                         f'and {tempfile.gettempdir()} cannot be written)')
 
 
 def use_installed_fastdds_profile() -> None:

@@ -5,6 +5,14 @@ and the parameters each node of a graph run was given.
 With them, for readers without this code, the plant model's name and the coordinates that size
 every array of the bag's messages (`model`: name, dimensions; uam_sim.models.base.Dimensions).
 
+A scenario that flies a vehicle file (plant.vehicle) names it by its path on the machine that ran
+it, so the run info also records the vehicle itself (`vehicle`: that path, the vehicle as a vehicle
+file's mapping, its arm as joints, and the SHA-256 of that mapping). Reading it back, the file the
+path names is used where it still holds the recorded vehicle; where it is gone or changed, the
+recorded vehicle is written to the vehicle cache (paths.vehicle_cache, a file per digest) and the
+scenario points there, so a bag is scored and rerun with the vehicle it was made with, on any
+machine. A recorded vehicle whose digest does not match its mapping is refused as damaged.
+
 It is stored as YAML in the bag's `uam/run_info` message (std_msgs/String at t = 0) and
 in metadata.yaml under `custom_data.run_info`; the in-process runner and the graph
 launcher write it, scoring reads it.
@@ -13,6 +21,8 @@ launcher write it, scoring reads it.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
+import os
 import subprocess
 from collections.abc import Mapping
 from pathlib import Path
@@ -20,8 +30,10 @@ from typing import Any
 
 import yaml
 
+from uam_bringup.configuration.paths import vehicle_cache
 from uam_bringup.configuration.scenario import Scenario, scenario_from_mapping
 from uam_sim.models.registry import make_model
+from uam_sim.models.spatial.vehicle import load_vehicle, vehicle_mapping
 from uam_sim.params import ParameterError, to_mapping
 
 METADATA_KEY = 'run_info'   # the key under metadata.yaml's custom_data
@@ -36,10 +48,11 @@ class RunInfo:
     reference: str = REFERENCES[0]   # the scenario's trajectory, or a caller's own (uam_bringup.api.run)
 
     def to_yaml(self) -> str:
+        vehicle = {'vehicle': recorded_vehicle(self.scenario.plant.vehicle)} if self.scenario.plant.vehicle else {}
         return yaml.safe_dump({'scenario': to_mapping(self.scenario), 'git_revision': self.git_revision,
                                'node_parameters': {name: dict(p) for name, p in self.node_parameters.items()},
-                               'model': model_description(self.scenario), 'reference': self.reference},
-                              sort_keys=False)
+                               'model': model_description(self.scenario), 'reference': self.reference,
+                               **vehicle}, sort_keys=False)
 
     @classmethod
     def from_yaml(cls, text: str) -> RunInfo:
@@ -54,8 +67,46 @@ class RunInfo:
         reference = data.get('reference', REFERENCES[0])
         if reference not in REFERENCES:
             raise ParameterError(f"run info: reference {reference!r} is not one of {', '.join(REFERENCES)}")
-        return cls(scenario_from_mapping(data['scenario']), str(data.get('git_revision', 'unknown')),
+        scenario = data['scenario']
+        if 'vehicle' in data:
+            scenario = _with_recorded_vehicle(scenario, data['vehicle'])
+        return cls(scenario_from_mapping(scenario), str(data.get('git_revision', 'unknown')),
                    nodes if isinstance(nodes, dict) else {}, reference)
+
+
+def _digest(vehicle: Mapping[str, Any]) -> str:
+    """SHA-256 of a vehicle mapping's canonical YAML (keys sorted)."""
+    return hashlib.sha256(yaml.safe_dump(dict(vehicle), sort_keys=True).encode()).hexdigest()
+
+
+def recorded_vehicle(path: str) -> dict[str, Any]:
+    """What a run info records of the vehicle file at `path` (module docstring)."""
+    mapping = vehicle_mapping(load_vehicle(path))
+    return {'file': path, 'sha256': _digest(mapping), 'params': mapping}
+
+
+def _with_recorded_vehicle(scenario: dict[str, Any], vehicle: Any) -> dict[str, Any]:
+    """The scenario mapping with plant.vehicle the file of the recorded `vehicle` (module docstring)."""
+    if not isinstance(vehicle, dict) or not isinstance(vehicle.get('params'), dict) \
+            or not isinstance(vehicle.get('sha256'), str):
+        raise ParameterError('run info: vehicle: expected a mapping with sha256 and params')
+    digest = vehicle['sha256']
+    if _digest(vehicle['params']) != digest:
+        raise ParameterError(f'run info: vehicle: its params do not match their sha256 {digest[:12]}: damaged')
+    plant = scenario.get('plant')
+    if not isinstance(plant, dict) or not plant.get('vehicle'):
+        return scenario
+    try:
+        if _digest(vehicle_mapping(load_vehicle(plant['vehicle']))) == digest:
+            return scenario
+    except (OSError, ValueError):   # gone, unreadable or no longer a vehicle: the recorded one then
+        pass
+    cached = vehicle_cache() / f'{digest}.yaml'
+    if not cached.exists():
+        partial = cached.with_suffix(f'.{os.getpid()}.part')
+        partial.write_text(yaml.safe_dump(vehicle['params'], sort_keys=False))
+        partial.replace(cached)                 # whole or not at all: a reader never sees half a file
+    return {**scenario, 'plant': {**plant, 'vehicle': str(cached)}}
 
 
 def model_description(scenario: Scenario) -> dict[str, Any]:

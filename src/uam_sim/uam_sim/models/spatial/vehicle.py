@@ -10,7 +10,7 @@ from typing import Any
 
 from uam_sim.models.spatial.params import SpatialArm, SpatialParams
 from uam_sim.models.spatial.urdf import arm_from_urdf
-from uam_sim.params import ParameterError, from_mapping, quoted
+from uam_sim.params import ParameterError, from_mapping, quoted, to_mapping
 from uam_sim.yaml_loading import load_yaml
 
 
@@ -44,3 +44,9 @@ def load_vehicle(path: str | Path) -> SpatialParams:
     if not isinstance(arm, Mapping):
         raise ParameterError(f'plant.arm: expected a mapping, got {quoted(arm)}')
     return dataclasses.replace(vehicle, arm=arm_from_mapping(arm, path.parent))
+
+
+def vehicle_mapping(vehicle: SpatialParams) -> dict[str, Any]:
+    """`vehicle` as a vehicle file's mapping, its arm as joints (an arm from a URDF as read from it): a file
+    of it read by load_vehicle gives `vehicle` back. What a bag records of its vehicle."""
+    return to_mapping(vehicle)
