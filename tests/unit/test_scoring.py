@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 import zstandard
 from mcap.data_stream import RecordBuilder
 from mcap.records import Chunk, Header
@@ -25,9 +26,11 @@ from mcap.records import Chunk, Header
 from uam_bringup.analysis.bag_reader import BagError, _sequence_damage, read_recording
 from uam_bringup.analysis.score import SCHEMA_VERSION, score_recording
 from uam_bringup.cli.main import main
+from uam_bringup.configuration.paths import scenario_dir
 from uam_bringup.configuration.run_info import RunInfo
-from uam_bringup.configuration.scenario import scenario_from_mapping
+from uam_bringup.configuration.scenario import load_scenario, scenario_from_mapping
 from uam_bringup.export.bag import write_bag
+from uam_bringup.running.runner import run_scenario
 from uam_clik.trajectory import Trajectory
 from uam_sim.disturbances.impulse import Impulse, ee_force
 from uam_sim.models.servo import ACCELERATION, TORQUE, VELOCITY
@@ -505,3 +508,26 @@ def test_run_info_that_contradicts_the_recording_makes_it_corrupt(tmp_path, info
         assert score.status == 'completed', score.verdict
         return
     assert score.status == 'corrupt' and re.search(damage, score.verdict), score.verdict
+
+
+class _FutureRunInfo(RunInfo):
+    """A run info this code cannot read as a scenario (a key a later version added), its model named."""
+
+    def to_yaml(self) -> str:
+        data = yaml.safe_load(super().to_yaml())
+        data['scenario']['plant']['rotor_icing'] = True
+        return yaml.safe_dump(data)
+
+
+def test_a_bag_whose_scenario_cannot_be_read_is_read_as_the_model_its_run_info_names(tmp_path):
+    """Its arrays are read with the coordinates of the model `model.name` gives (here the spatial model's
+    roll, pitch and yaw, not the planar model's x, z, pitch over a quaternion), and the bag is marked corrupt."""
+    record = run_scenario(load_scenario(scenario_dir() / 'spatial_fig12_acc.yaml',
+                                        ['trajectory.t_path=0.2', 'trajectory.t_post=0.1']))
+    bag = write_bag(tmp_path / 'bag', record.topics, _FutureRunInfo(record.scenario, 'test'))
+    recording = read_recording(bag)
+    assert recording.run_info is None and recording.model.name == 'spatial'
+    score, whole = score_recording(recording), score_recording(record.recording())
+    assert score.status == 'corrupt' and "unknown key plant.rotor_icing" in score.verdict, score.verdict
+    assert score.base['max_abs_yaw'] == whole.base['max_abs_yaw']
+    assert score.phases['whole'].max == whole.phases['whole'].max

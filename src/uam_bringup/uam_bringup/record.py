@@ -30,6 +30,7 @@ class Recording:
     run_info: RunInfo | None   # None for a bag without (readable) run info
     partial: str | None        # why the recording is incomplete, None when it is whole
     corrupt: str | None = None  # what is wrong with the messages it holds, None when nothing is
+    fallback_model: str = UamParams().model   # without run info: the plant model its arrays are read as
 
     @property
     def dt(self) -> float:
@@ -37,8 +38,9 @@ class Recording:
 
     @property
     def model(self) -> PlantModel:
-        """The run's plant model (the planar model for a bag without run info)."""
-        return make_model(self.run_info.scenario.plant if self.run_info else UamParams())
+        """The run's plant model (for a bag without readable run info, `fallback_model` with its defaults:
+        the model a run info's text names, else the planar one)."""
+        return make_model(self.run_info.scenario.plant if self.run_info else UamParams(model=self.fallback_model))
 
     @property
     def dimensions(self) -> Dimensions:
