@@ -4,6 +4,7 @@ model error applied to its tensors, and a run of it through the runner."""
 
 from __future__ import annotations
 
+import errno
 import math
 from pathlib import Path
 
@@ -120,3 +121,20 @@ def test_a_bag_keeps_its_vehicle_when_the_file_is_gone_or_changed(tmp_path, monk
     damaged['vehicle']['params']['rotors'][0]['f_max'] *= 2
     with pytest.raises(ParameterError, match=r'run info: vehicle: its params do not match their sha256 \w+: damaged'):
         RunInfo.from_yaml(yaml.safe_dump(damaged))
+
+
+def test_a_full_disk_is_named_when_the_recorded_vehicle_is_written_back(tmp_path, monkeypatch):
+    monkeypatch.setenv('XDG_CACHE_HOME', str(tmp_path / 'cache'))
+    flown = tmp_path / 'flown.yaml'
+    flown.write_text(HEXAROTOR.read_text())
+    text = RunInfo(load_scenario(SCENARIO, [f'plant.vehicle={flown}', *SHORT])).to_yaml()
+    flown.unlink()
+
+    def full(self: Path, *args: object, **kwargs: object) -> int:
+        raise OSError(errno.ENOSPC, 'No space left on device')
+
+    monkeypatch.setattr(Path, 'write_text', full)
+    with pytest.raises(ParameterError, match=r'run info: vehicle: cannot write the recorded vehicle to .*\.yaml '
+                                             r'\(No space left on device\)'):
+        RunInfo.from_yaml(text)
+    assert not list((tmp_path / 'cache' / 'uam' / 'vehicles').iterdir())

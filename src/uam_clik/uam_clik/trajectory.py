@@ -194,7 +194,7 @@ class Trajectory:
                                  f"world axes are {', '.join(axes)}: choose a path of {', '.join(SHAPES_IN_PLANE)} "
                                  'or a model with a y axis (plant.model: spatial)')
         given = np.array(start, dtype=float)
-        if len(given) not in (2, 3) or len(given) == 3 and 'y' not in axes:
+        if len(given) not in (2, 3) or (len(given) == 3 and 'y' not in axes):
             raise ParameterError(f"initial.ee_start: {len(given)} values for a model of world axes "
                                  f"{', '.join(axes)}; expected (x, z){' or (x, y, z)' if 'y' in axes else ''}")
         self.params = params

@@ -104,8 +104,13 @@ def _with_recorded_vehicle(scenario: dict[str, Any], vehicle: Any) -> dict[str, 
     cached = vehicle_cache() / f'{digest}.yaml'
     if not cached.exists():
         partial = cached.with_suffix(f'.{os.getpid()}.part')
-        partial.write_text(yaml.safe_dump(vehicle['params'], sort_keys=False))
-        partial.replace(cached)                 # whole or not at all: a reader never sees half a file
+        try:
+            partial.write_text(yaml.safe_dump(vehicle['params'], sort_keys=False))
+            partial.replace(cached)             # whole or not at all: a reader never sees half a file
+        except OSError as error:
+            partial.unlink(missing_ok=True)
+            raise ParameterError(f'run info: vehicle: cannot write the recorded vehicle to {cached} '
+                                 f'({error.strerror or error})') from None
     return {**scenario, 'plant': {**plant, 'vehicle': str(cached)}}
 
 
