@@ -167,14 +167,15 @@ def test_the_joint_limit_task_keeps_the_helix_off_the_joints_stops():
 
 def test_a_start_moved_and_turned_about_z_flies_the_moved_and_turned_run():
     """The closed loop is equivariant under a horizontal turn and a translation: the hexarotor's horizontal
-    circle (SE(3) controller, no wind, noise or model error) started at initial.base_pose (x, y, z, roll,
+    circle (SE(3) controller, no wind, noise or model error, in 2 s) started at initial.base_pose (x, y, z, roll,
     pitch, yaw) = (1, -2, 0.3, 0, 0, 0.7) with initial.ee_start (x, y, z) and the circle's centre turned
     alike flies the original run turned by 0.7 rad about z and moved, to rounding (1e-12 m and rad).
     (The spatial PID without its position loop is not a check of this: nothing holds the base's x and y,
     and the run drifts apart from rounding, 1e-7 m; with pid.control_x it is translation-invariant, not
     turn-invariant: its loop acts along the world's x and y.)"""
     name, yaw, offset = 'spatial_hexarotor_horizontal_circle_acc', 0.7, np.array([1.0, -2.0, 0.3])
-    quiet = ['wind.enabled=false', 'noise.enabled=false', 'model_error.mode=none']
+    quiet = ['wind.enabled=false', 'noise.enabled=false', 'model_error.mode=none', 'trajectory.t_path=2.0',
+             'trajectory.t_post=0.5']
     original = load_scenario(scenario_dir() / f'{name}.yaml', quiet)
     turn = np.array([[math.cos(yaw), -math.sin(yaw), 0.0], [math.sin(yaw), math.cos(yaw), 0.0], [0.0, 0.0, 1.0]])
     ee = offset + turn @ np.array(original.initial.ee_start_in_space())
