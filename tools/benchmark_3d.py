@@ -5,7 +5,7 @@ campaign engine (a local cluster), then docs/benchmark_3d.md's generated section
 (docs/figures/benchmark_3d/).
 
 Run: tools/in-env python tools/benchmark_3d.py --realizations 200 [--workers 2]
-(200 is the frozen target: at this stop's 927 s a realization on one loaded worker, about 2 days; 1 on two.)
+(200 is the frozen target; what it takes on this machine: docs/benchmark_3d.md.)
 A second call with the same --out resumes what is there.
 """
 
