@@ -32,11 +32,10 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from rosbags.typesys.store import Typestore
 
 from uam_bringup.analysis.consistency import contradiction
-from uam_bringup.configuration.run_info import RunInfo
+from uam_bringup.configuration.run_info import RunInfo, model_named
 from uam_bringup.record import Recording, Topics, run_end
 from uam_sim import topics as contract
 from uam_sim.cdr import Codec, fields_in_store
-from uam_sim.models.registry import MODELS
 from uam_sim.params import DT, ParameterError, UamParams, quoted, shortened
 from uam_sim.yaml_loading import load_yaml
 
@@ -105,7 +104,7 @@ def read_recording(path: str | Path) -> Recording:
     if problem is not None:
         problem = f'{problem}; scored up to t = {topics[contract.STATE.name]["step"][-1] * dt:.3f} s'
     recording = Recording(path, topics, run_info, problem,
-                          fallback_model=UamParams().model if run_info else _model_named(scan.run_info_text))
+                          fallback_model=UamParams().model if run_info else model_named(scan.run_info_text))
     contradicted = contradiction(topics, run_info, recording.impulses) if run_info else None
     recording.corrupt = '; '.join(filter(None, (scan.corrupt, _sequence_damage(topics), unreadable,
                                                 contradicted))) or None
@@ -189,17 +188,6 @@ def _run_info(text: str) -> tuple[RunInfo | None, str | None]:
         return (RunInfo.from_yaml(text) if text else None), None
     except ValueError as error:
         return None, f'its run info cannot be read ({shortened(str(error))})'
-
-
-def _model_named(text: str) -> str:
-    """The plant model a run info's text names (`model.name`, written for readers without this code),
-    where its scenario cannot be read; the planar model where it names none this code knows."""
-    try:
-        data = yaml.safe_load(text) if text else None
-    except yaml.YAMLError:
-        return UamParams().model
-    name = data.get('model', {}).get('name') if isinstance(data, dict) and isinstance(data.get('model'), dict) else None
-    return name if isinstance(name, str) and name in MODELS else UamParams().model
 
 
 def _missing_steps(topics: Topics, run_info: RunInfo | None, dt: float) -> str | None:

@@ -32,9 +32,9 @@ import yaml
 
 from uam_bringup.configuration.paths import vehicle_cache
 from uam_bringup.configuration.scenario import Scenario, scenario_from_mapping
-from uam_sim.models.registry import make_model
+from uam_sim.models.registry import MODELS, make_model
 from uam_sim.models.spatial.vehicle import load_vehicle, vehicle_mapping
-from uam_sim.params import ParameterError, to_mapping
+from uam_sim.params import ParameterError, UamParams, to_mapping
 
 METADATA_KEY = 'run_info'   # the key under metadata.yaml's custom_data
 REFERENCES = ('trajectory', 'caller')   # where the run's reference came from: its scenario's, or a caller's own
@@ -112,6 +112,18 @@ def _with_recorded_vehicle(scenario: dict[str, Any], vehicle: Any) -> dict[str, 
             raise ParameterError(f'run info: vehicle: cannot write the recorded vehicle to {cached} '
                                  f'({error.strerror or error})') from None
     return {**scenario, 'plant': {**plant, 'vehicle': str(cached)}}
+
+
+def model_named(text: str) -> str:
+    """The plant model a run info's text names (`model.name`, written for readers without this code), for a
+    run info whose scenario cannot be read; the planar model where it names none this code knows."""
+    try:
+        data = yaml.safe_load(text) if text else None
+    except yaml.YAMLError:
+        return UamParams().model
+    model = data.get('model') if isinstance(data, dict) else None
+    name = model.get('name') if isinstance(model, dict) else None
+    return name if isinstance(name, str) and name in MODELS else UamParams().model
 
 
 def model_description(scenario: Scenario) -> dict[str, Any]:
