@@ -83,13 +83,13 @@ class ClikController(abc.ABC):
                                   params.damping, params.null_space_gain))
         rows = params.task_rows(believed.dimensions.task)
         limited = params.respect_limits and believed.joint_limits.any
-        self._limits = servo.limits_array(believed.joint_limits, len(self.q)) if limited else None
-        ranges = servo.limits_array(believed.joint_limits if limited else JointLimits(), len(self.q))[:, :2]
-        if params.null_space == 'joint_limits' and not np.isfinite(ranges).all(axis=1).any():
+        table = servo.limits_array(believed.joint_limits if limited else JointLimits(), len(self.q))
+        self._limits = table if limited else None
+        if params.null_space == 'joint_limits' and not np.isfinite(table[:, :2]).all(axis=1).any():
             raise ParameterError("clik.null_space: 'joint_limits' keeps the joints within the position ranges the "
                                  'CLIK respects; give plant.joint_limits.position with clik.respect_limits true')
         self._options = tuple(Options(params.base_velocity == 'momentum', NULL_SPACE.index(params.null_space), rows,
-                                      np.ascontiguousarray(ranges)))
+                                      table))
         # The reference's rows the CLIK tracks (clik.task_axes); None: all of them, as they come.
         self._rows = rows if len(rows) < len(believed.dimensions.task) else None
         self._unlimited = np.zeros(len(self.q), np.uint8)

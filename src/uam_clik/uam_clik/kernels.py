@@ -52,8 +52,8 @@ class Options(NamedTuple):
     null_space: int                     # the secondary task's code (NULL_SPACE)
     task_rows: np.ndarray               # (t,) int64: the model's task rows tracked (ClikParams.task_rows);
                                         # the reference arrives with these rows only
-    joint_ranges: np.ndarray            # (n, 2) lower, upper [rad] of the joints the CLIK keeps within
-                                        # (servo.limits_array's first columns); -inf, inf for a free joint
+    joint_limits: np.ndarray            # (n, 5) the limits the CLIK keeps within (servo.limits_array: lower,
+                                        # upper [rad], ...; inf for none); the joint-limit task reads the first two
 
 
 class Memory(NamedTuple):
@@ -184,28 +184,29 @@ def _arm_manipulability(model, pose, q, rows):
 
 
 @jit
-def joint_range_gradient(q, ranges):
+def joint_range_gradient(q, limits):
     """grad w [1/rad] of the joint-range function w(q) = -1/(2n) sum_i ((q_i - qbar_i) / (q_iM - q_im))^2
     (Liegeois 1977; Siciliano et al., Robotics, Eq 3.57), qbar_i the middle of joint i's range
-    [q_im, q_iM]: it is largest with every joint mid-range. A joint without a finite range adds nothing."""
+    [q_im, q_iM] = limits[i, 0:2]: it is largest with every joint mid-range. A joint without a finite range
+    adds nothing."""
     n = q.shape[0]
     gradient = np.zeros(n)
     for i in range(n):
-        low, high = ranges[i, 0], ranges[i, 1]
+        low, high = limits[i, 0], limits[i, 1]
         if math.isfinite(low) and math.isfinite(high):
             gradient[i] = -(q[i] - 0.5 * (low + high)) / (n * (high - low) ** 2)
     return gradient
 
 
 @jit
-def preferred_rate(model, pose, q, task, gain, rows, ranges):
+def preferred_rate(model, pose, q, task, gain, rows, limits):
     """The secondary task's joint rate q_dot_0 = gain * (+grad w_arm | -grad 1/2 d^2 | +grad w) [rad/s]:
     toward postures away from a singularity (by central differences, 1e-6 rad), with the arm's CoG under
     the base (d its horizontal offset from the base CoG, the lever of the arm's weight that the hover
-    controller holds against; central differences too), or toward the middle of the joints' `ranges`
-    (w of joint_range_gradient, analytic)."""
+    controller holds against; central differences too), or toward the middle of the joints' ranges in
+    `limits` (w of joint_range_gradient, analytic)."""
     if task == JOINT_LIMITS:
-        return gain * joint_range_gradient(q, ranges)
+        return gain * joint_range_gradient(q, limits)
     n = q.shape[0]
     gradient = np.empty(n)
     step = 1e-6
@@ -278,7 +279,7 @@ def velocity_step(model, gravity, measured, actuation, reference, q, dq, memory,
         # is: q_dot += N q_dot_0, N = I - J_gen^+ J_gen (docs/controllers.md, "Null-space task").
         projector = np.eye(n) - _pinv(j_gen, singular, gains.damping) @ j_gen
         dq_new = dq_new + projector @ preferred_rate(model, pose, q, options.null_space, gains.null_space_gain,
-                                                     options.task_rows, options.joint_ranges)
+                                                     options.task_rows, options.joint_limits)
     ddq = (dq_new - dq) / dt
     wrench = model_terms.known_wrench(gravity, pose, t.cogs, actuation)
     q_new = q + 0.5 * dt * (dq + dq_new)
@@ -332,7 +333,7 @@ def acceleration_step(model, gravity, measured, actuation, reference, q, dq, mem
         projector = np.eye(b + n) - _pinv(stacked, singular, gains.damping) @ stacked
         preferred = np.zeros(b + n)
         preferred[b:] = gains.kd * (preferred_rate(model, pose, q, options.null_space, gains.null_space_gain,
-                                                   options.task_rows, options.joint_ranges) - dq)
+                                                   options.task_rows, options.joint_limits) - dq)
         solution = solution + projector @ preferred
     ddq = solution[b:].copy()
     q_new = q + dt * dq + 0.5 * dt ** 2 * ddq

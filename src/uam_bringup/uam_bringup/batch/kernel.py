@@ -375,9 +375,8 @@ def sense(live, c):
                                                                pose[1], pose[2], twist[0], twist[1], twist[2], dt)
     g = c.gains_row
     gains = (g[0], g[1], g[2], g[3], g[4], g[5])
-    # Every task row (inputs.prepare); the ranges of the limits the CLIK respects (no_limits: none).
-    options = (c.options_row[0] != 0, c.options_row[1], np.arange(TASK_AXES),
-               np.ascontiguousarray(c.clik_limits[:, :2]))
+    # Every task row (inputs.prepare); the limits the CLIK respects (engine's no_limits: none).
+    options = (c.options_row[0] != 0, c.options_row[1], np.arange(TASK_AXES), c.clik_limits)
     desired = (c.reference[k, 0].copy(), c.reference[k, 1].copy(), c.reference[k, 2].copy())
     memory = (live.memory[0].copy(), live.memory[1].copy(), live.memory[2].copy(), live.counters[LIVE_VALID] != 0)
     out = _clik_step(c.algorithm, model, gravity, measured, np.array([u1, u2]), desired, live.clik_q, live.clik_dq,
