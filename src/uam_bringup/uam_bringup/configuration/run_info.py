@@ -33,7 +33,7 @@ import yaml
 from uam_bringup.configuration.paths import vehicle_cache
 from uam_bringup.configuration.scenario import Scenario, scenario_from_mapping
 from uam_sim.models.registry import MODELS, make_model
-from uam_sim.models.spatial.vehicle import load_vehicle, vehicle_mapping
+from uam_sim.models.spatial.vehicle import load_vehicle, vehicle_file, vehicle_mapping
 from uam_sim.params import ParameterError, UamParams, to_mapping
 
 METADATA_KEY = 'run_info'   # the key under metadata.yaml's custom_data
@@ -80,8 +80,9 @@ def _digest(vehicle: Mapping[str, Any]) -> str:
 
 
 def recorded_vehicle(path: str) -> dict[str, Any]:
-    """What a run info records of the vehicle file at `path` (module docstring)."""
-    mapping = vehicle_mapping(load_vehicle(path))
+    """What a run info records of the vehicle file at `path` (module docstring): the vehicle the run's model
+    was built from (vehicle_file's read, not the file again)."""
+    mapping = vehicle_mapping(vehicle_file(path))
     return {'file': path, 'sha256': _digest(mapping), 'params': mapping}
 
 

@@ -17,7 +17,6 @@ themselves (plant.actuation: rotors). Wind: a force on the base CoG (world, 3); 
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 from typing import Any, ClassVar
 
@@ -32,7 +31,7 @@ from uam_sim.models.spatial.params import ArmJoint, Matrix3, SpatialArm, Spatial
 from uam_sim.models.spatial.rotations import matrix_quaternion, quaternion_rpy, rpy_matrix
 from uam_sim.models.spatial.rotors import Allocation, allocate, applied_wrench, clipped
 from uam_sim.models.spatial.urdf import urdf
-from uam_sim.models.spatial.vehicle import load_vehicle
+from uam_sim.models.spatial.vehicle import vehicle_file
 from uam_sim.models.start import IN_SPACE, InitialCondition, InitialParams
 from uam_sim.params import JointLimits, ParameterError, UamParams, WindParams
 from uam_sim.vectors import Vector
@@ -52,12 +51,6 @@ def start_pose(x: float, y: float, z: float, roll: float, pitch: float, yaw: flo
     `coordinates`), as (x, y, z, qw, qx, qy, qz), qw >= 0."""
     qx, qy, qz, qw = matrix_quaternion(rpy_matrix((roll, pitch, yaw)))
     return np.array([x, y, z, qw, qx, qy, qz])
-
-
-@functools.lru_cache(maxsize=16)
-def _vehicle_file(path: str) -> SpatialParams:
-    """A vehicle file read once a process (every node and scoring builds the model again)."""
-    return load_vehicle(path)
 
 
 def vehicle_limits(arm: SpatialArm, limits: JointLimits) -> JointLimits:
@@ -98,7 +91,7 @@ class SpatialModel:
         `params` as a spatial one (SpatialParams.from_planar)."""
         self.params = params
         if vehicle is None:
-            vehicle = _vehicle_file(params.vehicle) if params.vehicle else SpatialParams.from_planar(params)
+            vehicle = vehicle_file(params.vehicle) if params.vehicle else SpatialParams.from_planar(params)
         self.vehicle = vehicle
         self.joint_limits = vehicle_limits(vehicle.arm, params.joint_limits)
         arm = vehicle.arm

@@ -4,6 +4,7 @@ from its joints or from a URDF (urdf.py), relative to the file."""
 from __future__ import annotations
 
 import dataclasses
+import functools
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -44,6 +45,13 @@ def load_vehicle(path: str | Path) -> SpatialParams:
     if not isinstance(arm, Mapping):
         raise ParameterError(f'plant.arm: expected a mapping, got {quoted(arm)}')
     return dataclasses.replace(vehicle, arm=arm_from_mapping(arm, path.parent))
+
+
+@functools.lru_cache(maxsize=16)
+def vehicle_file(path: str) -> SpatialParams:
+    """The vehicle file at `path` read once a process: every node and scoring builds the model again, and the
+    run info records the vehicle the model was built from (configuration/run_info.py)."""
+    return load_vehicle(path)
 
 
 def vehicle_mapping(vehicle: SpatialParams) -> dict[str, Any]:
