@@ -17,7 +17,7 @@ import os
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -190,6 +190,16 @@ def markdown(results: Sequence[SpecResult], wall: float, realizations: int, work
     return '\n'.join(lines)
 
 
+def _written(fig: Any, path: Path, dpi: int) -> Path:
+    """`fig` laid out, saved to `path` (its folder made) and closed; `path`."""
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path
+
+
 def path_figure(names: Sequence[str], path: Path) -> Path:
     """One run of each scenario of `names` (its own seed and algorithm) in 3-D: the reference, the
     end-effector and the base CoG [m], side by side; written to `path`."""
@@ -211,11 +221,7 @@ def path_figure(names: Sequence[str], path: Path) -> Path:
         ax.tick_params(labelsize=6)
         ax.set_title(name, fontsize=8)
     ax.legend(fontsize=7, loc='upper left')
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return _written(fig, path, dpi=110)
 
 
 def error_bands(spec: CampaignSpec, groups: Sequence[report.Group], path: Path) -> Path:
@@ -256,11 +262,7 @@ def error_bands(spec: CampaignSpec, groups: Sequence[report.Group], path: Path) 
     for ax in axes[-1]:
         ax.set_xlabel('t [s]', fontsize=8)
     fig.suptitle(f'{spec.name}: median and 5-95 % band over {spec.realizations} realizations', fontsize=9)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _written(fig, path, dpi=100)
 
 
 def direction_envelope(spec: CampaignSpec, groups: Sequence[report.Group], path: Path) -> Path:
@@ -305,8 +307,4 @@ def direction_envelope(spec: CampaignSpec, groups: Sequence[report.Group], path:
         ax.set_ylabel(f'elevation ({ELEVATION}) [deg]', fontsize=8)
     fig.suptitle(f'{spec.name}: median {report.with_unit(spec.bisect.key)} at which the run fails, over '
                  f'{spec.realizations} realizations (hollow: none failed up to {high:g})', fontsize=9)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _written(fig, path, dpi=100)
